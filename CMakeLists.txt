@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(rovercosim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROVERCOSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(ROVERCOSIM_BUILD_TESTS "Build the test suite" ON)
+option(ROVERCOSIM_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings for project code only (not for generated code, see rovercosim_warnings).
+add_library(rovercosim_warnings INTERFACE)
+target_compile_options(rovercosim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(ROVERCOSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+if(ROVERCOSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(ROVERCOSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# The shared/ folder (study numbers, notes) sits beside the project root.
+set(ROVERCOSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path of the shared/ folder")
+
+# Pure numerical cores: STL + Eigen only.
+add_subdirectory(terrain)
+add_subdirectory(plant)
+add_subdirectory(controller)
+# Message schemas, runtime, logger, CLI.
+add_subdirectory(idl)
+add_subdirectory(logger)
+add_subdirectory(services)
+if(ROVERCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(ROVERCOSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

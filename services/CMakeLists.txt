@@ -1,0 +1,29 @@
+# Co-simulation runtime: transport interface and backends, step protocol, runner, scenario
+# loading, and the `rovercosim` command line.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(rovercosim_services_core
+  src/qos.cpp
+)
+add_library(rovercosim::services_core ALIAS rovercosim_services_core)
+target_include_directories(rovercosim_services_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rovercosim_services_core PUBLIC Threads::Threads PRIVATE rovercosim_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt)
+  add_subdirectory(transport)
+endif()
+
+add_executable(rovercosim
+  cli/main.cpp
+  cli/cmd_wheel.cpp
+  cli/cmd_optimize_load.cpp
+)
+target_compile_definitions(rovercosim PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rovercosim PRIVATE
+  rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
+  nlohmann_json::nlohmann_json CLI11::CLI11 rovercosim_warnings)
+
+if(ROVERCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

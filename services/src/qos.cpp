@@ -1,0 +1,14 @@
+#include "rovercosim/services/transport.hpp"
+
+namespace rovercosim::services {
+
+std::string qosDescription(QosClass qos) {
+  switch (qos) {
+    case QosClass::kConfiguration: return "reliable, transient-local (durable), keep-last 1";
+    case QosClass::kStepData: return "reliable, volatile, keep-all";
+    case QosClass::kStatus: return "reliable, volatile, keep-last 32";
+  }
+  return "unknown";
+}
+
+}  // namespace rovercosim::services
