@@ -1,0 +1,19 @@
+# Telemetry recorder: MCAP writer/reader (spec-conformant, no external MCAP library) and
+# protobuf schema helpers.
+find_package(Protobuf REQUIRED)
+
+add_library(rovercosim_mcap
+  src/mcap_crc.cpp
+  src/mcap_writer.cpp
+  src/mcap_reader.cpp
+  src/mcap_protobuf.cpp)
+add_library(rovercosim::mcap ALIAS rovercosim_mcap)
+target_include_directories(rovercosim_mcap PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(rovercosim_mcap PUBLIC cxx_std_20)
+# Public: callers of buildFileDescriptorSet hold protobuf descriptors anyway.
+target_link_libraries(rovercosim_mcap PUBLIC protobuf::libprotobuf PRIVATE rovercosim_warnings)
+
+if(ROVERCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,25 @@
+# Unit tests of the MCAP writer/reader. The test .proto is compiled here (never committed).
+set(_proto_dir ${CMAKE_CURRENT_SOURCE_DIR}/proto)
+set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/proto_gen)
+file(MAKE_DIRECTORY ${_gen_dir})
+set(_gen_srcs)
+foreach(_name mcap_test_common mcap_test)
+  add_custom_command(
+    OUTPUT ${_gen_dir}/${_name}.pb.cc ${_gen_dir}/${_name}.pb.h
+    COMMAND protobuf::protoc --cpp_out=${_gen_dir} -I ${_proto_dir} -I ${Protobuf_INCLUDE_DIRS}
+            ${_proto_dir}/${_name}.proto
+    DEPENDS ${_proto_dir}/${_name}.proto
+    COMMENT "protoc ${_name}.proto"
+    VERBATIM)
+  list(APPEND _gen_srcs ${_gen_dir}/${_name}.pb.cc)
+endforeach()
+add_library(rovercosim_mcap_test_proto STATIC ${_gen_srcs})
+target_include_directories(rovercosim_mcap_test_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto_gen)
+target_link_libraries(rovercosim_mcap_test_proto PUBLIC protobuf::libprotobuf)
+# Shared with tests/mcap_conformance; the .proto lives in the source tree for other users.
+set(ROVERCOSIM_MCAP_TEST_PROTO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/proto CACHE INTERNAL "")
+
+add_executable(mcap_tests mcap_tests.cpp)
+target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_proto GTest::gtest_main
+  rovercosim_warnings)
+gtest_discover_tests(mcap_tests PROPERTIES LABELS "logger;mcap")
