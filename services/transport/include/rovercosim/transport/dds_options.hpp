@@ -1,0 +1,25 @@
+// Options shared by the DDS backends (Fast DDS, Cyclone DDS).
+#pragma once
+
+#include <string>
+
+namespace rovercosim::transport {
+
+/// How a DDS participant reaches its peers.
+struct DdsOptions {
+  /// true: talk over the loopback interface only (127.0.0.1, plus Fast DDS shared memory):
+  /// every node on this host, nothing leaks onto the network, and parallel runs on different
+  /// domain ids never cross-talk. false: the vendor's defaults (all interfaces, multicast
+  /// discovery), for multi-host runs.
+  bool loopback_only = true;
+};
+
+/// Options from the environment: ROVERCOSIM_DDS_LOOPBACK=1 (default when unset) or 0.
+/// Throws std::invalid_argument for any other value.
+DdsOptions ddsOptionsFromEnvironment();
+
+/// Validates a DDS domain id: throws std::invalid_argument unless 0 <= domain_id <= 232
+/// (the RTPS well-known port mapping overflows 16 bits above 232).
+void validateDomainId(int domain_id);
+
+}  // namespace rovercosim::transport

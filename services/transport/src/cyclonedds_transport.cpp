@@ -1,0 +1,286 @@
+#include "rovercosim/transport/cyclonedds_transport.hpp"
+
+#include <dds/dds.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "cyclonedds_convert.hpp"
+
+namespace rovercosim::transport {
+
+using services::QosClass;
+
+namespace {
+
+/// Longest a reliable write may block on flow control before it is reported as an error.
+constexpr dds_duration_t kMaxBlocking = DDS_SECS(10);
+/// History bound of keep-all topics (samples), as on Fast DDS.
+constexpr int32_t kKeepAllMaxSamples = 100000;
+
+/// Loopback-only domain configuration. Linux's lo does multicast but does not set the flag,
+/// hence multicast="true"; multicast is used for participant discovery only (which is also how
+/// Fast DDS peers find us), data goes unicast.
+constexpr const char* kLoopbackConfig =
+    "<CycloneDDS><Domain Id=\"any\"><General>"
+    "<Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/></Interfaces>"
+    "<AllowMulticast>spdp</AllowMulticast>"
+    "</General></Domain></CycloneDDS>";
+
+/// Throws for a negative Cyclone return code, naming the operation.
+dds_entity_t check(dds_entity_t result, const std::string& what) {
+  if (result < 0) throw std::runtime_error("Cyclone DDS: " + what + " failed: " + dds_strretcode(result));
+  return result;
+}
+
+/// Owns one Cyclone entity (deleting it deletes its children).
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  ~Entity() { reset(); }
+  Entity(Entity&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
+  Entity& operator=(Entity&& other) noexcept {
+    if (this != &other) {
+      reset();
+      handle_ = std::exchange(other.handle_, 0);
+    }
+    return *this;
+  }
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+
+  dds_entity_t get() const { return handle_; }
+  void reset() {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = 0;
+  }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+/// Owns a dds_qos_t.
+using Qos = std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)>;
+
+// --- QoS: the one place where QosClass maps to Cyclone DDS policies (see qosDescription()).
+Qos makeQos(QosClass qos_class) {
+  Qos qos(dds_create_qos(), &dds_delete_qos);
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, kMaxBlocking);
+  // XCDR1 for @final types, as Fast DDS 2.9 writes and expects (interop).
+  dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos.get(), 1, &xcdr1);
+  switch (qos_class) {
+    case QosClass::kConfiguration:
+      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case QosClass::kStepData:
+      dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+      dds_qset_resource_limits(qos.get(), kKeepAllMaxSamples, DDS_LENGTH_UNLIMITED, kKeepAllMaxSamples);
+      break;
+    case QosClass::kStatus:
+      dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 32);
+      break;
+  }
+  return qos;
+}
+
+/// Process-wide registry of the loopback-configured domains: a Cyclone domain exists once per
+/// process and id, and deleting it deletes every participant in it, so it is reference counted.
+class DomainRegistry {
+ public:
+  static DomainRegistry& instance() {
+    static DomainRegistry registry;
+    return registry;
+  }
+  void acquire(int domain_id) {
+    const std::lock_guard lock(mutex_);
+    auto& slot = domains_[domain_id];
+    if (slot.refs++ > 0) return;
+    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), kLoopbackConfig);
+    // PRECONDITION_NOT_MET: the domain already exists with another configuration (e.g. a
+    // non-loopback participant in this process); join it as it is.
+    if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+      --slot.refs;
+      check(domain, "dds_create_domain(" + std::to_string(domain_id) + ")");
+    }
+    slot.domain = Entity(domain > 0 ? domain : 0);
+  }
+  void release(int domain_id) {
+    const std::lock_guard lock(mutex_);
+    auto it = domains_.find(domain_id);
+    if (it != domains_.end() && --it->second.refs == 0) domains_.erase(it);
+  }
+
+ private:
+  struct Slot {
+    Entity domain;
+    int refs = 0;
+  };
+  std::mutex mutex_;
+  std::map<int, Slot> domains_;
+};
+
+}  // namespace
+
+struct CycloneDdsTransport::Impl {
+  int domain_id = 0;
+  bool owns_domain_ref = false;
+  Entity participant;
+  std::mutex mutex;  // guards topics
+  std::map<std::string, Entity, std::less<>> topics;
+
+  Impl(int domain, const DdsOptions& options) : domain_id(domain) {
+    if (options.loopback_only) {
+      DomainRegistry::instance().acquire(domain_id);
+      owns_domain_ref = true;
+    }
+    try {
+      participant = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr),
+                                 "dds_create_participant(" + std::to_string(domain_id) + ")"));
+    } catch (...) {
+      if (owns_domain_ref) DomainRegistry::instance().release(domain_id);
+      throw;
+    }
+  }
+  ~Impl() {
+    topics.clear();
+    participant.reset();
+    if (owns_domain_ref) DomainRegistry::instance().release(domain_id);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  /// Topic of T, created on first use.
+  template <class T> dds_entity_t topic() {
+    const std::lock_guard lock(mutex);
+    const std::string_view name = services::TopicTraits<T>::name;
+    if (auto it = topics.find(name); it != topics.end()) return it->second.get();
+    const std::string topic_name(name);
+    Entity created(check(dds_create_topic(participant.get(), cyclonedds::IdlOf<T>::descriptor(), topic_name.c_str(),
+                                          nullptr, nullptr),
+                         "dds_create_topic(" + topic_name + ")"));
+    const dds_entity_t handle = created.get();
+    topics.emplace(topic_name, std::move(created));
+    return handle;
+  }
+};
+
+namespace {
+
+template <class T> class CycloneWriter final : public services::Writer<T> {
+ public:
+  explicit CycloneWriter(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
+    const Qos qos = makeQos(services::TopicTraits<T>::qos);
+    writer_ = Entity(check(dds_create_writer(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
+                           "dds_create_writer(" + std::string(services::TopicTraits<T>::name) + ")"));
+  }
+
+  void write(const T& sample) override {
+    typename cyclonedds::IdlOf<T>::Sample out{};
+    cyclonedds::toIdl(sample, out);
+    check(dds_write(writer_.get(), &out), "dds_write(" + std::string(services::TopicTraits<T>::name) + ")");
+  }
+
+  std::size_t matchedReaders() const override {
+    dds_publication_matched_status_t status{};
+    if (dds_get_publication_matched_status(writer_.get(), &status) < 0) return 0;
+    return status.current_count;
+  }
+
+ private:
+  std::shared_ptr<CycloneDdsTransport::Impl> impl_;  // declared first: destroyed last
+  Entity writer_;
+};
+
+template <class T> class CycloneReader final : public services::Reader<T> {
+ public:
+  explicit CycloneReader(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
+    const std::string name(services::TopicTraits<T>::name);
+    const Qos qos = makeQos(services::TopicTraits<T>::qos);
+    reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
+                           "dds_create_reader(" + name + ")"));
+    // Every sample we hold is unread: take() removes them.
+    condition_ = Entity(check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition(" + name + ")"));
+    waitset_ = Entity(check(dds_create_waitset(impl_->participant.get()), "dds_create_waitset(" + name + ")"));
+    check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach(" + name + ")");
+  }
+  ~CycloneReader() override {
+    waitset_.reset();
+    condition_.reset();
+    reader_.reset();
+  }
+  CycloneReader(const CycloneReader&) = delete;
+  CycloneReader& operator=(const CycloneReader&) = delete;
+
+  bool take(T& sample) override {
+    for (;;) {
+      void* buffer[1] = {nullptr};  // null: Cyclone loans the sample
+      dds_sample_info_t info{};
+      const dds_return_t n = dds_take(reader_.get(), buffer, &info, 1, 1);
+      if (n <= 0) {
+        check(n, "dds_take(" + std::string(services::TopicTraits<T>::name) + ")");
+        return false;
+      }
+      const bool valid = info.valid_data;
+      try {
+        if (valid) cyclonedds::fromIdl(*static_cast<const typename cyclonedds::IdlOf<T>::Sample*>(buffer[0]), sample);
+      } catch (...) {
+        dds_return_loan(reader_.get(), buffer, n);
+        throw;
+      }
+      dds_return_loan(reader_.get(), buffer, n);
+      if (valid) return true;  // else a lifecycle notification: skip it
+    }
+  }
+
+  bool waitForData(std::chrono::nanoseconds timeout) override {
+    const dds_duration_t relative =
+        timeout.count() <= 0 ? 0 : static_cast<dds_duration_t>(timeout.count());  // int64 ns, INT64_MAX = infinite
+    const dds_return_t triggered = dds_waitset_wait(waitset_.get(), nullptr, 0, relative);
+    check(triggered, "dds_waitset_wait(" + std::string(services::TopicTraits<T>::name) + ")");
+    return triggered > 0;
+  }
+
+  std::size_t matchedWriters() const override {
+    dds_subscription_matched_status_t status{};
+    if (dds_get_subscription_matched_status(reader_.get(), &status) < 0) return 0;
+    return status.current_count;
+  }
+
+ private:
+  std::shared_ptr<CycloneDdsTransport::Impl> impl_;  // declared first: destroyed last
+  Entity reader_;
+  Entity condition_;
+  Entity waitset_;
+};
+
+}  // namespace
+
+CycloneDdsTransport::CycloneDdsTransport(int domain_id, DdsOptions options) {
+  validateDomainId(domain_id);
+  impl_ = std::make_shared<Impl>(domain_id, options);
+}
+
+CycloneDdsTransport::~CycloneDdsTransport() = default;
+
+int CycloneDdsTransport::domainId() const { return impl_->domain_id; }
+
+#define ROVERCOSIM_CYCLONE_FACTORY(Type)                                                                        \
+  std::unique_ptr<services::Writer<services::Type>> CycloneDdsTransport::createWriter(const services::Type*) { \
+    return std::make_unique<CycloneWriter<services::Type>>(impl_);                                             \
+  }                                                                                                            \
+  std::unique_ptr<services::Reader<services::Type>> CycloneDdsTransport::createReader(const services::Type*) { \
+    return std::make_unique<CycloneReader<services::Type>>(impl_);                                             \
+  }
+ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_CYCLONE_FACTORY)
+#undef ROVERCOSIM_CYCLONE_FACTORY
+
+}  // namespace rovercosim::transport

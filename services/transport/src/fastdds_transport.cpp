@@ -1,0 +1,256 @@
+#include "rovercosim/transport/fastdds_transport.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "fastdds_convert.hpp"
+
+namespace rovercosim::transport {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+using services::QosClass;
+
+namespace {
+
+/// Longest a reliable write may block on flow control before it is reported as an error.
+const eprosima::fastrtps::Duration_t kMaxBlocking{10, 0};
+/// History bound of keep-all topics (samples). Writers block once this many are unacknowledged.
+constexpr int32_t kKeepAllMaxSamples = 100000;
+
+// Fast DDS 2.9 keeps the data representation of readers inside TypeConsistencyQos.
+dds::DataRepresentationQosPolicy& representationOf(dds::DataWriterQos& qos) { return qos.representation(); }
+dds::DataRepresentationQosPolicy& representationOf(dds::DataReaderQos& qos) {
+  return qos.type_consistency().representation;
+}
+
+// --- QoS: the one place where QosClass maps to Fast DDS policies (see qosDescription()).
+template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = kMaxBlocking;
+  // XCDR1 for @final types on both vendors: Cyclone DDS is configured alike (interop).
+  auto& representation = representationOf(qos);
+  representation.m_value.clear();
+  representation.m_value.push_back(dds::XCDR_DATA_REPRESENTATION);
+  // Data sharing would size a shared segment for the whole keep-all history; the SHM and UDP
+  // transports are enough.
+  qos.data_sharing().off();
+  switch (qos_class) {
+    case QosClass::kConfiguration:
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      break;
+    case QosClass::kStepData:
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      qos.resource_limits().max_samples = kKeepAllMaxSamples;
+      qos.resource_limits().max_instances = 1;
+      qos.resource_limits().max_samples_per_instance = kKeepAllMaxSamples;
+      qos.resource_limits().allocated_samples = 256;
+      break;
+    case QosClass::kStatus:
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 32;
+      break;
+  }
+}
+
+dds::DomainParticipantQos participantQos(const DdsOptions& options) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name("rovercosim");
+  if (options.loopback_only) {
+    // Shared memory between Fast DDS processes, UDP on 127.0.0.1 for everything else
+    // (Cyclone DDS peers only speak UDP).
+    qos.transport().use_builtin_transports = false;
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    qos.transport().user_transports.push_back(udp);
+  }
+  return qos;
+}
+
+eprosima::fastrtps::Duration_t toDuration(std::chrono::nanoseconds timeout) {
+  using namespace std::chrono;
+  if (timeout <= nanoseconds::zero()) return {0, 0};
+  const auto secs = duration_cast<seconds>(timeout);
+  if (secs.count() >= std::numeric_limits<int32_t>::max()) return eprosima::fastrtps::c_TimeInfinite;
+  return {static_cast<int32_t>(secs.count()), static_cast<uint32_t>((timeout - secs).count())};
+}
+
+}  // namespace
+
+struct FastDdsTransport::Impl {
+  int domain_id = 0;
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  std::mutex mutex;  // guards topic creation
+  std::map<std::string, dds::Topic*, std::less<>> topics;
+
+  Impl(int domain, const DdsOptions& options) : domain_id(domain) {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    participant = factory->create_participant(domain_id, participantQos(options));
+    if (participant == nullptr) {
+      throw std::runtime_error("Fast DDS: cannot create a participant on domain " + std::to_string(domain_id));
+    }
+    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr) {
+      destroy();
+      throw std::runtime_error("Fast DDS: cannot create publisher/subscriber on domain " + std::to_string(domain_id));
+    }
+  }
+  ~Impl() { destroy(); }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  void destroy() {
+    if (participant == nullptr) return;
+    participant->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    participant = nullptr;
+  }
+
+  /// Topic of T, registering its type on first use.
+  template <class T> dds::Topic* topic() {
+    const std::lock_guard lock(mutex);
+    const std::string_view name = services::TopicTraits<T>::name;
+    if (auto it = topics.find(name); it != topics.end()) return it->second;
+    dds::TypeSupport type(new typename fastdds::IdlOf<T>::PubSubType());
+    if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("Fast DDS: cannot register type " + type.get_type_name());
+    }
+    dds::Topic* created = participant->create_topic(std::string(name), type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    if (created == nullptr) throw std::runtime_error("Fast DDS: cannot create topic " + std::string(name));
+    topics.emplace(std::string(name), created);
+    return created;
+  }
+};
+
+namespace {
+
+template <class T> class FastDdsWriter final : public services::Writer<T> {
+ public:
+  explicit FastDdsWriter(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
+    dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+    applyQos(qos, services::TopicTraits<T>::qos);
+    writer_ = impl_->publisher->create_datawriter(impl_->template topic<T>(), qos);
+    if (writer_ == nullptr) {
+      throw std::runtime_error("Fast DDS: cannot create writer on " + std::string(services::TopicTraits<T>::name));
+    }
+  }
+  ~FastDdsWriter() override { impl_->publisher->delete_datawriter(writer_); }
+  FastDdsWriter(const FastDdsWriter&) = delete;
+  FastDdsWriter& operator=(const FastDdsWriter&) = delete;
+
+  void write(const T& sample) override {
+    const std::lock_guard lock(mutex_);
+    fastdds::toIdl(sample, scratch_);
+    if (!writer_->write(&scratch_)) {
+      throw std::runtime_error("Fast DDS: write on " + std::string(services::TopicTraits<T>::name) +
+                               " failed (flow control blocked longer than 10 s?)");
+    }
+  }
+
+  std::size_t matchedReaders() const override {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return static_cast<std::size_t>(std::max(status.current_count, 0));
+  }
+
+ private:
+  std::shared_ptr<FastDdsTransport::Impl> impl_;
+  dds::DataWriter* writer_ = nullptr;
+  std::mutex mutex_;  // guards scratch_
+  typename fastdds::IdlOf<T>::Sample scratch_;
+};
+
+template <class T> class FastDdsReader final : public services::Reader<T> {
+ public:
+  explicit FastDdsReader(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
+    dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+    applyQos(qos, services::TopicTraits<T>::qos);
+    reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos);
+    if (reader_ == nullptr) {
+      throw std::runtime_error("Fast DDS: cannot create reader on " + std::string(services::TopicTraits<T>::name));
+    }
+  }
+  ~FastDdsReader() override { impl_->subscriber->delete_datareader(reader_); }
+  FastDdsReader(const FastDdsReader&) = delete;
+  FastDdsReader& operator=(const FastDdsReader&) = delete;
+
+  bool take(T& sample) override {
+    const std::lock_guard lock(mutex_);
+    dds::SampleInfo info;
+    // Skip lifecycle notifications (valid_data == false) until a data sample or none.
+    while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        fastdds::fromIdl(scratch_, sample);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool waitForData(std::chrono::nanoseconds timeout) override {
+    if (reader_->get_unread_count() > 0) return true;
+    if (timeout <= std::chrono::nanoseconds::zero()) return false;
+    // Blocks on the reader history's condition variable (no polling).
+    return reader_->wait_for_unread_message(toDuration(timeout));
+  }
+
+  std::size_t matchedWriters() const override {
+    dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return static_cast<std::size_t>(std::max(status.current_count, 0));
+  }
+
+ private:
+  std::shared_ptr<FastDdsTransport::Impl> impl_;
+  dds::DataReader* reader_ = nullptr;
+  std::mutex mutex_;  // guards scratch_
+  typename fastdds::IdlOf<T>::Sample scratch_;
+};
+
+}  // namespace
+
+FastDdsTransport::FastDdsTransport(int domain_id, DdsOptions options) {
+  validateDomainId(domain_id);
+  impl_ = std::make_shared<Impl>(domain_id, options);
+}
+
+FastDdsTransport::~FastDdsTransport() = default;
+
+int FastDdsTransport::domainId() const { return impl_->domain_id; }
+
+#define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                                    \
+  std::unique_ptr<services::Writer<services::Type>> FastDdsTransport::createWriter(const services::Type*) { \
+    return std::make_unique<FastDdsWriter<services::Type>>(impl_);                                         \
+  }                                                                                                        \
+  std::unique_ptr<services::Reader<services::Type>> FastDdsTransport::createReader(const services::Type*) { \
+    return std::make_unique<FastDdsReader<services::Type>>(impl_);                                         \
+  }
+ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FASTDDS_FACTORY)
+#undef ROVERCOSIM_FASTDDS_FACTORY
+
+}  // namespace rovercosim::transport

@@ -1,0 +1,316 @@
+// Transport backends: round trips of every topic and field (memory, Fast DDS, Cyclone DDS and
+// both mixed directions), durability, keep-all bursts, timeouts, factory errors.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+#include <tuple>
+
+#include "rovercosim/transport/cyclonedds_transport.hpp"
+#include "rovercosim/transport/factory.hpp"
+#include "rovercosim/transport/fastdds_transport.hpp"
+#include "rovercosim/transport/memory_transport.hpp"
+
+namespace rovercosim::transport {
+namespace {
+
+using namespace std::chrono_literals;
+using services::Reader;
+using services::Transport;
+using services::Writer;
+
+// --- Every field of every topic, written out by hand (independently of the converters' lists).
+auto fields(services::RunConfig& m) { return std::tie(m.run_id, m.scenario_json, m.total_steps, m.dt_s); }
+auto fields(services::RunControl& m) { return std::tie(m.run_id, m.command, m.step, m.reason); }
+auto fields(services::NodeStatus& m) {
+  return std::tie(m.run_id, m.role, m.node_name, m.state, m.step, m.sequence, m.vendor, m.message);
+}
+auto fields(services::WheelKinematics& m) {
+  return std::tie(m.run_id, m.step, m.time_s, m.position_x_m, m.position_y_m, m.heading_rad, m.v_lon_m_s,
+                  m.v_lat_m_s, m.omega_rad_s, m.sinkage_m, m.sinkage_rate_m_s);
+}
+auto fields(services::WheelContacts& m) {
+  return std::tie(m.run_id, m.step, m.time_s, m.force_lon_N, m.force_lat_N, m.force_normal_N,
+                  m.resisting_torque_Nm, m.slip, m.sinkage_m, m.passes, m.jacobian);
+}
+auto fields(services::SensorReadings& m) {
+  return std::tie(m.run_id, m.step, m.time_s, m.leg_normal_N, m.leg_tangential_N, m.leg_lateral_N,
+                  m.wheel_speed_rad_s, m.bogie_angle_rad, m.bogie_torque_Nm, m.body_position_m,
+                  m.body_orientation_wxyz, m.body_velocity_m_s, m.body_angular_velocity_rad_s, m.winch_tension_N,
+                  m.payload_position_m);
+}
+auto fields(services::ActuatorCommands& m) {
+  return std::tie(m.run_id, m.step, m.wheel_speed_rad_s, m.bogie_torque_Nm, m.payload_position_m);
+}
+auto fields(services::RunResult& m) {
+  return std::tie(m.run_id, m.status, m.steps, m.failed_node, m.reason, m.summary_json);
+}
+
+/// Random values: full-range integers, doubles of all magnitudes and signs, strings with
+/// quotes, braces and UTF-8 (no NUL: DDS strings are NUL-terminated).
+struct Randomizer {
+  std::mt19937_64 rng;
+  void operator()(std::uint64_t& v) { v = rng(); }
+  void operator()(std::int32_t& v) { v = static_cast<std::int32_t>(rng()); }
+  void operator()(double& v) {
+    v = std::uniform_real_distribution<double>(-1.0, 1.0)(rng) *
+        std::pow(10.0, std::uniform_int_distribution<int>(-30, 30)(rng));
+  }
+  void operator()(std::string& s) {
+    static const std::string alphabet = "abcXYZ019 {}\"':,._-/\\\t\n\xc3\xa9\xe2\x82\xac";
+    s.resize(std::uniform_int_distribution<std::size_t>(0, 300)(rng));
+    for (char& c : s) c = alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+  }
+  template <class E> void pickEnum(E& e, int max) {
+    e = static_cast<E>(std::uniform_int_distribution<int>(0, max)(rng));
+  }
+  void operator()(services::Role& e) { pickEnum(e, 4); }
+  void operator()(services::NodeState& e) { pickEnum(e, 4); }
+  void operator()(services::RunCommand& e) { pickEnum(e, 3); }
+  void operator()(services::RunStatus& e) { pickEnum(e, 1); }
+  template <class E, std::size_t N> void operator()(std::array<E, N>& a) {
+    for (auto& e : a) (*this)(e);
+  }
+};
+
+template <class T> T randomSample(Randomizer& random, std::uint64_t run_id) {
+  T sample;
+  std::apply([&](auto&... f) { (random(f), ...); }, fields(sample));
+  sample.run_id = run_id;
+  return sample;
+}
+
+void expectField(bool same, std::size_t index) { EXPECT_TRUE(same) << "field #" << index << " differs"; }
+
+/// Checks every field, reporting the index of the first one that differs.
+template <class T> void expectSame(T expected, T actual) {
+  auto a = fields(expected);
+  auto b = fields(actual);
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (expectField(std::get<I>(a) == std::get<I>(b), I), ...);
+  }(std::make_index_sequence<std::tuple_size_v<decltype(a)>>{});
+}
+
+/// A domain id of its own for this test process in [1, 200] (test name + pid), so parallel
+/// ctest jobs do not cross-talk; ROVERCOSIM_TEST_DOMAIN_ID overrides it.
+int testDomainId() {
+  if (const char* env = std::getenv("ROVERCOSIM_TEST_DOMAIN_ID")) return std::stoi(env);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  return 1 + static_cast<int>((std::hash<std::string>{}(name) ^ static_cast<std::size_t>(::getpid()) * 2654435761u) % 200);
+}
+
+/// Run id unique to this test process: samples of a foreign run (same domain by bad luck) are skipped.
+std::uint64_t testRunId() { return (static_cast<std::uint64_t>(::getpid()) << 32) | 0x5eedu; }
+
+template <class W, class R> bool waitMatched(const W& writer, const R& reader, std::chrono::milliseconds limit = 15s) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (writer.matchedReaders() > 0 && reader.matchedWriters() > 0) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+/// Next sample of run `run_id` within `limit`.
+template <class T> bool receive(Reader<T>& reader, std::uint64_t run_id, T& out, std::chrono::milliseconds limit = 10s) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    while (reader.take(out)) {
+      if (out.run_id == run_id) return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    reader.waitForData(deadline - now);
+  }
+}
+
+/// Writer side and reader side of one test, possibly on different vendors.
+struct Pair {
+  std::shared_ptr<MemoryBus> bus = std::make_shared<MemoryBus>();
+  std::unique_ptr<Transport> writer_side;
+  std::unique_ptr<Transport> reader_side;
+  Pair(const std::string& writer_vendor, const std::string& reader_vendor, int domain) {
+    const DdsOptions loopback{.loopback_only = true};
+    writer_side = makeTransport(writer_vendor, domain, bus, loopback);
+    reader_side = makeTransport(reader_vendor, domain, bus, loopback);
+  }
+};
+
+struct VendorPair {
+  std::string writer;
+  std::string reader;
+};
+void PrintTo(const VendorPair& pair, std::ostream* os) { *os << pair.writer << "->" << pair.reader; }
+std::string pairName(const ::testing::TestParamInfo<VendorPair>& info) {
+  return info.param.writer + "_to_" + info.param.reader;
+}
+
+class TransportPairTest : public ::testing::TestWithParam<VendorPair> {};
+
+template <class T> void roundTrip(Pair& pair, Randomizer& random, std::uint64_t run_id) {
+  SCOPED_TRACE(std::string(services::TopicTraits<T>::name));
+  auto writer = pair.writer_side->writer<T>();
+  auto reader = pair.reader_side->reader<T>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  // Two samples, one at a time: configuration topics are keep-last 1.
+  for (int i = 0; i < 2; ++i) {
+    const T sent = randomSample<T>(random, run_id);
+    writer->write(sent);
+    T got;
+    ASSERT_TRUE(receive(*reader, run_id, got));
+    expectSame(sent, got);
+  }
+}
+
+TEST_P(TransportPairTest, RoundTripsEveryTopicAndField) {
+  Pair pair(GetParam().writer, GetParam().reader, testDomainId());
+  Randomizer random{std::mt19937_64(std::hash<std::string>{}(pairName({GetParam(), 0})))};
+  const std::uint64_t run_id = testRunId();
+#define ROUND_TRIP(Type) roundTrip<services::Type>(pair, random, run_id);
+  ROVERCOSIM_FOR_EACH_TOPIC(ROUND_TRIP)
+#undef ROUND_TRIP
+}
+
+TEST_P(TransportPairTest, DurableRunConfigReachesLateJoiningReader) {
+  Pair pair(GetParam().writer, GetParam().reader, testDomainId());
+  Randomizer random{std::mt19937_64(7)};
+  const std::uint64_t run_id = testRunId();
+  auto writer = pair.writer_side->writer<services::RunConfig>();
+  const auto old_config = randomSample<services::RunConfig>(random, run_id);
+  const auto config = randomSample<services::RunConfig>(random, run_id);
+  writer->write(old_config);
+  writer->write(config);  // keep-last 1: only this one is kept for late joiners
+  std::this_thread::sleep_for(200ms);
+  auto reader = pair.reader_side->reader<services::RunConfig>();
+  services::RunConfig got;
+  ASSERT_TRUE(receive(*reader, run_id, got));
+  expectSame(config, got);
+  EXPECT_FALSE(reader->waitForData(300ms)) << "only the last configuration is durable";
+}
+
+TEST_P(TransportPairTest, KeepAllBurstOf10000StepSamplesArrivesInOrder) {
+  Pair pair(GetParam().writer, GetParam().reader, testDomainId());
+  const std::uint64_t run_id = testRunId();
+  auto writer = pair.writer_side->writer<services::WheelKinematics>();
+  auto reader = pair.reader_side->reader<services::WheelKinematics>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  constexpr std::uint64_t kSamples = 10000;
+  std::thread producer([&] {
+    services::WheelKinematics sample;
+    sample.run_id = run_id;
+    for (std::uint64_t k = 0; k < kSamples; ++k) {
+      sample.step = k;
+      sample.time_s = 0.001 * static_cast<double>(k);
+      sample.omega_rad_s[k % 6] = static_cast<double>(k);
+      writer->write(sample);
+    }
+  });
+  std::uint64_t expected = 0;
+  services::WheelKinematics got;
+  while (expected < kSamples && receive(*reader, run_id, got, 20s)) {
+    ASSERT_EQ(got.step, expected) << "out of order or lost";
+    ASSERT_EQ(got.omega_rad_s[expected % 6], static_cast<double>(expected));
+    ++expected;
+  }
+  producer.join();
+  EXPECT_EQ(expected, kSamples);
+}
+
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+TEST_P(TransportPairTest, WaitForDataTimesOutWithoutSpinning) {
+  Pair pair(GetParam().writer, GetParam().reader, testDomainId());
+  auto writer = pair.writer_side->writer<services::WheelContacts>();
+  auto reader = pair.reader_side->reader<services::WheelContacts>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  const double cpu_before = cpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(reader->waitForData(500ms));
+  const auto waited = std::chrono::steady_clock::now() - start;
+  const double cpu_used = cpuSeconds() - cpu_before;
+  EXPECT_GE(waited, 490ms);
+  EXPECT_LT(waited, 1500ms);
+  // A busy wait would burn ~0.5 s of CPU; the DDS background threads use a few ms.
+  EXPECT_LT(cpu_used, 0.15) << "waitForData spins";
+  services::WheelContacts sample;
+  EXPECT_FALSE(reader->take(sample));
+  EXPECT_FALSE(reader->waitForData(0ns));
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
+                         ::testing::Values(VendorPair{"memory", "memory"}, VendorPair{"fastdds", "fastdds"},
+                                           VendorPair{"cyclonedds", "cyclonedds"},
+                                           VendorPair{"fastdds", "cyclonedds"},
+                                           VendorPair{"cyclonedds", "fastdds"}),
+                         pairName);
+
+TEST(TransportFactory, UnknownVendorThrowsNamingIt) {
+  try {
+    makeTransport("zeromq", 1);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("zeromq"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cyclonedds"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TransportFactory, BadDomainIdAndMissingBusThrow) {
+  EXPECT_THROW(makeTransport("fastdds", -1), std::invalid_argument);
+  EXPECT_THROW(makeTransport("cyclonedds", 233), std::invalid_argument);
+  EXPECT_THROW(makeTransport("memory", 0), std::invalid_argument);
+  EXPECT_THROW(makeMemoryTransport(nullptr), std::invalid_argument);
+}
+
+TEST(TransportFactory, VendorAndDomainAreReported) {
+  const int domain = testDomainId();
+  EXPECT_EQ(makeTransport("fastdds", domain)->vendor(), "fastdds");
+  EXPECT_EQ(makeTransport("cyclonedds", domain)->domainId(), domain);
+  EXPECT_EQ(makeMemoryTransport(std::make_shared<MemoryBus>())->vendor(), "memory");
+}
+
+TEST(MemoryTransport, StatusKeepsLast32AndFifoPerReader) {
+  auto bus = std::make_shared<MemoryBus>();
+  MemoryTransport a(bus);
+  MemoryTransport b(bus);
+  auto writer = a.writer<services::NodeStatus>();
+  auto reader = b.reader<services::NodeStatus>();
+  EXPECT_EQ(writer->matchedReaders(), 1u);
+  EXPECT_EQ(reader->matchedWriters(), 1u);
+  services::NodeStatus status;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    status.sequence = k;
+    writer->write(status);
+  }
+  for (std::uint64_t k = 8; k < 40; ++k) {
+    ASSERT_TRUE(reader->take(status));
+    EXPECT_EQ(status.sequence, k);
+  }
+  EXPECT_FALSE(reader->take(status));
+}
+
+TEST(DdsOptions, EnvironmentParsing) {
+  ::setenv("ROVERCOSIM_DDS_LOOPBACK", "0", 1);
+  EXPECT_FALSE(ddsOptionsFromEnvironment().loopback_only);
+  ::setenv("ROVERCOSIM_DDS_LOOPBACK", "1", 1);
+  EXPECT_TRUE(ddsOptionsFromEnvironment().loopback_only);
+  ::setenv("ROVERCOSIM_DDS_LOOPBACK", "yes", 1);
+  EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
+  ::unsetenv("ROVERCOSIM_DDS_LOOPBACK");
+  EXPECT_TRUE(ddsOptionsFromEnvironment().loopback_only);
+}
+
+}  // namespace
+}  // namespace rovercosim::transport
