@@ -230,20 +230,22 @@ class Parser {
       dropChunk(res, at, "chunk CRC mismatch");
       return;
     }
-    McapReadResult inner;
+    // Parse straight into the result (no per-chunk copy) and roll back if the chunk is bad.
+    const std::size_t messages_before = res.messages.size();
+    const auto schemas_before = res.schemas;
+    const auto channels_before = res.channels;
     bool ok = true;
     const std::uint64_t end = forEachRecord(records, 0, [&](std::uint8_t opcode, Bytes rb, std::uint64_t) {
-      ok = handleInner(inner, opcode, rb, false);
+      ok = handleInner(res, opcode, rb, false);
       return ok;
     });
     if (!ok || end != records.size()) {
+      res.messages.resize(messages_before);
+      res.schemas = schemas_before;
+      res.channels = channels_before;
       dropChunk(res, at, "malformed record inside chunk");
       return;
     }
-    for (auto& [id, s] : inner.schemas) res.schemas.try_emplace(id, std::move(s));
-    for (auto& [id, c] : inner.channels) res.channels.try_emplace(id, std::move(c));
-    res.messages.insert(res.messages.end(), std::make_move_iterator(inner.messages.begin()),
-                        std::make_move_iterator(inner.messages.end()));
     ++res.chunk_count;
   }
 
@@ -262,9 +264,15 @@ class Parser {
 McapReadResult readMcap(std::span<const std::uint8_t> bytes) { return Parser(bytes).run(); }
 
 McapReadResult readMcapFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error("readMcapFile: cannot open '" + path + "'");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Size first, then one read: a file still being written may grow meanwhile; we read the
+  // prefix that existed, which is exactly the "cut at any byte" case.
+  const auto size = static_cast<std::size_t>(in.tellg());
+  std::vector<std::uint8_t> bytes(size);
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
   return readMcap(bytes);
 }
 
