@@ -1,0 +1,170 @@
+// DDS round trip between two processes: the ping side writes WheelKinematics of step k, the
+// echo side (this binary re-executed with --echo) answers WheelContacts of step k, as terrain
+// answers plant in a distributed run. Prints median / p99 round trip (µs) and round trips per
+// second for fastdds, cyclonedds and mixed (ping on Fast DDS, echo on Cyclone DDS, and back).
+// Not a test: it prints numbers.
+//
+//   bench_dds_roundtrip [--count N] [--warmup N] [--only fastdds|cyclonedds|mixed|mixed-reverse]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rovercosim/transport/factory.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using rovercosim::services::WheelContacts;
+using rovercosim::services::WheelKinematics;
+using Clock = std::chrono::steady_clock;
+
+/// Step value that tells the echo side to exit.
+constexpr std::uint64_t kStopStep = ~std::uint64_t{0};
+
+template <class W, class R> bool waitMatched(const W& writer, const R& reader, std::chrono::seconds limit) {
+  const auto deadline = Clock::now() + limit;
+  while (Clock::now() < deadline) {
+    if (writer.matchedReaders() > 0 && reader.matchedWriters() > 0) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return false;
+}
+
+/// Echo side: answers every WheelKinematics with the WheelContacts of the same step.
+int runEcho(const std::string& vendor, int domain) {
+  auto transport = rovercosim::transport::makeTransport(vendor, domain);
+  auto reader = transport->reader<WheelKinematics>();
+  auto writer = transport->writer<WheelContacts>();
+  if (!waitMatched(*writer, *reader, 30s)) {
+    std::fprintf(stderr, "echo (%s): no match on domain %d\n", vendor.c_str(), domain);
+    return 1;
+  }
+  WheelKinematics in;
+  WheelContacts out;
+  for (;;) {
+    if (!reader->waitForData(30s)) return 1;  // ping side gone
+    while (reader->take(in)) {
+      if (in.step == kStopStep) return 0;
+      out.run_id = in.run_id;
+      out.step = in.step;
+      out.time_s = in.time_s;
+      out.sinkage_m = in.sinkage_m;
+      writer->write(out);
+    }
+  }
+}
+
+struct Result {
+  double median_us = 0.0;
+  double p99_us = 0.0;
+  double max_us = 0.0;
+  double above_1ms = 0.0;  ///< fraction of round trips slower than 1 ms
+  double round_trips_per_s = 0.0;
+};
+
+/// Ping side against an echo process on `echo_vendor`.
+Result runPing(const std::string& self, const std::string& ping_vendor, const std::string& echo_vendor, int domain,
+               int warmup, int count) {
+  // Everything the child needs is prepared before fork: only exec runs in the child.
+  const std::string domain_text = std::to_string(domain);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) {
+    execl(self.c_str(), self.c_str(), "--echo", echo_vendor.c_str(), domain_text.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  auto transport = rovercosim::transport::makeTransport(ping_vendor, domain);
+  auto writer = transport->writer<WheelKinematics>();
+  auto reader = transport->reader<WheelContacts>();
+  if (!waitMatched(*writer, *reader, 30s)) throw std::runtime_error("ping: no match on domain " + std::to_string(domain));
+  // The echo side may still be matching its own endpoints: the first answers wait longer.
+  WheelKinematics out;
+  out.run_id = static_cast<std::uint64_t>(getpid());
+  WheelContacts in;
+  std::vector<double> samples_us;
+  samples_us.reserve(static_cast<std::size_t>(count));
+  Clock::time_point measured_start;
+  for (int k = 0; k < warmup + count; ++k) {
+    if (k == warmup) measured_start = Clock::now();
+    out.step = static_cast<std::uint64_t>(k);
+    out.time_s = 0.001 * k;
+    const auto start = Clock::now();
+    writer->write(out);
+    bool answered = false;
+    while (!answered) {
+      if (!reader->waitForData(10s)) throw std::runtime_error("ping: no answer for step " + std::to_string(k));
+      while (reader->take(in)) answered = answered || in.step == out.step;
+    }
+    if (k >= warmup) samples_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  const double total_s = std::chrono::duration<double>(Clock::now() - measured_start).count();
+  out.step = kStopStep;
+  writer->write(out);
+  int status = 0;
+  waitpid(child, &status, 0);
+
+  std::sort(samples_us.begin(), samples_us.end());
+  Result result;
+  result.median_us = samples_us[samples_us.size() / 2];
+  result.p99_us = samples_us[std::min(samples_us.size() - 1, samples_us.size() * 99 / 100)];
+  result.max_us = samples_us.back();
+  result.above_1ms = static_cast<double>(std::count_if(samples_us.begin(), samples_us.end(), [](double us) { return us > 1000.0; })) /
+                     static_cast<double>(samples_us.size());
+  result.round_trips_per_s = static_cast<double>(count) / total_s;
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 4 && std::string(argv[1]) == "--echo") return runEcho(argv[2], std::stoi(argv[3]));
+    int count = 20000;
+    int warmup = 1000;
+    std::string only;
+    for (int i = 1; i + 1 < argc; i += 2) {
+      const std::string flag = argv[i];
+      if (flag == "--count") count = std::stoi(argv[i + 1]);
+      else if (flag == "--warmup") warmup = std::stoi(argv[i + 1]);
+      else if (flag == "--only") only = argv[i + 1];
+      else throw std::invalid_argument("unknown option " + flag);
+    }
+    if (count < 1 || warmup < 0) throw std::invalid_argument("--count must be >= 1 and --warmup >= 0");
+    const std::string self = "/proc/self/exe";
+    struct Case {
+      const char* name;
+      const char* ping;
+      const char* echo;
+    };
+    const Case cases[] = {{"fastdds", "fastdds", "fastdds"},
+                          {"cyclonedds", "cyclonedds", "cyclonedds"},
+                          {"mixed", "fastdds", "cyclonedds"},
+                          {"mixed-reverse", "cyclonedds", "fastdds"}};
+    std::printf("# DDS round trip WheelKinematics -> WheelContacts, 2 processes, %d round trips (+%d warm-up)\n",
+                count, warmup);
+    std::printf("# case ping echo median_us p99_us max_us above_1ms_fraction round_trips_per_s\n");
+    int offset = 0;
+    for (const auto& c : cases) {
+      ++offset;
+      if (!only.empty() && only != c.name) continue;
+      // Own domain per case and process, away from the test range's typical ids.
+      const int domain = 201 + static_cast<int>((static_cast<unsigned>(getpid()) * 4u + static_cast<unsigned>(offset)) % 32u);
+      const Result r = runPing(self, c.ping, c.echo, domain, warmup, count);
+      std::printf("%s %s %s %.1f %.1f %.1f %.4f %.0f\n", c.name, c.ping, c.echo, r.median_us, r.p99_us, r.max_us,
+                  r.above_1ms, r.round_trips_per_s);
+      std::fflush(stdout);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_dds_roundtrip: %s\n", e.what());
+    return 1;
+  }
+}
