@@ -1,0 +1,116 @@
+// Constant, validated parameters of the RCP rover plant. All lengths in metres, masses in kg,
+// angles in radians, times in seconds. Layout coordinates ("layout x/height") describe the
+// rover at rest on flat ground with zero sinkage and zero bogie angles: x forward, y left,
+// height above the ground plane.
+#pragma once
+
+#include <cstdint>
+
+namespace rovercosim::plant {
+
+/// Where the two movable masses sit (or one sliding payload of their combined mass).
+enum class MassConfig { kFront, kMiddle, kRear, kSlidingPayload };
+
+/// Rover geometry, masses and inertias (see docs/plant.md for the table and figure).
+struct RoverParams {
+  double front_wheel_x_m = 0.379;        ///< layout x of the front wheel centres
+  double middle_wheel_x_m = -0.025;      ///< layout x of the middle wheel centres
+  double rear_wheel_x_m = -0.590;        ///< layout x of the rear wheel centres (= rear pivot x)
+  double side_pivot_x_m = 0.107;         ///< layout x of the side-bogie pivots
+  double side_pivot_height_m = 0.251;    ///< layout height of the side-bogie pivots
+  double side_pivot_y_m = 0.425;         ///< |y| of the side-bogie pivots
+  double rear_pivot_height_m = 0.30;     ///< layout height of the rear-bogie roll pivot (at x = rear_wheel_x_m, y = 0)
+  double track_half_width_m = 0.425;     ///< |y| of all six wheel centres
+  double wheel_radius_m = 0.175;         ///< wheel radius
+  double wheel_width_m = 0.15;           ///< wheel width
+  double wheel_mass_kg = 2.55;           ///< mass of one wheel (solid cylinder)
+  double side_bogie_mass_kg = 5.0;       ///< mass of one side bogie (without its wheels)
+  double rear_bogie_mass_kg = 5.0;       ///< mass of the rear bogie (without its wheels)
+  double side_bogie_com_x_m = 0.177;     ///< layout x of a side bogie's CoM
+  double side_bogie_com_height_m = 0.213;  ///< layout height of a side bogie's CoM
+  double rear_bogie_com_height_m = 0.2375; ///< layout height of the rear bogie's CoM (x = rear_wheel_x_m, y = 0)
+  double side_bogie_box_length_m = 0.55;   ///< side bogie inertia box, x extent
+  double side_bogie_box_width_m = 0.05;    ///< side bogie inertia box, y extent
+  double side_bogie_box_height_m = 0.08;   ///< side bogie inertia box, z extent
+  double rear_bogie_box_length_m = 0.08;   ///< rear bogie inertia box, x extent
+  double rear_bogie_box_width_m = 0.85;    ///< rear bogie inertia box, y extent
+  double rear_bogie_box_height_m = 0.08;   ///< rear bogie inertia box, z extent
+  double body_box_length_m = 1.2;          ///< main body inertia box, x extent
+  double body_box_width_m = 0.6;           ///< main body inertia box, y extent
+  double body_box_height_m = 0.25;         ///< main body inertia box, z extent
+  double total_mass_kg = 1424.7 / 9.81;    ///< whole rover incl. movable masses (study w_t = 1424.7 N at g = 9.81)
+  double com_x_m = 0.012;                  ///< whole-rover CoM layout x in Middle config (body CoM is solved for it)
+  double com_height_m = 0.395;             ///< whole-rover CoM layout height in Middle config
+  double body_origin_height_m = 0.30;      ///< layout height of the main body frame origin (x = 0, y = 0)
+  double movable_mass_kg = 11.25;          ///< each of the two movable masses
+  double front_attachment_x_m = 0.60;      ///< layout x of the front attachment (front tip of the body)
+  double front_attachment_height_m = 0.40; ///< layout height of the front attachment
+  MassConfig mass_config = MassConfig::kMiddle;  ///< placement of the movable masses
+  double payload_height_m = 0.35;          ///< layout height of the sliding payload (2 x movable_mass_kg)
+  double payload_min_x_m = -0.59;          ///< lowest allowed payload layout x
+  double payload_max_x_m = 0.60;           ///< highest allowed payload layout x
+  double payload_initial_x_m = 0.005;      ///< payload layout x at t = 0
+  double payload_rate_limit_m_s = 0.05;    ///< max payload speed along x
+
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Wheel motors: angular-velocity servos with torque saturation.
+struct MotorParams {
+  double velocity_gain_Nm_s_per_rad = 50.0;  ///< K_v; 0 makes the wheels passive
+  double torque_limit_Nm = 40.0;             ///< |torque| limit
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Torque actuators between the body and the bogies (starboard, port, rear).
+struct BogieActuatorParams {
+  double time_constant_s = 0.05;  ///< first-order lag on the commanded torque (0 = none)
+  double torque_limit_Nm = 60.0;  ///< |commanded torque| limit
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Drawbar-pull winch: a rope parallel to ground x holding the attachment point's x speed.
+struct WinchParams {
+  bool enabled = false;               ///< off by default
+  double speed_m_s = 0.027;           ///< held ground-frame x speed v_t
+  double attachment_x_m = 0.0;        ///< layout x of the rope attachment (default: body origin)
+  double attachment_height_m = 0.30;  ///< layout height of the rope attachment (default: body origin)
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Optional Gaussian noise and constant bias on the sensors (seeded, deterministic).
+struct SensorNoiseParams {
+  bool enabled = false;             ///< off by default
+  std::uint64_t seed = 1;           ///< seed of the std::mt19937_64 carried in the state
+  double force_std_N = 0.0;         ///< leg force noise standard deviation
+  double force_bias_N = 0.0;        ///< leg force bias
+  double angle_std_rad = 0.0;       ///< bogie angle noise standard deviation
+  double angle_bias_rad = 0.0;      ///< bogie angle bias
+  double wheel_speed_std_rad_s = 0.0;  ///< wheel speed noise standard deviation
+  double tension_std_N = 0.0;       ///< winch tension noise standard deviation
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Everything the plant needs that is constant during a run.
+struct PlantParams {
+  RoverParams rover;
+  MotorParams motor;
+  BogieActuatorParams bogie;
+  WinchParams winch;
+  SensorNoiseParams noise;
+  double slope_rad = 0.0;          ///< ground inclination about y (x points uphill)
+  double gravity_m_s2 = 9.81;      ///< gravitational acceleration magnitude
+  double initial_x_m = 0.0;        ///< ground-frame x of the body origin at t = 0
+  double initial_y_m = 0.0;        ///< ground-frame y of the body origin at t = 0
+  double initial_yaw_rad = 0.0;    ///< heading of the body about the ground normal at t = 0
+  double initial_sinkage_m = 0.0;  ///< every wheel's sinkage at t = 0
+  /// Throws std::invalid_argument naming the field, value and allowed range.
+  void validate() const;
+};
+
+}  // namespace rovercosim::plant

@@ -1,0 +1,542 @@
+// RCP rover plant: model construction, kinematics, CRBA, RNEA, the linearly-implicit step,
+// wheel kinematics, sensors and hand statics. See docs/plant.md for the formulation.
+#include "rovercosim/plant/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rovercosim::plant {
+
+using spatial::Mat3;
+using spatial::Mat6;
+using spatial::Vec3;
+using spatial::Vec6;
+
+namespace {
+
+constexpr int kBody = 0;
+constexpr int kFirstWheelBody = 4;
+
+// Velocity index of the joint of body i >= 1 (bogies 6..8, wheels 9..14).
+constexpr int vIndex(int body) { return 5 + body; }
+// Position index of the joint of body i >= 1 (bogies 7..9, wheels 10..15).
+constexpr int qIndex(int body) { return 6 + body; }
+
+bool finite(double x) { return std::isfinite(x); }
+
+// Layout point (x, y, height above ground at rest) in main-body coordinates.
+Vec3 layoutToBody(const RoverParams& r, double x_m, double y_m, double height_m) {
+  return Vec3(x_m, y_m, height_m - r.body_origin_height_m);
+}
+
+// Inverse dynamics over the kinematics already in ws: returns M udot + C + g.
+VecV rnea(const PlantModel& model, PlantWorkspace& ws, const VecV& u, const VecV& udot) {
+  ws.v[kBody] = u.head<6>();
+  Vec6 a_ground;
+  // Gravity enters as a fictitious upward acceleration of the ground (Featherstone).
+  a_ground << 0.0, 0.0, 0.0, -model.gravity_G_m_s2;
+  ws.a[kBody] = ws.X_up[kBody].applyMotion(a_ground) + udot.head<6>();
+  ws.f[kBody] = ws.I[kBody] * ws.a[kBody] + spatial::crossForce(ws.v[kBody], ws.I[kBody] * ws.v[kBody]);
+  for (int i = 1; i < kNumBodies; ++i) {
+    const int p = model.parent[i];
+    const int axis = model.joint_axis[i];
+    Vec6 vJ = Vec6::Zero();
+    vJ(axis) = u(vIndex(i));
+    ws.v[i] = ws.X_up[i].applyMotion(ws.v[p]) + vJ;
+    ws.a[i] = ws.X_up[i].applyMotion(ws.a[p]) + spatial::crossMotion(ws.v[i], vJ);
+    ws.a[i](axis) += udot(vIndex(i));
+    ws.f[i] = ws.I[i] * ws.a[i] + spatial::crossForce(ws.v[i], ws.I[i] * ws.v[i]);
+  }
+  VecV tau;
+  for (int i = kNumBodies - 1; i >= 1; --i) {
+    tau(vIndex(i)) = ws.f[i](model.joint_axis[i]);
+    ws.f[model.parent[i]] += ws.X_up[i].applyTransposeForce(ws.f[i]);
+  }
+  tau.head<6>() = ws.f[kBody];
+  return tau;
+}
+
+// CRBA over the kinematics already in ws, into ws.M.
+void crba(const PlantModel& model, PlantWorkspace& ws) {
+  for (int i = 0; i < kNumBodies; ++i) ws.Ic[i] = ws.I[i];
+  for (int i = kNumBodies - 1; i >= 1; --i) {
+    const Mat6 X = ws.X_up[i].matrix();
+    ws.Ic[model.parent[i]] += X.transpose() * ws.Ic[i] * X;
+  }
+  ws.M.setZero();
+  ws.M.topLeftCorner<6, 6>() = ws.Ic[kBody];
+  for (int i = 1; i < kNumBodies; ++i) {
+    const int vi = vIndex(i);
+    Vec6 F = ws.Ic[i].col(model.joint_axis[i]);
+    ws.M(vi, vi) = F(model.joint_axis[i]);
+    int j = i;
+    while (true) {
+      F = ws.X_up[j].applyTransposeForce(F);
+      j = model.parent[j];
+      if (j == kBody) {
+        ws.M.block<6, 1>(0, vi) = F;
+        ws.M.block<1, 6>(vi, 0) = F.transpose();
+        break;
+      }
+      ws.M(vIndex(j), vi) = F(model.joint_axis[j]);
+      ws.M(vi, vIndex(j)) = F(model.joint_axis[j]);
+    }
+  }
+}
+
+// Contact frame of wheel w from the kinematics in ws.
+struct ContactFrame {
+  Vec3 centre_m, axle, n, e_lon, e_lat;
+};
+
+ContactFrame contactFrame(const PlantWorkspace& ws, int wheel) {
+  const int b = kFirstWheelBody + wheel;
+  ContactFrame cf;
+  cf.centre_m = ws.p_G_m[b];
+  cf.axle = ws.R_G[b].col(1);
+  cf.n = Vec3::UnitZ();
+  Vec3 lon = cf.axle.cross(cf.n);
+  const double len = lon.norm();
+  // An axle along the normal (wheel lying flat) has no rolling direction: keep body x.
+  cf.e_lon = len > 1e-9 ? Vec3(lon / len) : Vec3(ws.R_G[kBody].col(0));
+  cf.e_lat = cf.n.cross(cf.e_lon);
+  return cf;
+}
+
+// Fills ws.G[w] (w = G u) and ws.B[w] (tau = B F) for one wheel.
+void wheelMaps(const PlantModel& model, PlantWorkspace& ws, int wheel) {
+  const ContactFrame cf = contactFrame(ws, wheel);
+  pointJacobian(model, ws, kFirstWheelBody + wheel, cf.centre_m, ws.J);
+  const auto Jc = ws.J.topRows<3>();
+  const auto Jw = ws.J.bottomRows<3>();
+  auto& G = ws.G[wheel];
+  G.row(0) = cf.e_lon.transpose() * Jc;
+  G.row(1) = cf.e_lat.transpose() * Jc;
+  G.row(2) = cf.axle.transpose() * Jw;
+  G.row(3) = -cf.n.transpose() * Jc;
+  // Lateral force acts at the contact patch: centre - (r - sinkage) n = centre - height * n.
+  const Vec3 d = -cf.centre_m.dot(cf.n) * cf.n;
+  auto& B = ws.B[wheel];
+  B.col(0) = G.row(0).transpose();
+  B.col(1) = (Jc - spatial::skew(d) * Jw).transpose() * cf.e_lat;
+  B.col(2) = -G.row(3).transpose();
+  B.col(3) = -G.row(2).transpose();
+}
+
+bool stateFinite(const PlantState& s) {
+  if (!s.q.allFinite() || !s.u.allFinite() || !finite(s.payload_position_m)) return false;
+  for (double t : s.bogie_torque_Nm) {
+    if (!finite(t)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+PlantModel::PlantModel(const PlantParams& p) : params(p) {
+  params.validate();
+  const RoverParams& r = params.rover;
+  parent = {-1, 0, 0, 0, 2, 1, 2, 1, 3, 3};
+  // Side bogies pitch about y, the rear bogie rolls about x, wheels spin about y.
+  joint_axis = {-1, 1, 1, 0, 1, 1, 1, 1, 1, 1};
+  wheel_bogie = {2, 1, 2, 1, 3, 3};
+  const double ys = r.side_pivot_y_m;
+  const double yt = r.track_half_width_m;
+  joint_offset_m[0] = Vec3::Zero();
+  joint_offset_m[1] = layoutToBody(r, r.side_pivot_x_m, -ys, r.side_pivot_height_m);
+  joint_offset_m[2] = layoutToBody(r, r.side_pivot_x_m, +ys, r.side_pivot_height_m);
+  joint_offset_m[3] = layoutToBody(r, r.rear_wheel_x_m, 0.0, r.rear_pivot_height_m);
+  const double dz_side = r.wheel_radius_m - r.side_pivot_height_m;
+  const double dz_rear = r.wheel_radius_m - r.rear_pivot_height_m;
+  joint_offset_m[4] = Vec3(r.front_wheel_x_m - r.side_pivot_x_m, yt - ys, dz_side);    // FL on port
+  joint_offset_m[5] = Vec3(r.front_wheel_x_m - r.side_pivot_x_m, -yt + ys, dz_side);   // FR on starboard
+  joint_offset_m[6] = Vec3(r.middle_wheel_x_m - r.side_pivot_x_m, yt - ys, dz_side);   // ML on port
+  joint_offset_m[7] = Vec3(r.middle_wheel_x_m - r.side_pivot_x_m, -yt + ys, dz_side);  // MR on starboard
+  joint_offset_m[8] = Vec3(0.0, yt, dz_rear);                                          // RL on rear
+  joint_offset_m[9] = Vec3(0.0, -yt, dz_rear);                                         // RR on rear
+
+  // Bogies and wheels.
+  const Vec3 side_com(r.side_bogie_com_x_m - r.side_pivot_x_m, 0.0, r.side_bogie_com_height_m - r.side_pivot_height_m);
+  const Mat3 side_I = spatial::boxInertia(r.side_bogie_mass_kg, r.side_bogie_box_length_m, r.side_bogie_box_width_m,
+                                          r.side_bogie_box_height_m);
+  inertia[1] = {r.side_bogie_mass_kg, side_com, side_I};
+  inertia[2] = {r.side_bogie_mass_kg, side_com, side_I};
+  inertia[3] = {r.rear_bogie_mass_kg, Vec3(0.0, 0.0, r.rear_bogie_com_height_m - r.rear_pivot_height_m),
+                spatial::boxInertia(r.rear_bogie_mass_kg, r.rear_bogie_box_length_m, r.rear_bogie_box_width_m,
+                                    r.rear_bogie_box_height_m)};
+  for (int w = 0; w < kNumWheels; ++w) {
+    inertia[kFirstWheelBody + w] = {r.wheel_mass_kg, Vec3::Zero(),
+                                    spatial::cylinderInertiaY(r.wheel_mass_kg, r.wheel_radius_m, r.wheel_width_m)};
+  }
+
+  // Main body: gets the remaining mass, CoM placed so the whole rover (Middle config, at rest)
+  // has its CoM at (com_x_m, 0, com_height_m).
+  front_attachment_B_m = layoutToBody(r, r.front_attachment_x_m, 0.0, r.front_attachment_height_m);
+  rear_attachment_B_m = layoutToBody(r, r.rear_wheel_x_m, 0.0, r.rear_pivot_height_m);
+  winch_attachment_B_m =
+      layoutToBody(r, params.winch.attachment_x_m, 0.0, params.winch.attachment_height_m);
+  double others_mass = 0.0;
+  Vec3 others_moment = Vec3::Zero();  // sum m * position, body frame at rest
+  for (int i = 1; i < kNumBodies; ++i) {
+    // At rest all joint angles are zero: body-frame position = offsets along the chain.
+    Vec3 origin = joint_offset_m[i];
+    if (parent[i] != kBody) origin += joint_offset_m[parent[i]];
+    others_mass += inertia[i].mass_kg;
+    others_moment += inertia[i].mass_kg * (origin + inertia[i].com_m);
+  }
+  others_mass += 2.0 * r.movable_mass_kg;
+  others_moment += r.movable_mass_kg * (front_attachment_B_m + rear_attachment_B_m);
+  const double body_mass = r.total_mass_kg - others_mass;
+  const Vec3 target = layoutToBody(r, r.com_x_m, 0.0, r.com_height_m);
+  const Vec3 body_com = (r.total_mass_kg * target - others_moment) / body_mass;
+  inertia[kBody] = {body_mass, body_com,
+                    spatial::boxInertia(body_mass, r.body_box_length_m, r.body_box_width_m, r.body_box_height_m)};
+  for (int i = 0; i < kNumBodies; ++i) {
+    spatial_inertia[i] = spatial::spatialInertia(inertia[i].mass_kg, inertia[i].com_m, inertia[i].inertia_com_kg_m2);
+  }
+  const double g = params.gravity_m_s2;
+  gravity_G_m_s2 = Vec3(-g * std::sin(params.slope_rad), 0.0, -g * std::cos(params.slope_rad));
+}
+
+// ---------------------------------------------------------------------------------------------
+std::string StepStatus::describe() const {
+  std::ostringstream msg;
+  switch (error) {
+    case StepError::kNone: return "ok";
+    case StepError::kNonFiniteContact: msg << "non-finite contact input for wheel " << index << ": " << field; break;
+    case StepError::kNonFiniteCommand: msg << "non-finite command " << field << "[" << index << "]"; break;
+    case StepError::kBadTimeStep: msg << "time step " << field << " not finite or outside (0, 0.1] s"; break;
+    case StepError::kSingularSystem: msg << "step matrix singular or solution non-finite"; break;
+    case StepError::kNonFiniteState: msg << "non-finite state: " << field; break;
+  }
+  return msg.str();
+}
+
+std::array<std::pair<Vec3, double>, 2> movableMasses(const PlantModel& model, double payload_position_m) {
+  const RoverParams& r = model.params.rover;
+  const double m = r.movable_mass_kg;
+  switch (r.mass_config) {
+    case MassConfig::kFront: return {{{model.front_attachment_B_m, m}, {model.front_attachment_B_m, m}}};
+    case MassConfig::kMiddle: return {{{model.front_attachment_B_m, m}, {model.rear_attachment_B_m, m}}};
+    case MassConfig::kRear: return {{{model.rear_attachment_B_m, m}, {model.rear_attachment_B_m, m}}};
+    case MassConfig::kSlidingPayload: break;
+  }
+  return {{{layoutToBody(r, payload_position_m, 0.0, r.payload_height_m), 2.0 * m}, {Vec3::Zero(), 0.0}}};
+}
+
+void updateKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  const Eigen::Quaterniond quat(state.q(3), state.q(4), state.q(5), state.q(6));
+  const Mat3 R0 = quat.normalized().toRotationMatrix();
+  ws.R_G[kBody] = R0;
+  ws.p_G_m[kBody] = state.q.head<3>();
+  ws.X_up[kBody] = spatial::Transform{R0.transpose(), state.q.head<3>()};
+  ws.I[kBody] = model.spatial_inertia[kBody];
+  for (const auto& [pos, mass] : movableMasses(model, state.payload_position_m)) {
+    // Point masses: rigidly part of the body's composite inertia (their sliding motion's own
+    // inertial effect is neglected, see docs/plant.md).
+    if (mass > 0.0) ws.I[kBody] += spatial::spatialInertia(mass, pos, Mat3::Zero());
+  }
+  for (int i = 1; i < kNumBodies; ++i) {
+    const int p = model.parent[i];
+    const Mat3 Rj = spatial::axisRotation(model.joint_axis[i], state.q(qIndex(i)));
+    ws.X_up[i] = spatial::Transform{Rj.transpose(), model.joint_offset_m[i]};
+    ws.R_G[i] = ws.R_G[p] * Rj;
+    ws.p_G_m[i] = ws.p_G_m[p] + ws.R_G[p] * model.joint_offset_m[i];
+    ws.I[i] = model.spatial_inertia[i];
+  }
+}
+
+void computeMassMatrix(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  updateKinematics(model, ws, state);
+  crba(model, ws);
+}
+
+VecV inverseDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state, const VecV& udot) {
+  updateKinematics(model, ws, state);
+  return rnea(model, ws, state.u, udot);
+}
+
+void pointJacobian(const PlantModel& model, const PlantWorkspace& ws, int body, const Vec3& point_G_m,
+                   PointJacobian& J) {
+  J.setZero();
+  for (int j = body; j != kBody; j = model.parent[j]) {
+    // The joint axis is invariant under its own rotation: same in parent and child frames.
+    const Vec3 axis = ws.R_G[j].col(model.joint_axis[j]);
+    J.block<3, 1>(0, vIndex(j)) = axis.cross(point_G_m - ws.p_G_m[j]);
+    J.block<3, 1>(3, vIndex(j)) = axis;
+  }
+  const Mat3& R0 = ws.R_G[kBody];
+  J.block<3, 3>(0, 0) = -spatial::skew(point_G_m - ws.p_G_m[kBody]) * R0;
+  J.block<3, 3>(3, 0) = R0;
+  J.block<3, 3>(0, 3) = R0;
+}
+
+double totalMass(const PlantModel& model) {
+  double m = 2.0 * model.params.rover.movable_mass_kg;
+  for (const auto& b : model.inertia) m += b.mass_kg;
+  return m;
+}
+
+Vec3 centerOfMass(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  updateKinematics(model, ws, state);
+  Vec3 moment = Vec3::Zero();
+  double mass = 0.0;
+  for (int i = 0; i < kNumBodies; ++i) {
+    moment += model.inertia[i].mass_kg * (ws.p_G_m[i] + ws.R_G[i] * model.inertia[i].com_m);
+    mass += model.inertia[i].mass_kg;
+  }
+  for (const auto& [pos, m] : movableMasses(model, state.payload_position_m)) {
+    moment += m * (ws.p_G_m[kBody] + ws.R_G[kBody] * pos);
+    mass += m;
+  }
+  return moment / mass;
+}
+
+double kineticEnergy(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  computeMassMatrix(model, ws, state);
+  return 0.5 * state.u.dot(ws.M * state.u);
+}
+
+double potentialEnergy(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  return -totalMass(model) * model.gravity_G_m_s2.dot(centerOfMass(model, ws, state));
+}
+
+std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, double bogie_torque_Nm,
+                                                  std::optional<double> payload_position_m) {
+  const RoverParams& r = model.params.rover;
+  const double g = model.params.gravity_m_s2;
+  const double xf = r.front_wheel_x_m, xm = r.middle_wheel_x_m, xp = r.side_pivot_x_m, xr = r.rear_wheel_x_m;
+  const double mw = r.wheel_mass_kg, msb = r.side_bogie_mass_kg;
+  // Rigid-in-pitch remainder: body + movable masses + rear bogie + rear wheels.
+  const double mb = model.inertia[kBody].mass_kg;
+  double rest_mass = mb + r.rear_bogie_mass_kg + 2.0 * mw;
+  double rest_moment = mb * (model.inertia[kBody].com_m.x() - xr);  // about the rear wheels, per g
+  for (const auto& [pos, m] : movableMasses(model, payload_position_m.value_or(r.payload_initial_x_m))) {
+    rest_mass += m;
+    rest_moment += m * (pos.x() - xr);
+  }
+  const double T = bogie_torque_Nm;
+  // Rest: 2 P (xp - xr) = W_rest (x_rest - xr) - 2 T (the reaction of the nose-down torque).
+  const double P = (g * rest_moment - 2.0 * T) / (2.0 * (xp - xr));
+  const double rear_each = 0.5 * (g * rest_mass - 2.0 * P);
+  // Side bogie about its pivot: N_f (xf - xp) + N_m (xm - xp) = T + weights' moments.
+  const double S = P + g * (msb + 2.0 * mw);
+  const double A = T + g * (mw * ((xf - xp) + (xm - xp)) + msb * (r.side_bogie_com_x_m - xp));
+  const double Nf = (A + S * (xp - xm)) / (xf - xm);
+  const double Nm = S - Nf;
+  return {Nf, Nf, Nm, Nm, rear_each, rear_each};
+}
+
+// ---------------------------------------------------------------------------------------------
+PlantState initialState(const PlantModel& model) {
+  const PlantParams& p = model.params;
+  PlantState s;
+  s.q.setZero();
+  s.q(0) = p.initial_x_m;
+  s.q(1) = p.initial_y_m;
+  // Wheels sit at layout height r with zero angles: lower by the sinkage.
+  s.q(2) = p.rover.body_origin_height_m - p.initial_sinkage_m;
+  s.q(3) = std::cos(0.5 * p.initial_yaw_rad);
+  s.q(6) = std::sin(0.5 * p.initial_yaw_rad);
+  s.u.setZero();
+  s.payload_position_m = p.rover.payload_initial_x_m;
+  s.rng.seed(p.noise.seed);
+  s.time_s = 0.0;
+  return s;
+}
+
+void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
+                            WheelKinematicsOutput& out) {
+  updateKinematics(model, ws, state);
+  const double r = model.params.rover.wheel_radius_m;
+  for (int w = 0; w < kNumWheels; ++w) {
+    wheelMaps(model, ws, w);
+    const ContactFrame cf = contactFrame(ws, w);
+    const Eigen::Vector4d kin = ws.G[w] * state.u;
+    out.position_x_m[w] = cf.centre_m.x();
+    out.position_y_m[w] = cf.centre_m.y();
+    out.heading_rad[w] = std::atan2(cf.e_lon.y(), cf.e_lon.x());
+    out.v_lon_m_s[w] = kin(0);
+    out.v_lat_m_s[w] = kin(1);
+    out.omega_rad_s[w] = kin(2);
+    out.sinkage_m[w] = r - cf.centre_m.dot(cf.n);
+    out.sinkage_rate_m_s[w] = kin(3);
+  }
+}
+
+void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& state, SensorOutput& out) {
+  updateKinematics(model, ws, state);
+  const Mat3& R0 = ws.R_G[kBody];
+  for (int w = 0; w < kNumWheels; ++w) {
+    out.leg_normal_N[w] = state.last_contact[w].force_normal_N;
+    out.leg_tangential_N[w] = state.last_contact[w].force_lon_N;
+    out.leg_lateral_N[w] = state.last_contact[w].force_lat_N;
+    out.wheel_speed_rad_s[w] = state.u(kWheelV + w);
+  }
+  for (int b = 0; b < kNumBogies; ++b) {
+    out.bogie_angle_rad[b] = state.q(kBogieQ + b);
+    out.bogie_torque_Nm[b] = state.bogie_torque_Nm[b];
+  }
+  const Vec3 v_G = R0 * state.u.segment<3>(3);
+  const Vec3 w_G = R0 * state.u.head<3>();
+  for (int k = 0; k < 3; ++k) {
+    out.body_position_m[k] = state.q(k);
+    out.body_velocity_m_s[k] = v_G(k);
+    out.body_angular_velocity_rad_s[k] = w_G(k);
+  }
+  for (int k = 0; k < 4; ++k) out.body_orientation_wxyz[k] = state.q(3 + k);
+  out.winch_tension_N = state.winch_tension_N;
+  if (model.params.rover.mass_config == MassConfig::kSlidingPayload) {
+    out.payload_position_m = state.payload_position_m;
+  } else {
+    const auto masses = movableMasses(model, state.payload_position_m);
+    out.payload_position_m = 0.5 * (masses[0].first.x() + masses[1].first.x());
+  }
+  const SensorNoiseParams& n = model.params.noise;
+  if (n.enabled) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (int w = 0; w < kNumWheels; ++w) {
+      out.leg_normal_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
+      out.leg_tangential_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
+      out.leg_lateral_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
+      out.wheel_speed_rad_s[w] += n.wheel_speed_std_rad_s * normal(state.rng);
+    }
+    for (int b = 0; b < kNumBogies; ++b) {
+      out.bogie_angle_rad[b] += n.angle_bias_rad + n.angle_std_rad * normal(state.rng);
+    }
+    out.winch_tension_N += n.tension_std_N * normal(state.rng);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
+                const std::array<WheelContactInput, kNumWheels>& contact, const PlantCommands& commands,
+                double dt_s) {
+  // Validate every input before touching anything: a rejected step leaves the state unchanged.
+  if (!finite(dt_s) || dt_s <= 0.0 || dt_s > 0.1) return {StepError::kBadTimeStep, -1, "dt_s"};
+  for (int w = 0; w < kNumWheels; ++w) {
+    const WheelContactInput& c = contact[w];
+    if (!finite(c.force_lon_N)) return {StepError::kNonFiniteContact, w, "force_lon_N"};
+    if (!finite(c.force_lat_N)) return {StepError::kNonFiniteContact, w, "force_lat_N"};
+    if (!finite(c.force_normal_N)) return {StepError::kNonFiniteContact, w, "force_normal_N"};
+    if (!finite(c.resisting_torque_Nm)) return {StepError::kNonFiniteContact, w, "resisting_torque_Nm"};
+    for (double j : c.jacobian) {
+      if (!finite(j)) return {StepError::kNonFiniteContact, w, "jacobian"};
+    }
+    if (!finite(commands.wheel_speed_rad_s[w])) return {StepError::kNonFiniteCommand, w, "wheel_speed_rad_s"};
+  }
+  for (int b = 0; b < kNumBogies; ++b) {
+    if (!finite(commands.bogie_torque_Nm[b])) return {StepError::kNonFiniteCommand, b, "bogie_torque_Nm"};
+  }
+  if (!finite(commands.payload_position_m)) return {StepError::kNonFiniteCommand, 0, "payload_position_m"};
+  if (!stateFinite(state)) return {StepError::kNonFiniteState, -1, "state before step"};
+
+  const PlantParams& p = model.params;
+  computeMassMatrix(model, ws, state);
+  const VecV zero = VecV::Zero();
+  VecV tau = -rnea(model, ws, state.u, zero);
+  ws.A = ws.M;
+
+  // Wheel servos: unsaturated damping is taken implicitly (A += dt K_v), saturated torque is constant.
+  const double kv = p.motor.velocity_gain_Nm_s_per_rad;
+  const double tmax = p.motor.torque_limit_Nm;
+  std::array<bool, kNumWheels> saturated{};
+  std::array<double, kNumWheels> saturated_torque{};
+  for (int w = 0; w < kNumWheels; ++w) {
+    const int vi = kWheelV + w;
+    const double t = kv * (commands.wheel_speed_rad_s[w] - state.u(vi));
+    if (std::abs(t) <= tmax) {
+      ws.A(vi, vi) += dt_s * kv;
+      tau(vi) += t;
+    } else {
+      saturated[w] = true;
+      saturated_torque[w] = std::copysign(tmax, t);
+      tau(vi) += saturated_torque[w];
+    }
+  }
+  for (int b = 0; b < kNumBogies; ++b) tau(kBogieV + b) += state.bogie_torque_Nm[b];
+
+  // Contact: F(u_{k+1}) ~ F_k + J G du  =>  A -= dt B J G.
+  for (int w = 0; w < kNumWheels; ++w) {
+    wheelMaps(model, ws, w);
+    const WheelContactInput& c = contact[w];
+    const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
+    tau += ws.B[w] * F;
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
+    if (!Jm.isZero(0.0)) ws.A.noalias() -= dt_s * (ws.B[w] * Jm) * ws.G[w];
+  }
+
+  ws.rhs = dt_s * tau;
+  ws.lu.compute(ws.A);
+  VecV du = ws.lu.solve(ws.rhs);
+  if (!du.allFinite()) return {StepError::kSingularSystem, -1, "A"};
+
+  // Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c * Lambda, Lambda >= 0.
+  double tension = 0.0;
+  if (p.winch.enabled) {
+    const Vec3 attach = ws.p_G_m[kBody] + ws.R_G[kBody] * model.winch_attachment_B_m;
+    pointJacobian(model, ws, kBody, attach, ws.J);
+    const VecV crow = ws.J.row(0).transpose();
+    const VecV y = ws.lu.solve(crow);
+    const double schur = crow.dot(y);
+    if (!(schur > 0.0) || !y.allFinite()) return {StepError::kSingularSystem, -1, "winch"};
+    const double impulse = (crow.dot(state.u + du) - p.winch.speed_m_s) / schur;
+    if (impulse > 0.0) {  // otherwise the rope is slack
+      du -= y * impulse;
+      tension = impulse / dt_s;
+    }
+  }
+
+  // New state, built aside and committed only if finite (the rng is not copied: hot path).
+  const VecV u_next = state.u + du;
+  VecQ q_next;
+  const Eigen::Quaterniond quat(state.q(3), state.q(4), state.q(5), state.q(6));
+  q_next.head<3>() = state.q.head<3>() + dt_s * (ws.R_G[kBody] * u_next.segment<3>(3));
+  const Vec3 dtheta = dt_s * u_next.head<3>();
+  const double angle = dtheta.norm();
+  Eigen::Quaterniond dq = Eigen::Quaterniond::Identity();
+  if (angle > 0.0) dq = Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle));
+  const Eigen::Quaterniond qn = (quat * dq).normalized();  // body-frame twist: right multiply
+  q_next(3) = qn.w();
+  q_next(4) = qn.x();
+  q_next(5) = qn.y();
+  q_next(6) = qn.z();
+  q_next.tail<9>() = state.q.tail<9>() + dt_s * u_next.tail<9>();
+
+  // Bogie actuators: exact first-order lag towards the clamped command.
+  const double tlim = p.bogie.torque_limit_Nm;
+  const double decay = p.bogie.time_constant_s > 0.0 ? std::exp(-dt_s / p.bogie.time_constant_s) : 0.0;
+  std::array<double, kNumBogies> bogie_next{};
+  for (int b = 0; b < kNumBogies; ++b) {
+    const double cmd = std::clamp(commands.bogie_torque_Nm[b], -tlim, tlim);
+    bogie_next[b] = cmd + (state.bogie_torque_Nm[b] - cmd) * decay;
+  }
+  double payload_next = state.payload_position_m;
+  if (p.rover.mass_config == MassConfig::kSlidingPayload) {
+    const RoverParams& r = p.rover;
+    const double target = std::clamp(commands.payload_position_m, r.payload_min_x_m, r.payload_max_x_m);
+    const double max_move = r.payload_rate_limit_m_s * dt_s;
+    payload_next += std::clamp(target - state.payload_position_m, -max_move, max_move);
+  }
+  if (!q_next.allFinite() || !u_next.allFinite()) return {StepError::kNonFiniteState, -1, "state after step"};
+
+  state.q = q_next;
+  state.u = u_next;
+  state.bogie_torque_Nm = bogie_next;
+  state.payload_position_m = payload_next;
+  for (int w = 0; w < kNumWheels; ++w) {
+    const WheelContactInput& c = contact[w];
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
+    const Eigen::Vector4d Fa =
+        Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) + Jm * (ws.G[w] * du);
+    state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
+    state.wheel_torque_Nm[w] = saturated[w] ? saturated_torque[w] : kv * (commands.wheel_speed_rad_s[w] - u_next(kWheelV + w));
+  }
+  state.winch_tension_N = tension;
+  state.time_s += dt_s;
+  return {};
+}
+
+}  // namespace rovercosim::plant

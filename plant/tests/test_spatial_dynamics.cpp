@@ -1,0 +1,210 @@
+// Unit tests of the spatial algebra, kinematics, CRBA and RNEA, and of parameter validation.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "rovercosim/plant/plant.hpp"
+
+namespace rovercosim::plant {
+namespace {
+
+using spatial::Mat3;
+using spatial::Vec3;
+using spatial::Vec6;
+
+// A generic, non-trivial state: tilted body, bent bogies, spinning wheels, moving base.
+PlantState randomState(const PlantModel& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  PlantState s = initialState(model);
+  Eigen::Quaterniond q(1.0, 0.3 * U(rng), 0.3 * U(rng), 0.3 * U(rng));
+  q.normalize();
+  s.q.head<3>() = Vec3(U(rng), U(rng), 0.3 + 0.1 * U(rng));
+  s.q(3) = q.w();
+  s.q(4) = q.x();
+  s.q(5) = q.y();
+  s.q(6) = q.z();
+  for (int i = kBogieQ; i < kNq; ++i) s.q(i) = 0.4 * U(rng);
+  for (int i = 0; i < kNv; ++i) s.u(i) = U(rng);
+  return s;
+}
+
+TEST(Spatial, TransformCompositionMatchesMatrixProduct) {
+  spatial::Transform a{spatial::axisRotation(1, 0.3).transpose(), Vec3(0.1, -0.2, 0.3)};
+  spatial::Transform b{spatial::axisRotation(0, -0.7).transpose(), Vec3(-0.4, 0.5, 0.2)};
+  const spatial::Mat6 expected = b.matrix() * a.matrix();
+  EXPECT_LT(((b * a).matrix() - expected).norm(), 1e-12);
+  Vec6 f;
+  f << 1.0, -2.0, 3.0, 0.5, 0.25, -1.5;
+  EXPECT_LT((a.applyTransposeForce(f) - a.matrix().transpose() * f).norm(), 1e-12);
+}
+
+TEST(Spatial, CrossProductsAreDual) {
+  Vec6 v, m, f;
+  v << 0.1, 0.2, -0.3, 1.0, -1.0, 0.5;
+  m << -0.4, 0.3, 0.2, 0.1, 0.7, -0.2;
+  f << 0.9, -0.1, 0.4, -0.6, 0.2, 0.3;
+  // (v x m) . f == -m . (v x* f)
+  EXPECT_NEAR(spatial::crossMotion(v, m).dot(f), -m.dot(spatial::crossForce(v, f)), 1e-12);
+}
+
+TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
+  const PlantModel model{PlantParams{}};
+  PlantWorkspace ws;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const PlantState s = randomState(model, seed);
+    computeMassMatrix(model, ws, s);
+    const MatV M = ws.M;
+    EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm());
+    Eigen::SelfAdjointEigenSolver<MatV> eig(M);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-4) << "seed " << seed;
+    EXPECT_EQ(Eigen::LLT<MatV>(M).info(), Eigen::Success);
+  }
+}
+
+TEST(Dynamics, CrbaMatchesRneaColumns) {
+  const PlantModel model{PlantParams{}};
+  PlantWorkspace ws;
+  const PlantState s = randomState(model, 7);
+  computeMassMatrix(model, ws, s);
+  const MatV M = ws.M;
+  const VecV bias = inverseDynamics(model, ws, s, VecV::Zero());
+  for (int j = 0; j < kNv; ++j) {
+    const VecV col = inverseDynamics(model, ws, s, VecV::Unit(j)) - bias;
+    EXPECT_LT((col - M.col(j)).norm(), 1e-9 * (1.0 + M.col(j).norm())) << "column " << j;
+  }
+}
+
+// Independent check: M = sum over bodies of J_com^T m J_com + J_w^T I_G J_w.
+TEST(Dynamics, CrbaMatchesBodyJacobianSum) {
+  PlantParams params;
+  params.rover.mass_config = MassConfig::kSlidingPayload;
+  const PlantModel model{params};
+  PlantWorkspace ws;
+  PlantState s = randomState(model, 11);
+  s.payload_position_m = 0.3;
+  computeMassMatrix(model, ws, s);
+  const MatV M = ws.M;
+  MatV expected = MatV::Zero();
+  PointJacobian J;
+  for (int b = 0; b < kNumBodies; ++b) {
+    const Vec3 com_G = ws.p_G_m[b] + ws.R_G[b] * model.inertia[b].com_m;
+    pointJacobian(model, ws, b, com_G, J);
+    const Mat3 I_G = ws.R_G[b] * model.inertia[b].inertia_com_kg_m2 * ws.R_G[b].transpose();
+    expected += model.inertia[b].mass_kg * J.topRows<3>().transpose() * J.topRows<3>() +
+                J.bottomRows<3>().transpose() * I_G * J.bottomRows<3>();
+  }
+  for (const auto& [pos, mass] : movableMasses(model, s.payload_position_m)) {
+    pointJacobian(model, ws, 0, ws.p_G_m[0] + ws.R_G[0] * pos, J);
+    expected += mass * J.topRows<3>().transpose() * J.topRows<3>();
+  }
+  EXPECT_LT((M - expected).norm(), 1e-10 * M.norm());
+}
+
+TEST(Dynamics, FreeFallNeedsNoGeneralisedForce) {
+  const PlantModel model{PlantParams{}};
+  PlantWorkspace ws;
+  PlantState s = randomState(model, 3);
+  s.u.setZero();
+  updateKinematics(model, ws, s);
+  VecV udot = VecV::Zero();
+  // Every body accelerates with g: body-frame spatial acceleration [0; R^T g].
+  udot.segment<3>(3) = ws.R_G[0].transpose() * model.gravity_G_m_s2;
+  const VecV tau = inverseDynamics(model, ws, s, udot);
+  EXPECT_LT(tau.norm(), 1e-9);
+  // And at rest without that acceleration, gravity does need forces (the test can fail).
+  EXPECT_GT(inverseDynamics(model, ws, s, VecV::Zero()).norm(), 100.0);
+}
+
+// The wheel kinematic map G (used by the implicit coupling) equals the time derivative of
+// the wheel-centre position under the integrator's own position update.
+TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
+  const PlantModel model{PlantParams{}};
+  PlantWorkspace ws;
+  PlantState s = randomState(model, 5);
+  WheelKinematicsOutput k0;
+  WheelKinematicsOutput k1;
+  computeWheelKinematics(model, ws, s, k0);
+  const double h = 1e-7;
+  PlantState s1 = s;
+  const Eigen::Quaterniond q(s.q(3), s.q(4), s.q(5), s.q(6));
+  const Mat3 R = q.toRotationMatrix();
+  s1.q.head<3>() += h * R * s.u.segment<3>(3);
+  const Eigen::Quaterniond dq(Eigen::AngleAxisd(h * s.u.head<3>().norm(), s.u.head<3>().normalized()));
+  const Eigen::Quaterniond qn = (q * dq).normalized();
+  s1.q(3) = qn.w();
+  s1.q(4) = qn.x();
+  s1.q(5) = qn.y();
+  s1.q(6) = qn.z();
+  s1.q.tail<9>() += h * s.u.tail<9>();
+  computeWheelKinematics(model, ws, s1, k1);
+  for (int w = 0; w < kNumWheels; ++w) {
+    const double vx = (k1.position_x_m[w] - k0.position_x_m[w]) / h;
+    const double vy = (k1.position_y_m[w] - k0.position_y_m[w]) / h;
+    const double c = std::cos(k0.heading_rad[w]);
+    const double sn = std::sin(k0.heading_rad[w]);
+    EXPECT_NEAR(vx * c + vy * sn, k0.v_lon_m_s[w], 1e-5) << "wheel " << w;
+    EXPECT_NEAR(-vx * sn + vy * c, k0.v_lat_m_s[w], 1e-5) << "wheel " << w;
+    EXPECT_NEAR((k1.sinkage_m[w] - k0.sinkage_m[w]) / h, k0.sinkage_rate_m_s[w], 1e-5) << "wheel " << w;
+  }
+}
+
+TEST(Model, WeightAndCentreOfMassAsSpecified) {
+  const PlantModel model{PlantParams{}};
+  PlantWorkspace ws;
+  const PlantState s = initialState(model);
+  EXPECT_NEAR(totalMass(model) * 9.81, 1424.7, 1e-9);
+  const Vec3 com = centerOfMass(model, ws, s);
+  EXPECT_NEAR(com.x(), 0.012, 1e-12);
+  EXPECT_NEAR(com.y(), 0.0, 1e-12);
+  EXPECT_NEAR(com.z(), 0.395, 1e-12);
+  EXPECT_GT(model.inertia[0].mass_kg, 50.0);
+  // Wheel inertia is that of a solid cylinder about its axle.
+  EXPECT_NEAR(model.inertia[4].inertia_com_kg_m2(1, 1), 0.5 * 2.55 * 0.175 * 0.175, 1e-12);
+}
+
+TEST(Model, InitialStateHasWheelsAtGivenSinkage) {
+  PlantParams params;
+  params.initial_sinkage_m = 0.01;
+  params.initial_x_m = 2.0;
+  const PlantModel model{params};
+  PlantWorkspace ws;
+  WheelKinematicsOutput k;
+  computeWheelKinematics(model, ws, initialState(model), k);
+  const std::array<double, 6> expected_x = {0.379, 0.379, -0.025, -0.025, -0.59, -0.59};
+  for (int w = 0; w < kNumWheels; ++w) {
+    EXPECT_NEAR(k.sinkage_m[w], 0.01, 1e-12);
+    EXPECT_NEAR(k.position_x_m[w], 2.0 + expected_x[w], 1e-12);
+    EXPECT_NEAR(k.position_y_m[w], (w % 2 == 0 ? 1.0 : -1.0) * 0.425, 1e-12) << "FL ML RL are port (y > 0)";
+    EXPECT_NEAR(k.heading_rad[w], 0.0, 1e-12);
+  }
+}
+
+TEST(Params, InvalidValuesThrowNamingTheField) {
+  PlantParams p;
+  p.rover.wheel_radius_m = -0.1;
+  try {
+    p.validate();
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rover.wheel_radius_m"), std::string::npos) << e.what();
+  }
+  PlantParams q;
+  q.slope_rad = 2.0;
+  EXPECT_THROW(PlantModel{q}, std::invalid_argument);
+  PlantParams m;
+  m.rover.total_mass_kg = 40.0;
+  EXPECT_THROW(m.validate(), std::invalid_argument);
+  PlantParams o;
+  o.rover.side_pivot_x_m = 0.5;  // beyond the front wheel
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  EXPECT_NO_THROW(PlantParams{}.validate());
+}
+
+}  // namespace
+}  // namespace rovercosim::plant
