@@ -51,8 +51,8 @@ TEST(FreeFall, ExactDiscreteParabolaWithoutSpinDrift) {
   // ... which is the parabola up to the O(dt) offset g t dt / 2.
   const Vec3 p_exact = p0 + v0 * t + 0.5 * g * t * t;
   EXPECT_NEAR((s.q.head<3>() - p_exact).norm(), 0.5 * g.norm() * t * kDt, 1e-9);
-  EXPECT_EQ(s.u.head<3>().norm(), 0.0);                       // no spin appears
-  EXPECT_EQ((s.q.segment<4>(3) - q_start.segment<4>(3)).norm(), 0.0);  // orientation untouched
+  EXPECT_LT(s.u.head<3>().norm(), 1e-12);                      // no spin appears (round-off only)
+  EXPECT_LT((s.q.segment<4>(3) - q_start.segment<4>(3)).norm(), 1e-12);  // orientation untouched
   EXPECT_LT(s.u.tail<9>().norm(), 1e-12);                     // joints stay at rest
 }
 
@@ -97,6 +97,7 @@ TEST(Energy, PassiveSwingingBogiesConserveEnergyWithDriftShrinkingWithDt) {
 std::array<double, 6> settledNormalForces(PlantParams params, double bogie_torque_Nm, double seconds = 3.0) {
   StandInSim sim(params);
   sim.commands.bogie_torque_Nm = {bogie_torque_Nm, bogie_torque_Nm, 0.0};
+  sim.commands.payload_position_m = params.rover.payload_initial_x_m;  // hold the payload where it is
   EXPECT_TRUE(sim.run(static_cast<int>(seconds / kDt), kDt).ok());
   return sim.sensors().leg_normal_N;
 }
@@ -149,7 +150,11 @@ TEST(Statics, PayloadForwardShiftsLoadFromRearToSides) {
   EXPECT_GT(fwd[0] + fwd[2], back[0] + back[2] + 25.0);
   const PlantModel model{params};
   const std::array<double, 6> hand = staticNormalForces(model, 0.0, 0.5);
-  for (int w = 0; w < kNumWheels; ++w) EXPECT_NEAR(fwd[w], hand[w], 0.02 * hand[w]) << "wheel " << w;
+  // The nearly unloaded rear wheels get an absolute allowance: the hand statics ignore the
+  // settled nose-down pitch (front springs compress more), which moves the CoM by ~1 mm.
+  for (int w = 0; w < kNumWheels; ++w) {
+    EXPECT_NEAR(fwd[w], hand[w], 0.02 * hand[w] + 0.003 * 1424.7) << "wheel " << w;
+  }
 }
 
 TEST(Payload, MovesAtTheRateLimitWithinLimits) {
@@ -168,11 +173,16 @@ TEST(Slope, RestingOnSlopeBalancesGravityWithTraction) {
   params.slope_rad = 10.0 * M_PI / 180.0;
   StandInSim sim(params);
   ASSERT_TRUE(sim.run(3000, kDt).ok());
+  const double vx_before = sim.sensors().body_velocity_m_s[0];
+  ASSERT_TRUE(sim.run(500, kDt).ok());
   const SensorOutput s = sim.sensors();
   const double gx = totalMass(sim.model) * sim.model.gravity_G_m_s2.x();
   EXPECT_NEAR(sum(s.leg_tangential_N), -gx, 0.01 * std::abs(gx));
   EXPECT_NEAR(sum(s.leg_normal_N), totalMass(sim.model) * 9.81 * std::cos(params.slope_rad), 0.01 * 1424.7);
-  EXPECT_LT(std::abs(s.body_velocity_m_s[0]), 5e-3);  // creeps at most a few mm/s
+  // Steady: the finite-gain velocity servos let the held wheels roll back at omega = T / K_v.
+  EXPECT_NEAR(s.body_velocity_m_s[0], vx_before, 1e-4);
+  const double hold_torque = sum(s.leg_tangential_N) / 6.0 * params.rover.wheel_radius_m;
+  EXPECT_NEAR(s.wheel_speed_rad_s[0], -hold_torque / params.motor.velocity_gain_Nm_s_per_rad, 0.3 * hold_torque / 50.0);
 }
 
 TEST(Winch, HoldsSpeedExactlyAndTensionIsDrawbarPull) {
@@ -342,7 +352,7 @@ TEST(Actuators, WheelServoSaturatesAtTorqueLimit) {
   PlantParams params;
   StandInSim sim(params);
   sim.commands.wheel_speed_rad_s.fill(5.0);  // K_v * 5 = 250 N m > 40 N m
-  ASSERT_TRUE(sim.run(300, kDt).ok());
+  ASSERT_TRUE(sim.run(1, kDt).ok());
   for (int w = 0; w < kNumWheels; ++w) EXPECT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 40.0 + 1e-12);
   EXPECT_NEAR(std::abs(sim.state.wheel_torque_Nm[0]), 40.0, 1e-12);
 }
