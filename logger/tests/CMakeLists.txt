@@ -16,10 +16,9 @@ endforeach()
 add_library(rovercosim_mcap_test_proto STATIC ${_gen_srcs})
 target_include_directories(rovercosim_mcap_test_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto_gen)
 target_link_libraries(rovercosim_mcap_test_proto PUBLIC protobuf::libprotobuf)
-# Shared with tests/mcap_conformance; the .proto lives in the source tree for other users.
-set(ROVERCOSIM_MCAP_TEST_PROTO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/proto CACHE INTERNAL "")
+# tests/mcap_conformance links rovercosim_mcap_test_proto too (same recording schema).
 
 add_executable(mcap_tests mcap_tests.cpp)
 target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_proto GTest::gtest_main
   rovercosim_warnings)
-gtest_discover_tests(mcap_tests PROPERTIES LABELS "logger;mcap")
+gtest_discover_tests(mcap_tests PROPERTIES LABELS logger)

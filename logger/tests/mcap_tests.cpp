@@ -1,6 +1,9 @@
 // Tests of rovercosim::logger MCAP writer/reader: round trip, truncation at every byte, CRCs,
 // statistics, crash safety of committed chunks, protobuf descriptor sets.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/descriptor.pb.h>
@@ -11,6 +14,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mcap_test.pb.h"
@@ -277,6 +281,57 @@ TEST(McapCrashSafety, CommittedChunksAreOnDiskBeforeClose) {
   const auto r = rl::readMcapFile(path);
   EXPECT_FALSE(r.truncated);
   EXPECT_EQ(r.messages.size(), payloads.size());
+  std::filesystem::remove(path);
+}
+
+TEST(McapCrashSafety, SigkillLosesOnlyTheOpenChunk) {
+  const auto path = tempPath("sigkill.mcap");
+  // Chunks (~10 x 40 bytes) far smaller than the stdio buffer: without the fflush after each
+  // chunk, the last committed chunks would still sit in user space when the process dies.
+  rl::McapWriterParams p = smallChunks(1 << 20);
+  p.chunk_duration_ns = 10'000'000;             // 10 ms of log time per chunk
+  constexpr std::size_t kPerChunk = 10;         // 1 message per ms
+  constexpr std::size_t kWritten = 1007;        // 100 chunks committed, 7 messages open
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // Child: record, then die without close() or destructors, as a crashed logger would.
+    rl::McapWriter w(path, "", "rovercosim", p);
+    const auto ch = w.addChannel(0, "/raw", "x-bytes");
+    for (std::size_t i = 0; i < kWritten; ++i) {
+      w.write(ch, static_cast<std::uint32_t>(i), 1'000'000ull * i, 1'000'000ull * i, std::string(8, 'a' + i % 26));
+    }
+    kill(getpid(), SIGKILL);
+    _exit(3);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const auto r = rl::readMcapFile(path);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_EQ(r.chunk_count, kWritten / kPerChunk);
+  ASSERT_EQ(r.messages.size(), (kWritten / kPerChunk) * kPerChunk);
+  for (std::size_t i = 0; i < r.messages.size(); ++i) {
+    ASSERT_EQ(r.messages[i].sequence, i);
+    ASSERT_EQ(r.messages[i].data, std::string(8, 'a' + i % 26));
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(McapWriter, WallClockBoundsChunkAge) {
+  const auto path = tempPath("wall.mcap");
+  rl::McapWriterParams p = smallChunks(1 << 20);
+  p.chunk_duration_ns = 3'600'000'000'000ull;  // log time never closes a chunk here
+  p.chunk_wall_time_s = 0.002;
+  rl::McapWriter w(path, "", "rovercosim", p);
+  const auto ch = w.addChannel(0, "/raw", "x-bytes");
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    w.write(ch, i, i, i, std::string("slow sim"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(4));
+  }
+  // Each write finds the open chunk older than 2 ms and commits it first.
+  EXPECT_EQ(w.writtenChunks().size(), 5u);
+  w.close();
   std::filesystem::remove(path);
 }
 
