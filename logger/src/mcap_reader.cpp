@@ -232,17 +232,22 @@ class Parser {
     }
     // Parse straight into the result (no per-chunk copy) and roll back if the chunk is bad.
     const std::size_t messages_before = res.messages.size();
-    const auto schemas_before = res.schemas;
-    const auto channels_before = res.channels;
+    std::vector<std::uint16_t> schema_ids, channel_ids;  // ids of records seen in this chunk
     bool ok = true;
     const std::uint64_t end = forEachRecord(records, 0, [&](std::uint8_t opcode, Bytes rb, std::uint64_t) {
+      std::uint16_t id = 0;
+      if (rb.size() >= 2) id = static_cast<std::uint16_t>(rb[0] | (rb[1] << 8));  // both start with id
+      // Remember only ids this chunk introduces; earlier copies must survive a rollback.
+      if (opcode == static_cast<std::uint8_t>(McapOpcode::kSchema) && !res.schemas.count(id)) schema_ids.push_back(id);
+      if (opcode == static_cast<std::uint8_t>(McapOpcode::kChannel) && !res.channels.count(id)) channel_ids.push_back(id);
       ok = handleInner(res, opcode, rb, false);
       return ok;
     });
     if (!ok || end != records.size()) {
+      // Undo: drop this chunk's messages and the schemas/channels it introduced.
       res.messages.resize(messages_before);
-      res.schemas = schemas_before;
-      res.channels = channels_before;
+      for (std::uint16_t id : schema_ids) res.schemas.erase(id);
+      for (std::uint16_t id : channel_ids) res.channels.erase(id);
       dropChunk(res, at, "malformed record inside chunk");
       return;
     }

@@ -356,6 +356,35 @@ TEST(McapCrc, CorruptChunkIsReportedAndDropped) {
   std::filesystem::remove(path);
 }
 
+TEST(McapReader, MalformedChunkWithoutCrcIsDroppedWhole) {
+  const auto path = tempPath("malformed.mcap");
+  rl::McapWriterParams p = smallChunks(2048);
+  p.compute_crcs = false;  // CRC 0 = "not available": only the framing can catch the damage
+  Written w = writeRecording(path, 300, p);
+  ASSERT_GE(w.chunks.size(), 2u);
+  std::vector<std::uint8_t> bad = w.bytes;
+  // Chunk body: 3 x u64 times/size, u32 crc, u32 "" compression, u64 records length = 36 bytes
+  // after the 9-byte record prefix; the first inner record's length is the u64 after its opcode.
+  const std::uint64_t first_inner = w.chunks[0].start_offset + 9 + 36;
+  bad[first_inner + 1 + 7] = 0x7F;  // absurd inner record length
+  const auto r = rl::readMcap(bad);
+  ASSERT_EQ(r.corrupt_chunk_offsets.size(), 1u);
+  EXPECT_EQ(r.corrupt_chunk_offsets[0], w.chunks[0].start_offset);
+  EXPECT_EQ(r.messages.size(), w.messages.size() - w.chunks[0].message_count);
+  EXPECT_EQ(r.messages.front().sequence, w.messages[w.chunks[0].message_count].sequence);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.channels.size(), 3u);  // restored from the summary copies
+  // The same damage in a cut file (no summary): the dropped chunk's channels are gone too.
+  const auto cut = rl::readMcap(std::span(bad).subspan(0, w.chunks[1].start_offset + w.chunks[1].length_bytes));
+  EXPECT_TRUE(cut.truncated);
+  EXPECT_EQ(cut.messages.size(), w.chunks[1].message_count);
+  // Chunk 0 held all three channels' first messages, hence all Schema/Channel records.
+  ASSERT_GE(w.chunks[0].message_count, 3u);
+  EXPECT_TRUE(cut.channels.empty());
+  EXPECT_TRUE(cut.schemas.empty());
+  std::filesystem::remove(path);
+}
+
 TEST(McapCrc, CorruptSummaryIsReported) {
   const auto path = tempPath("crcsum.mcap");
   Written w = writeRecording(path, 100, smallChunks(2048));
