@@ -6,6 +6,7 @@
 //
 //   bench_dds_roundtrip [--count N] [--warmup N] [--only fastdds|cyclonedds|mixed|mixed-reverse]
 #include <sys/wait.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <algorithm>
@@ -71,6 +72,10 @@ struct Result {
 };
 
 /// Ping side against an echo process on `echo_vendor`.
+Result pingAgainst(pid_t child, const std::string& ping_vendor, int domain, int warmup, int count);
+
+/// Starts the echo process on `echo_vendor` and measures against it; the child never outlives
+/// a failure.
 Result runPing(const std::string& self, const std::string& ping_vendor, const std::string& echo_vendor, int domain,
                int warmup, int count) {
   // Everything the child needs is prepared before fork: only exec runs in the child.
@@ -81,19 +86,39 @@ Result runPing(const std::string& self, const std::string& ping_vendor, const st
     execl(self.c_str(), self.c_str(), "--echo", echo_vendor.c_str(), domain_text.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  try {
+    return pingAgainst(child, ping_vendor, domain, warmup, count);
+  } catch (...) {
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    throw;
+  }
+}
+
+Result pingAgainst(pid_t child, const std::string& ping_vendor, int domain, int warmup, int count) {
   auto transport = rovercosim::transport::makeTransport(ping_vendor, domain);
   auto writer = transport->writer<WheelKinematics>();
   auto reader = transport->reader<WheelContacts>();
   if (!waitMatched(*writer, *reader, 30s)) throw std::runtime_error("ping: no match on domain " + std::to_string(domain));
-  // The echo side may still be matching its own endpoints: the first answers wait longer.
   WheelKinematics out;
   out.run_id = static_cast<std::uint64_t>(getpid());
   WheelContacts in;
+  // Handshake: our writer seeing the echo's reader does not mean that reader has matched our
+  // writer yet, and a volatile reader drops what was written before it matched. Repeat step 0
+  // until it is answered (extra answers of step 0 are ignored below).
+  out.step = 0;
+  for (bool answered = false; !answered;) {
+    writer->write(out);
+    if (reader->waitForData(100ms)) {
+      while (reader->take(in)) answered = answered || in.step == 0;
+    }
+    if (!answered && waitpid(child, nullptr, WNOHANG) == child) throw std::runtime_error("echo side exited");
+  }
   std::vector<double> samples_us;
   samples_us.reserve(static_cast<std::size_t>(count));
   Clock::time_point measured_start;
-  for (int k = 0; k < warmup + count; ++k) {
-    if (k == warmup) measured_start = Clock::now();
+  for (int k = 1; k <= warmup + count; ++k) {
+    if (k == warmup + 1) measured_start = Clock::now();
     out.step = static_cast<std::uint64_t>(k);
     out.time_s = 0.001 * k;
     const auto start = Clock::now();
@@ -103,7 +128,7 @@ Result runPing(const std::string& self, const std::string& ping_vendor, const st
       if (!reader->waitForData(10s)) throw std::runtime_error("ping: no answer for step " + std::to_string(k));
       while (reader->take(in)) answered = answered || in.step == out.step;
     }
-    if (k >= warmup) samples_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    if (k > warmup) samples_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - measured_start).count();
   out.step = kStopStep;
