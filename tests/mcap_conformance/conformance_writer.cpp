@@ -1,8 +1,11 @@
 // Conformance fixture for the official MCAP TypeScript reader (@mcap/core):
 //   mcap_conformance_writer write FILE.mcap CUT.mcap   writes a known recording (and a copy cut
 //                                                       inside its last chunk, as after a crash)
-//   mcap_conformance_writer verify DECODED.json        checks what check.mjs decoded against
+//   mcap_conformance_writer verify DECODED.json CUT_DECODED.json CUT_MESSAGES
+//                                                       checks what check.mjs decoded against
 //                                                       the same recording, regenerated here
+//   mcap_conformance_writer readts FILE.mcap [chunked]  reads a file from write_ts.mjs (the
+//                                                       official writer) with our reader
 // The recording is a pure function of the message index, so "what was written" needs no file.
 #include <cmath>
 #include <cstdint>
@@ -18,6 +21,7 @@
 
 #include "mcap_test.pb.h"
 #include "rovercosim/logger/mcap_protobuf.hpp"
+#include "rovercosim/logger/mcap_reader.hpp"
 #include "rovercosim/logger/mcap_writer.hpp"
 
 namespace rl = rovercosim::logger;
@@ -217,6 +221,58 @@ int verify(const std::string& decoded_path, const std::string& cut_decoded_path,
   return 0;
 }
 
+// ---- our reader on files from the official TypeScript writer ------------------------------
+
+int readTs(const std::string& path, bool chunked) {
+  constexpr std::size_t kTsMessages = 700;  // as in write_ts.mjs
+  const rl::McapReadResult r = rl::readMcapFile(path);
+  Checker ck;
+  ck.where = path;
+  ck.eq(r.truncated, false, "truncated");
+  ck.eq(r.corrupt_chunk_offsets.size(), std::size_t{0}, "corrupt chunks");
+  ck.eq(r.data_crc_ok, true, "data CRC");
+  ck.eq(r.summary_crc_ok, true, "summary CRC");
+  ck.eq(r.header.library, std::string("mcap-ts-conformance"), "library");
+  ck.eq(r.messages.size(), kTsMessages, "message count");
+  ck.eq(r.chunk_count > 1, chunked, "has several chunks");
+  std::map<std::string, std::uint16_t> channel_by_topic;
+  for (const auto& [id, c] : r.channels) channel_by_topic[c.topic] = id;
+  ck.eq(channel_by_topic.size(), std::size_t{2}, "channel count");
+  if (channel_by_topic.count("/ts/a")) {
+    const auto& a = r.channels.at(channel_by_topic["/ts/a"]);
+    ck.eq(a.metadata, std::map<std::string, std::string>{{"k", "v"}}, "metadata of /ts/a");
+    ck.eq(a.message_encoding, std::string("json"), "message encoding");
+    ck.eq(r.schemas.count(a.schema_id), std::size_t{1}, "schema of /ts/a present");
+    if (r.schemas.count(a.schema_id)) ck.eq(r.schemas.at(a.schema_id).name, std::string("ts.Sample"), "schema name");
+  }
+  for (std::size_t i = 0; i < std::min(kTsMessages, r.messages.size()); ++i) {
+    const auto& m = r.messages[i];
+    ck.where = path + " message " + std::to_string(i);
+    ck.eq(m.channel_id, channel_by_topic[i % 3 == 0 ? "/ts/b" : "/ts/a"], "channel");
+    ck.eq(m.sequence, static_cast<std::uint32_t>(i), "sequence");
+    ck.eq(m.log_time_ns, 1'000'000ull * i + 5, "log_time");
+    ck.eq(m.publish_time_ns, 1'000'000ull * i + 6, "publish_time");
+    const json v = json::parse(m.data);
+    ck.eq(v.at("i").get<std::size_t>(), i, "payload.i");
+    ck.eq(v.at("s").get<std::string>(), std::string(i % 50, 'x'), "payload.s");
+  }
+  ck.where = path;
+  ck.eq(r.statistics.has_value(), true, "statistics present");
+  if (r.statistics) {
+    ck.eq(r.statistics->message_count, std::uint64_t{kTsMessages}, "statistics.message_count");
+    ck.eq(r.statistics->attachment_count, std::uint32_t{1}, "statistics.attachment_count");
+    ck.eq(r.statistics->metadata_count, std::uint32_t{1}, "statistics.metadata_count");
+    ck.eq(std::uint64_t{r.statistics->chunk_count}, r.chunk_count, "statistics.chunk_count");
+  }
+  if (ck.errors > 0) {
+    std::cerr << ck.errors << " mismatches reading " << path << "\n";
+    return 1;
+  }
+  std::cout << "our reader OK on " << path << ": " << r.messages.size() << " messages, " << r.chunk_count
+            << " chunks\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,7 +280,8 @@ int main(int argc, char** argv) {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "write" && argc == 4) return write(argv[2], argv[3]);
     if (mode == "verify" && argc == 5) return verify(argv[2], argv[3], std::stoull(argv[4]));
-    std::cerr << "usage: " << argv[0] << " write FILE.mcap CUT.mcap | verify DECODED.json CUT_DECODED.json CUT_MESSAGES\n";
+    if (mode == "readts" && (argc == 3 || argc == 4)) return readTs(argv[2], argc == 4 && std::string(argv[3]) == "chunked");
+    std::cerr << "usage: " << argv[0] << " write FILE.mcap CUT.mcap | verify DECODED.json CUT_DECODED.json CUT_MESSAGES | readts FILE.mcap [chunked]\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

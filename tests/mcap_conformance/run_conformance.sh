@@ -25,3 +25,9 @@ cut_messages=$(node -e 'console.log(JSON.parse(process.argv[1]).cut_messages)' "
 node "$npmdir/check.mjs" "$file" > "$work/decoded.json"
 node "$npmdir/check.mjs" "$cut" --stream-only > "$work/decoded_cut.json"
 "$writer" verify "$work/decoded.json" "$work/decoded_cut.json" "$cut_messages"
+
+# The other direction: files from the official writer, read by our reader.
+cp "$src/write_ts.mjs" "$npmdir/write_ts.mjs"
+node "$npmdir/write_ts.mjs" "$work/ts"
+"$writer" readts "$work/ts_chunked.mcap" chunked
+"$writer" readts "$work/ts_unchunked.mcap"
