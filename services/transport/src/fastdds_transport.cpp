@@ -74,7 +74,10 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
 }
 
 dds::DomainParticipantQos participantQos(const DdsOptions& options) {
-  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  // The factory's default includes an XML profile (FASTRTPS_DEFAULT_PROFILES_FILE), e.g. a
+  // discovery-server setup for multi-host runs.
+  dds::DomainParticipantQos qos;
+  dds::DomainParticipantFactory::get_instance()->get_default_participant_qos(qos);
   qos.name("rovercosim");
   if (options.loopback_only) {
     // Shared memory between Fast DDS processes, UDP on 127.0.0.1 for everything else
