@@ -59,11 +59,9 @@ VecV rnea(const PlantModel& model, PlantWorkspace& ws, const VecV& u, const VecV
 
 // CRBA over the kinematics already in ws, into ws.M.
 void crba(const PlantModel& model, PlantWorkspace& ws) {
-  for (int i = 0; i < kNumBodies; ++i) ws.Ic[i] = ws.I[i];
-  for (int i = kNumBodies - 1; i >= 1; --i) {
-    const Mat6 X = ws.X_up[i].matrix();
-    ws.Ic[model.parent[i]] += X.transpose() * ws.Ic[i] * X;
-  }
+  for (int i = 0; i < kNumBodies; ++i) ws.Icr[i] = ws.Ir[i];
+  for (int i = kNumBodies - 1; i >= 1; --i) ws.Icr[model.parent[i]] += ws.Icr[i].toParent(ws.X_up[i]);
+  for (int i = 0; i < kNumBodies; ++i) ws.Ic[i] = ws.Icr[i].matrix();
   ws.M.setZero();
   ws.M.topLeftCorner<6, 6>() = ws.Ic[kBody];
   for (int i = 1; i < kNumBodies; ++i) {
@@ -195,6 +193,8 @@ PlantModel::PlantModel(const PlantParams& p) : params(p) {
                     spatial::boxInertia(body_mass, r.body_box_length_m, r.body_box_width_m, r.body_box_height_m)};
   for (int i = 0; i < kNumBodies; ++i) {
     spatial_inertia[i] = spatial::spatialInertia(inertia[i].mass_kg, inertia[i].com_m, inertia[i].inertia_com_kg_m2);
+    rigid_inertia[i] =
+        spatial::RigidInertia::fromCom(inertia[i].mass_kg, inertia[i].com_m, inertia[i].inertia_com_kg_m2);
   }
   const double g = params.gravity_m_s2;
   gravity_G_m_s2 = Vec3(-g * std::sin(params.slope_rad), 0.0, -g * std::cos(params.slope_rad));
@@ -232,12 +232,13 @@ void updateKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantSt
   ws.R_G[kBody] = R0;
   ws.p_G_m[kBody] = state.q.head<3>();
   ws.X_up[kBody] = spatial::Transform{R0.transpose(), state.q.head<3>()};
-  ws.I[kBody] = model.spatial_inertia[kBody];
+  ws.Ir[kBody] = model.rigid_inertia[kBody];
   for (const auto& [pos, mass] : movableMasses(model, state.payload_position_m)) {
     // Point masses: rigidly part of the body's composite inertia (their sliding motion's own
     // inertial effect is neglected, see docs/plant.md).
-    if (mass > 0.0) ws.I[kBody] += spatial::spatialInertia(mass, pos, Mat3::Zero());
+    if (mass > 0.0) ws.Ir[kBody] += spatial::RigidInertia::fromCom(mass, pos, Mat3::Zero());
   }
+  ws.I[kBody] = ws.Ir[kBody].matrix();
   for (int i = 1; i < kNumBodies; ++i) {
     const int p = model.parent[i];
     const Mat3 Rj = spatial::axisRotation(model.joint_axis[i], state.q(qIndex(i)));
@@ -245,6 +246,7 @@ void updateKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantSt
     ws.R_G[i] = ws.R_G[p] * Rj;
     ws.p_G_m[i] = ws.p_G_m[p] + ws.R_G[p] * model.joint_offset_m[i];
     ws.I[i] = model.spatial_inertia[i];
+    ws.Ir[i] = model.rigid_inertia[i];
   }
 }
 
@@ -465,7 +467,20 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
     tau += ws.B[w] * F;
     const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
-    if (!Jm.isZero(0.0)) ws.A.noalias() -= dt_s * (ws.B[w] * Jm) * ws.G[w];
+    if (!Jm.isZero(0.0)) {
+      // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
+      const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
+      Eigen::Matrix<double, 4, 8> G8;
+      Eigen::Matrix<double, 8, 4> B8;
+      for (int k = 0; k < 8; ++k) {
+        G8.col(k) = ws.G[w].col(idx[k]);
+        B8.row(k) = ws.B[w].row(idx[k]);
+      }
+      const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
+      for (int j = 0; j < 8; ++j) {
+        for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
+      }
+    }
   }
 
   ws.rhs = dt_s * tau;

@@ -44,6 +44,16 @@ TEST(Spatial, TransformCompositionMatchesMatrixProduct) {
   EXPECT_LT((a.applyTransposeForce(f) - a.matrix().transpose() * f).norm(), 1e-12);
 }
 
+TEST(Spatial, RigidInertiaTransformMatchesMatrixForm) {
+  const Mat3 Ic = spatial::boxInertia(3.0, 0.4, 0.2, 0.1);
+  const Vec3 c(0.1, -0.05, 0.2);
+  const spatial::RigidInertia I = spatial::RigidInertia::fromCom(3.0, c, Ic);
+  EXPECT_LT((I.matrix() - spatial::spatialInertia(3.0, c, Ic)).norm(), 1e-12);
+  spatial::Transform X{spatial::axisRotation(0, 0.4).transpose(), Vec3(0.3, 0.2, -0.1)};
+  const spatial::Mat6 expected = X.matrix().transpose() * I.matrix() * X.matrix();
+  EXPECT_LT((I.toParent(X).matrix() - expected).norm(), 1e-12);
+}
+
 TEST(Spatial, CrossProductsAreDual) {
   Vec6 v, m, f;
   v << 0.1, 0.2, -0.3, 1.0, -1.0, 0.5;

@@ -100,6 +100,7 @@ class PlantModel {
   std::array<spatial::Vec3, kNumBodies> joint_offset_m{};  ///< joint origin in the parent frame (zero angle)
   std::array<BodyInertia, kNumBodies> inertia{};        ///< body inertias (body 0 without movable masses)
   std::array<spatial::Mat6, kNumBodies> spatial_inertia{};  ///< same, as spatial inertias
+  std::array<spatial::RigidInertia, kNumBodies> rigid_inertia{};  ///< same, by parameters
   std::array<int, kNumWheels> wheel_bogie{};            ///< bogie body carrying each wheel
   spatial::Vec3 gravity_G_m_s2 = spatial::Vec3::Zero(); ///< gravity vector in G
   spatial::Vec3 front_attachment_B_m = spatial::Vec3::Zero();  ///< front attachment in body frame
@@ -126,6 +127,8 @@ struct PlantWorkspace {
   std::array<spatial::Vec3, kNumBodies> p_G_m{};   ///< body origins in G
   std::array<spatial::Transform, kNumBodies> X_up{};  ///< parent -> body transforms (body 0: G -> body)
   std::array<spatial::Mat6, kNumBodies> I{};       ///< body spatial inertias (body 0 with movable masses)
+  std::array<spatial::RigidInertia, kNumBodies> Ir{};  ///< body inertias by parameters (body 0 with movable masses)
+  std::array<spatial::RigidInertia, kNumBodies> Icr{}; ///< composite inertias by parameters (CRBA)
   std::array<spatial::Mat6, kNumBodies> Ic{};      ///< composite inertias (CRBA)
   std::array<spatial::Vec6, kNumBodies> v{}, a{}, f{};  ///< RNEA velocities, accelerations, forces
   MatV M = MatV::Zero();                           ///< mass matrix

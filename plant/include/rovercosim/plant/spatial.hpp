@@ -92,6 +92,45 @@ inline Mat6 spatialInertia(double mass_kg, const Vec3& com_m, const Mat3& inerti
   return out;
 }
 
+/// Spatial inertia stored by parameters: mass, first moment h = m c (kg m) and rotational
+/// inertia about the frame origin (kg m^2). Cheaper to transform than the 6x6 form.
+struct RigidInertia {
+  double mass_kg = 0.0;                          ///< mass
+  Vec3 h_kg_m = Vec3::Zero();                    ///< first moment of mass about the origin
+  Mat3 inertia_origin_kg_m2 = Mat3::Zero();      ///< rotational inertia about the origin
+
+  /// From mass, CoM and rotational inertia about the CoM (body frame).
+  static RigidInertia fromCom(double mass_kg, const Vec3& com_m, const Mat3& inertia_com_kg_m2) {
+    const Mat3 c = skew(com_m);
+    return RigidInertia{mass_kg, mass_kg * com_m, inertia_com_kg_m2 + mass_kg * c * c.transpose()};
+  }
+  /// The same inertia expressed in frame A, given X (A -> this frame): X^T I X.
+  [[nodiscard]] RigidInertia toParent(const Transform& X) const {
+    const Vec3 h_rot = X.E.transpose() * h_kg_m;
+    const Mat3 I_rot = X.E.transpose() * inertia_origin_kg_m2 * X.E;
+    const Mat3 rx = skew(X.r_m);
+    const Mat3 hx = skew(h_rot);
+    return RigidInertia{mass_kg, h_rot + mass_kg * X.r_m, I_rot - hx * rx - rx * hx - mass_kg * rx * rx};
+  }
+  /// Accumulates another inertia expressed in the same frame.
+  RigidInertia& operator+=(const RigidInertia& o) {
+    mass_kg += o.mass_kg;
+    h_kg_m += o.h_kg_m;
+    inertia_origin_kg_m2 += o.inertia_origin_kg_m2;
+    return *this;
+  }
+  /// The 6x6 spatial inertia [I_O, skew(h); skew(h)^T, m 1].
+  [[nodiscard]] Mat6 matrix() const {
+    Mat6 out;
+    const Mat3 hx = skew(h_kg_m);
+    out.topLeftCorner<3, 3>() = inertia_origin_kg_m2;
+    out.topRightCorner<3, 3>() = hx;
+    out.bottomLeftCorner<3, 3>() = hx.transpose();
+    out.bottomRightCorner<3, 3>() = mass_kg * Mat3::Identity();
+    return out;
+  }
+};
+
 /// Rotational inertia about the CoM of a solid box (kg m^2) with edge lengths along x, y, z.
 inline Mat3 boxInertia(double mass_kg, double lx_m, double ly_m, double lz_m) {
   return Eigen::Vector3d(mass_kg * (ly_m * ly_m + lz_m * lz_m) / 12.0,
