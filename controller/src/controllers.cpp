@@ -177,12 +177,13 @@ Controller::Controller(ControllerParams params) : params_(std::move(params)) {
 }
 
 ControllerOutput Controller::step(const ControllerInput& input) {
-  const auto check = [](const std::string& key, double v) {
-    if (!std::isfinite(v)) fail("controller input " + key, v, "a finite number");
-  };
-  check("time_s", input.time_s);
+  // Keys are built only on failure: this runs at every 1 kHz step.
+  if (!std::isfinite(input.time_s)) fail("controller input time_s", input.time_s, "a finite number");
   for (std::size_t i = 0; i < kWheelCount; ++i) {
-    check("leg_normal_N[" + std::to_string(i) + "]", input.leg_normal_N[i]);
+    if (!std::isfinite(input.leg_normal_N[i])) {
+      fail("controller input leg_normal_N[" + std::to_string(i) + "]", input.leg_normal_N[i],
+           "a finite number");
+    }
   }
   if (state_.steps > 0 && input.time_s < state_.last_time_s) {
     fail("controller input time_s", input.time_s,
@@ -208,8 +209,11 @@ void Controller::filterNormalForces(const ControllerInput& input, double time_co
       state_.filtered_normal_N[i] += alpha * (input.leg_normal_N[i] - state_.filtered_normal_N[i]);
     }
   }
-  state_.nfd_N = normalForceDispersion(
-      {state_.filtered_normal_N.begin(), state_.filtered_normal_N.end()}, false);
+  double mean = 0.0;
+  for (double f : state_.filtered_normal_N) mean += f / static_cast<double>(kWheelCount);
+  double ss = 0.0;
+  for (double f : state_.filtered_normal_N) ss += (f - mean) * (f - mean);
+  state_.nfd_N = std::sqrt(ss / static_cast<double>(kWheelCount));  // population form, eq. 5
 }
 
 PassiveController::PassiveController(ControllerParams params)

@@ -120,8 +120,8 @@ void registerOptimizeLoad(CLI::App& app, Action& action) {
   cmd->add_option("--curve", opts->curves,
                   "Drawbar pull F_D [N] of one wheel of a group as a polynomial of its normal "
                   "force F_n [N]: coefficients a,b,c,... highest power first (F_D = a F_n^2 + "
-                  "b F_n + c). Repeat once per wheel group (front, middle, rear). Write "
-                  "--curve=-2.5e-4,0.215,1.73 when the first coefficient is negative.")
+                  "b F_n + c). Repeat once per wheel group (front, middle, rear), "
+                  "e.g. --curve=-2.5e-4,0.215,1.73 (a space instead of = also works).")
       ->required()
       ->take_all()
       ->allow_extra_args(false);
