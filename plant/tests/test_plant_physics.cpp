@@ -259,6 +259,29 @@ TEST(Implicit, ZeroJacobianIsPlainSemiImplicitEuler) {
   EXPECT_LT((s.u - u_expected).norm(), 1e-10);
 }
 
+// Driving with bogie torque for 1 s: the trajectory converges (first order) as dt shrinks,
+// and the quaternion stays unit (reduced coordinates: no joint constraint drift to correct).
+TEST(Convergence, TrajectoryConvergesWithDt) {
+  auto finalState = [](double dt) {
+    StandInSim sim{PlantParams{}};
+    sim.commands.wheel_speed_rad_s.fill(0.4);
+    sim.commands.bogie_torque_Nm = {30.0, 30.0, 0.0};
+    EXPECT_TRUE(sim.run(static_cast<int>(std::lround(1.0 / dt)), dt).ok());
+    EXPECT_NEAR(sim.state.q.segment<4>(3).norm(), 1.0, 1e-12);
+    return sim.state;
+  };
+  const PlantState a = finalState(2e-3);
+  const PlantState b = finalState(1e-3);
+  const PlantState c = finalState(5e-4);
+  const double e1 = (a.q.head<3>() - c.q.head<3>()).norm() + std::abs(a.q(kBogieQ) - c.q(kBogieQ));
+  const double e2 = (b.q.head<3>() - c.q.head<3>()).norm() + std::abs(b.q(kBogieQ) - c.q(kBogieQ));
+  EXPECT_LT(e2, 0.75 * e1) << e1 << " -> " << e2;
+  RecordProperty("error_dt_2ms", std::to_string(e1));
+  RecordProperty("error_dt_1ms", std::to_string(e2));
+  EXPECT_LT(e2, 1e-3);
+  EXPECT_GT(c.q(0), 0.03);  // it drove forward
+}
+
 TEST(BadInput, NonFiniteContactIsRejectedNamingTheWheel) {
   StandInSim sim{PlantParams{}};
   ASSERT_TRUE(sim.run(100, kDt).ok());
