@@ -157,6 +157,16 @@ TEST(Statics, PayloadForwardShiftsLoadFromRearToSides) {
   }
 }
 
+TEST(Statics, PositiveRearTorqueMovesLoadFromLeftToRightRearWheel) {
+  StandInSim sim{PlantParams{}};
+  sim.commands.bogie_torque_Nm = {0.0, 0.0, 20.0};
+  ASSERT_TRUE(sim.run(3000, kDt).ok());
+  const SensorOutput s = sim.sensors();
+  // Roll about +x lifts the left (RL) wheel: moment balance about the rear pivot.
+  const double half_track = PlantParams{}.rover.track_half_width_m;
+  EXPECT_NEAR((s.leg_normal_N[5] - s.leg_normal_N[4]) * half_track, 20.0, 0.05 * 20.0);
+}
+
 TEST(Payload, MovesAtTheRateLimitWithinLimits) {
   PlantParams params;
   params.rover.mass_config = MassConfig::kSlidingPayload;
