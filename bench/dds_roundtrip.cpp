@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -163,7 +164,8 @@ int main(int argc, char** argv) {
       else throw std::invalid_argument("unknown option " + flag);
     }
     if (count < 1 || warmup < 0) throw std::invalid_argument("--count must be >= 1 and --warmup >= 0");
-    const std::string self = "/proc/self/exe";
+    // The echo side is this very binary (real path, so `ps` shows its name).
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     struct Case {
       const char* name;
       const char* ping;
