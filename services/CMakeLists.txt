@@ -5,10 +5,14 @@ find_package(CLI11 REQUIRED)
 
 add_library(rovercosim_services_core
   src/qos.cpp
+  src/json_schema.cpp
+  src/soil_loader.cpp
 )
 add_library(rovercosim::services_core ALIAS rovercosim_services_core)
 target_include_directories(rovercosim_services_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rovercosim_services_core PUBLIC Threads::Threads PRIVATE rovercosim_warnings)
+target_link_libraries(rovercosim_services_core
+  PUBLIC rovercosim::terrain rovercosim::scenario_proto nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE rovercosim_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt)
   add_subdirectory(transport)

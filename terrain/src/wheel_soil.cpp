@@ -1,0 +1,238 @@
+#include "rovercosim/terrain/wheel_soil.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "rovercosim/terrain/root_find.hpp"
+
+namespace rovercosim::terrain {
+namespace {
+
+[[noreturn]] void outOfRange(const char* field, double value, const char* range) {
+  std::ostringstream msg;
+  msg << field << " = " << value << " is outside the allowed range " << range;
+  throw std::invalid_argument(msg.str());
+}
+
+// Accumulated quadrature sums, before the r*b (or r^2*b) factors.
+struct Sums {
+  double drawbar = 0.0, normal = 0.0, torque = 0.0, lateral = 0.0;
+  double d_drawbar = 0.0, d_normal = 0.0, d_torque = 0.0, d_lateral = 0.0;
+};
+
+// Everything the integrand needs that does not change along the rim.
+struct Integrand {
+  double r, kz, n, cos1, sin1, theta1, slip_factor, cohesion, tan_phi, inv_K, abs_beta;
+  bool unit_exponent;
+
+  double pressure(double theta_eq) const {
+    const double base = std::max(std::cos(theta_eq) - cos1, 0.0);
+    return kz * (unit_exponent ? base : std::pow(base, n));
+  }
+
+  // Adds the contribution of one rim point at angle theta with normal stress sigma.
+  void add(double theta, double sigma, double weight, Sums& s) const {
+    const double sin_t = std::sin(theta), cos_t = std::cos(theta);
+    const double dj_ds = r * (sin1 - sin_t);
+    const double j = r * (theta1 - theta) - slip_factor * (sin1 - sin_t);
+    const double strength = cohesion + sigma * tan_phi;
+    const double e = std::exp(-std::abs(j) * inv_K);
+    const double tau = std::copysign(strength * (1.0 - e), j);
+    const double dtau_ds = strength * e * inv_K * dj_ds;
+    s.drawbar += weight * (tau * cos_t - sigma * sin_t);
+    s.normal += weight * (tau * sin_t + sigma * cos_t);
+    s.torque += weight * tau;
+    s.d_drawbar += weight * dtau_ds * cos_t;
+    s.d_normal += weight * dtau_ds * sin_t;
+    s.d_torque += weight * dtau_ds;
+    if (abs_beta > 0.0) {
+      // Lateral shear: the lateral displacement grows with the arc travelled in contact.
+      const double arc = r * (theta1 - theta);
+      const double ey = std::exp(-arc * abs_beta * inv_K);
+      s.lateral += weight * strength * (1.0 - ey);
+      s.d_lateral += weight * strength * ey * arc * inv_K;
+    } else {
+      s.d_lateral += weight * strength * r * (theta1 - theta) * inv_K;
+    }
+  }
+};
+
+}  // namespace
+
+void WheelParams::validate() const {
+  if (!(radius_m > 0.0 && radius_m < 10.0)) outOfRange("wheel.radius_m", radius_m, "(0, 10)");
+  if (!(width_m > 0.0 && width_m < 10.0)) outOfRange("wheel.width_m", width_m, "(0, 10)");
+}
+
+void ContactModelParams::validate() const {
+  if (!(c1 >= 0.0 && c1 < 1.0)) outOfRange("contact.c1", c1, "[0, 1)");
+  if (!(c1 - std::abs(c2) >= 0.0 && c1 + std::abs(c2) < 1.0)) {
+    outOfRange("contact.c2", c2, "such that c1 +/- c2 stays in [0, 1)");
+  }
+  if (!(rebound_ratio >= 0.0 && rebound_ratio <= 1.0)) {
+    outOfRange("contact.rebound_ratio", rebound_ratio, "[0, 1]");
+  }
+  if (!(sinkage_damping_Ns_m >= 0.0 && std::isfinite(sinkage_damping_Ns_m))) {
+    outOfRange("contact.sinkage_damping_Ns_m", sinkage_damping_Ns_m, "[0, inf)");
+  }
+  if (quadrature_points < 1 || quadrature_points > 256) {
+    outOfRange("contact.quadrature_points", quadrature_points, "[1, 256]");
+  }
+}
+
+double shearDisplacement(double radius_m, double theta1, double theta, double slip) {
+  return radius_m * ((theta1 - theta) - (1.0 - slip) * (std::sin(theta1) - std::sin(theta)));
+}
+
+double entryAngle(double sinkage_m, double radius_m) {
+  const double z = std::clamp(sinkage_m, 0.0, radius_m);
+  return std::acos(1.0 - z / radius_m);
+}
+
+WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& wheel,
+                                  const ContactModelParams& model, const GaussLegendreRule& rule,
+                                  const WheelSoilInput& input) {
+  WheelSoilForces out;
+  if (!(input.sinkage_m > 0.0)) return out;  // no contact (also catches NaN)
+  const double r = wheel.radius_m, b = wheel.width_m;
+  // Deeper than the radius is outside the model's validity: the contact arc is capped at 90 deg.
+  const double z = std::min(input.sinkage_m, r);
+  const double s = std::clamp(input.slip, -1.0, 1.0);
+  const double theta1 = entryAngle(z, r);
+  const double theta2 =
+      model.rebound_ratio > 0.0 ? -std::acos(1.0 - model.rebound_ratio * z / r) : 0.0;
+  const double theta_m = std::clamp((model.c1 + model.c2 * s) * theta1, theta2, theta1);
+  out.entry_angle_rad = theta1;
+  out.exit_angle_rad = theta2;
+  out.max_stress_angle_rad = theta_m;
+
+  const Integrand f{r,
+                    (soil.k_c / b + soil.k_phi) * std::pow(r, soil.n),
+                    soil.n,
+                    std::cos(theta1),
+                    std::sin(theta1),
+                    theta1,
+                    r * (1.0 - s),
+                    soil.cohesion_Pa,
+                    std::tan(soil.friction_angle_rad),
+                    1.0 / soil.shear_modulus_m,
+                    std::abs(input.lateral_slip),
+                    soil.n == 1.0};
+  Sums sums;
+  const int np = rule.size();
+  // Both regions are integrated in u in [0, 1] with theta quadratic in u, clustered at the end
+  // where sigma -> 0 like (distance)^n: for n < 1 this removes the endpoint singularity of the
+  // integrand, so the rule converges fast for every exponent (see the convergence test).
+  // Front region [theta_m, theta1]: theta = theta1 - (theta1 - theta_m) u^2.
+  {
+    const double span = theta1 - theta_m;
+    for (int i = 0; i < np; ++i) {
+      const double u = 0.5 * (1.0 + rule.nodes[i]);
+      const double theta = theta1 - span * u * u;
+      f.add(theta, f.pressure(theta), span * u * rule.weights[i], sums);
+    }
+  }
+  // Rear region [theta2, theta_m]: Wong–Reece mapping onto an equivalent front angle,
+  // theta = theta2 + (theta_m - theta2) u^2.
+  if (theta_m > theta2) {
+    const double span = theta_m - theta2;
+    const double map = (theta1 - theta_m) / span;
+    for (int i = 0; i < np; ++i) {
+      const double u = 0.5 * (1.0 + rule.nodes[i]);
+      const double theta = theta2 + span * u * u;
+      const double theta_eq = theta1 - (theta - theta2) * map;
+      f.add(theta, f.pressure(theta_eq), span * u * rule.weights[i], sums);
+    }
+  }
+  const double rb = r * b;
+  out.drawbar_pull_N = rb * sums.drawbar;
+  out.resisting_torque_Nm = r * rb * sums.torque;
+  out.lateral_force_N = -std::copysign(rb * sums.lateral, input.lateral_slip);
+  if (input.lateral_slip == 0.0) out.lateral_force_N = 0.0;
+  out.d_drawbar_d_slip = rb * sums.d_drawbar;
+  out.d_normal_d_slip = rb * sums.d_normal;
+  out.d_torque_d_slip = r * rb * sums.d_torque;
+  out.d_lateral_d_beta = -rb * sums.d_lateral;
+  const double normal = rb * sums.normal + model.sinkage_damping_Ns_m * input.sinkage_rate_m_s;
+  // Soil pushes, never pulls: a wheel rising fast loses contact force, it is not held down.
+  if (normal > 0.0) {
+    out.normal_force_N = normal;
+    out.d_normal_d_sinkage_rate = model.sinkage_damping_Ns_m;
+  } else {
+    out.normal_force_N = 0.0;
+    out.d_normal_d_slip = 0.0;
+  }
+  return out;
+}
+
+WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& wheel,
+                                  const ContactModelParams& model, const WheelSoilInput& input) {
+  return evaluateWheelSoil(soil, wheel, model, GaussLegendreRule::make(model.quadrature_points),
+                           input);
+}
+
+SlipWithDerivatives longitudinalSlip(double v_lon_m_s, double omega_rad_s, double radius_m,
+                                     double velocity_floor_m_s) {
+  SlipWithDerivatives out;
+  const double rw = radius_m * omega_rad_s;
+  const double diff = rw - v_lon_m_s;
+  // Denominator: the larger of the two speeds (driven: r w, towed/braked: v), floored.
+  double ref = velocity_floor_m_s, d_ref_d_v = 0.0, d_ref_d_w = 0.0;
+  if (std::abs(rw) >= std::abs(v_lon_m_s) && std::abs(rw) > ref) {
+    ref = std::abs(rw);
+    d_ref_d_w = std::copysign(radius_m, rw);
+  } else if (std::abs(v_lon_m_s) > ref) {
+    ref = std::abs(v_lon_m_s);
+    d_ref_d_v = std::copysign(1.0, v_lon_m_s);
+  }
+  out.reference_speed_m_s = ref;
+  const double s = diff / ref;
+  if (s >= 1.0 || s <= -1.0) {
+    out.slip = std::clamp(s, -1.0, 1.0);
+    return out;  // saturated: derivatives zero
+  }
+  out.slip = s;
+  out.d_slip_d_v = (-1.0 - s * d_ref_d_v) / ref;
+  out.d_slip_d_omega = (radius_m - s * d_ref_d_w) / ref;
+  return out;
+}
+
+QuasiStaticResult solveQuasiStatic(const SoilParams& soil, const WheelParams& wheel,
+                                   const ContactModelParams& model, double load_N, double slip) {
+  if (!(load_N > 0.0 && std::isfinite(load_N))) outOfRange("load_N", load_N, "(0, inf)");
+  if (!(slip >= -1.0 && slip <= 1.0)) outOfRange("slip", slip, "[-1, 1]");
+  const GaussLegendreRule rule = GaussLegendreRule::make(model.quadrature_points);
+  ContactModelParams quasi = model;
+  quasi.sinkage_damping_Ns_m = 0.0;
+  const auto residual = [&](double z) {
+    return evaluateWheelSoil(soil, wheel, quasi, rule, {z, slip, 0.0, 0.0}).normal_force_N - load_N;
+  };
+  const double r = wheel.radius_m;
+  double hi = 1e-4 * r;
+  while (residual(hi) < 0.0) {
+    if (hi >= r) {
+      std::ostringstream msg;
+      msg << "load_N = " << load_N << " cannot be carried by soil '" << soil.name
+          << "' with sinkage <= wheel radius (" << r << " m)";
+      throw std::invalid_argument(msg.str());
+    }
+    hi = std::min(2.0 * hi, r);
+  }
+  const RootResult root = brentRoot(residual, 0.0, hi, 1e-15, 1e-9);
+  const WheelSoilForces f = evaluateWheelSoil(soil, wheel, quasi, rule, {root.x, slip, 0.0, 0.0});
+  QuasiStaticResult out;
+  out.load_N = load_N;
+  out.slip = slip;
+  out.sinkage_m = root.x;
+  out.entry_angle_rad = f.entry_angle_rad;
+  out.drawbar_pull_N = f.drawbar_pull_N;
+  out.resisting_torque_Nm = f.resisting_torque_Nm;
+  out.load_residual_N = f.normal_force_N - load_N;
+  out.iterations = root.iterations;
+  return out;
+}
+
+}  // namespace rovercosim::terrain
