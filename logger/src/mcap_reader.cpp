@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "mcap_bytes.hpp"
@@ -80,7 +79,7 @@ class Parser {
   McapReadResult run() {
     McapReadResult res;
     const std::uint64_t n = std::min<std::uint64_t>(bytes_.size(), sizeof kMcapMagic);
-    if (std::memcmp(bytes_.data(), kMcapMagic, n) != 0) {
+    if (n > 0 && std::memcmp(bytes_.data(), kMcapMagic, n) != 0) {
       throw std::invalid_argument("readMcap: bytes do not start with the MCAP magic");
     }
     if (bytes_.size() < sizeof kMcapMagic) {
