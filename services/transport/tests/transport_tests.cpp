@@ -13,6 +13,8 @@
 #include <thread>
 #include <tuple>
 
+#include "cyclonedds_convert.hpp"  // private converters (src/)
+#include "fastdds_convert.hpp"
 #include "rovercosim/transport/cyclonedds_transport.hpp"
 #include "rovercosim/transport/factory.hpp"
 #include "rovercosim/transport/fastdds_transport.hpp"
@@ -310,6 +312,34 @@ TEST(DdsOptions, EnvironmentParsing) {
   EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
   ::unsetenv("ROVERCOSIM_DDS_LOOPBACK");
   EXPECT_TRUE(ddsOptionsFromEnvironment().loopback_only);
+}
+
+/// An enum octet out of range from a peer is rejected naming the field, on both vendors.
+TEST(Converters, EnumOutOfRangeIsRejectedNamingTheField) {
+  services::NodeStatus status;
+  ::rovercosim::idl::NodeStatus fast_sample;
+  fast_sample.role(9);
+  try {
+    fastdds::fromIdl(fast_sample, status);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("NodeStatus.role = 9"), std::string::npos) << e.what();
+  }
+  ::rovercosim_idl_RunResult cyclone_sample{};
+  cyclone_sample.status = 2;
+  services::RunResult result;
+  try {
+    cyclonedds::fromIdl(cyclone_sample, result);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("RunResult.status = 2"), std::string::npos) << e.what();
+  }
+  // Valid value, null C strings: decoded as empty strings.
+  cyclone_sample.status = 1;
+  result.summary_json = "stale";
+  cyclonedds::fromIdl(cyclone_sample, result);
+  EXPECT_EQ(result.status, services::RunStatus::kAborted);
+  EXPECT_EQ(result.summary_json, "");
 }
 
 }  // namespace
