@@ -4,13 +4,14 @@ add_library(rovercosim_terrain STATIC
   src/root_find.cpp
   src/soil.cpp
   src/wheel_soil.cpp
+  src/terrain_model.cpp
 )
 add_library(rovercosim::terrain ALIAS rovercosim_terrain)
 target_include_directories(rovercosim_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rovercosim_terrain PUBLIC Eigen3::Eigen PRIVATE rovercosim_warnings)
 
 if(ROVERCOSIM_BUILD_TESTS)
-  add_executable(terrain_tests tests/wheel_soil_test.cpp)
+  add_executable(terrain_tests tests/wheel_soil_test.cpp tests/terrain_model_test.cpp)
   target_link_libraries(terrain_tests PRIVATE rovercosim::terrain GTest::gtest_main rovercosim_warnings)
   gtest_discover_tests(terrain_tests PROPERTIES LABELS "unit")
 endif()

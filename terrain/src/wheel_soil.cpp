@@ -189,6 +189,8 @@ SlipWithDerivatives longitudinalSlip(double v_lon_m_s, double omega_rad_s, doubl
     d_ref_d_v = std::copysign(1.0, v_lon_m_s);
   }
   out.reference_speed_m_s = ref;
+  out.d_reference_d_v = d_ref_d_v;
+  out.d_reference_d_omega = d_ref_d_w;
   const double s = diff / ref;
   if (s >= 1.0 || s <= -1.0) {
     out.slip = std::clamp(s, -1.0, 1.0);

@@ -80,6 +80,8 @@ struct SlipWithDerivatives {
   double d_slip_d_v = 0.0;      ///< ds/dv [s/m]
   double d_slip_d_omega = 0.0;  ///< ds/domega [s/rad]
   double reference_speed_m_s = 0.0;  ///< the denominator used
+  double d_reference_d_v = 0.0;      ///< d(denominator)/dv [-]
+  double d_reference_d_omega = 0.0;  ///< d(denominator)/domega [m/rad]
 };
 SlipWithDerivatives longitudinalSlip(double v_lon_m_s, double omega_rad_s, double radius_m,
                                      double velocity_floor_m_s);

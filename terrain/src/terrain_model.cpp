@@ -1,0 +1,122 @@
+#include "rovercosim/terrain/terrain_model.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rovercosim::terrain {
+
+SoilGrid::SoilGrid(double cell_size_m) : cell_size_m_(cell_size_m) {
+  if (!(cell_size_m > 0.0 && cell_size_m <= 1.0)) {
+    std::ostringstream msg;
+    msg << "multipass.cell_size_m = " << cell_size_m << " is outside the allowed range (0, 1]";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+std::int64_t SoilGrid::keyAt(double x_m, double y_m) const {
+  // 32 bits per axis: +/- 2^31 cells, i.e. +/- 1e8 m at 5 cm cells.
+  const auto ix = static_cast<std::int64_t>(std::floor(x_m / cell_size_m_));
+  const auto iy = static_cast<std::int64_t>(std::floor(y_m / cell_size_m_));
+  return (ix << 32) ^ (iy & 0xffffffffLL);
+}
+
+const SoilCell* SoilGrid::find(std::int64_t key) const {
+  const auto it = cells_.find(key);
+  return it == cells_.end() ? nullptr : &it->second;
+}
+
+SoilCell SoilGrid::cellAt(double x_m, double y_m) const {
+  const SoilCell* c = find(keyAt(x_m, y_m));
+  return c ? *c : SoilCell{};
+}
+
+void TerrainParams::validate() const {
+  soil.validate();
+  wheel.validate();
+  contact.validate();
+  multipass.validate();
+  if (!(cell_size_m > 0.0 && cell_size_m <= 1.0)) {
+    throw std::invalid_argument("multipass.cell_size_m is outside the allowed range (0, 1]");
+  }
+  if (!(slip_velocity_floor_m_s > 0.0 && slip_velocity_floor_m_s <= 1.0)) {
+    throw std::invalid_argument("contact.slip_velocity_floor_m_s is outside the allowed range (0, 1]");
+  }
+}
+
+TerrainModel::TerrainModel(const TerrainParams& params)
+    : params_(params), rule_(GaussLegendreRule::make(params.contact.quadrature_points)) {
+  params_.validate();
+}
+
+void TerrainModel::leaveCell(TerrainState& state, WheelTrack& track) const {
+  if (track.in_cell && track.contact_samples > 0) {
+    SoilCell& cell = state.grid.at(track.cell_key);
+    cell.passes += 1;
+    cell.last_slip = track.slip_sum / track.contact_samples;
+    cell.max_sinkage_m = std::max(cell.max_sinkage_m, track.max_sinkage_m);
+  }
+  track.in_cell = false;
+}
+
+void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput, kTerrainWheels>& in,
+                        std::array<TerrainWheelOutput, kTerrainWheels>& out) const {
+  const double r = params_.wheel.radius_m;
+  for (int i = 0; i < kTerrainWheels; ++i) {
+    const TerrainWheelInput& w = in[i];
+    WheelTrack& track = state.tracks[i];
+    const std::int64_t key = state.grid.keyAt(w.position_x_m, w.position_y_m);
+    if (!track.in_cell || key != track.cell_key) {
+      leaveCell(state, track);
+      const SoilCell* cell = state.grid.find(key);
+      track.in_cell = true;
+      track.cell_key = key;
+      track.passes_seen = params_.multipass_enabled && cell ? cell->passes : 0;
+      track.soil_seen = track.passes_seen > 0
+                            ? soilAfterPasses(params_.soil, params_.multipass, cell->passes, cell->last_slip)
+                            : params_.soil;
+      track.slip_sum = 0.0;
+      track.contact_samples = 0;
+      track.max_sinkage_m = 0.0;
+    }
+    const SlipWithDerivatives slip =
+        longitudinalSlip(w.v_lon_m_s, w.omega_rad_s, r, params_.slip_velocity_floor_m_s);
+    const double beta = w.v_lat_m_s / slip.reference_speed_m_s;
+    const WheelSoilForces f = evaluateWheelSoil(track.soil_seen, params_.wheel, params_.contact, rule_,
+                                                {w.sinkage_m, slip.slip, beta, w.sinkage_rate_m_s});
+    TerrainWheelOutput& o = out[i];
+    o.force_lon_N = f.drawbar_pull_N;
+    o.force_lat_N = f.lateral_force_N;
+    o.force_normal_N = f.normal_force_N;
+    o.resisting_torque_Nm = f.resisting_torque_Nm;
+    o.slip = slip.slip;
+    o.sinkage_m = w.sinkage_m;
+    o.passes = track.passes_seen;
+    // Interface Jacobian: d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate].
+    auto& J = o.jacobian;
+    J.fill(0.0);
+    J[0] = f.d_drawbar_d_slip * slip.d_slip_d_v;
+    J[2] = f.d_drawbar_d_slip * slip.d_slip_d_omega;
+    // beta = v_lat / v_ref, with v_ref = max(|r omega|, |v_lon|, floor).
+    const double d_beta_d_ref = -beta / slip.reference_speed_m_s;
+    J[4] = f.d_lateral_d_beta * d_beta_d_ref * slip.d_reference_d_v;
+    J[5] = f.d_lateral_d_beta / slip.reference_speed_m_s;
+    J[6] = f.d_lateral_d_beta * d_beta_d_ref * slip.d_reference_d_omega;
+    J[8] = f.d_normal_d_slip * slip.d_slip_d_v;
+    J[10] = f.d_normal_d_slip * slip.d_slip_d_omega;
+    J[11] = f.d_normal_d_sinkage_rate;
+    J[12] = f.d_torque_d_slip * slip.d_slip_d_v;
+    J[14] = f.d_torque_d_slip * slip.d_slip_d_omega;
+    if (w.sinkage_m > 0.0) {
+      track.slip_sum += slip.slip;
+      track.contact_samples += 1;
+      track.max_sinkage_m = std::max(track.max_sinkage_m, w.sinkage_m);
+    }
+  }
+}
+
+void TerrainModel::finish(TerrainState& state) const {
+  for (auto& track : state.tracks) leaveCell(state, track);
+}
+
+}  // namespace rovercosim::terrain

@@ -1,0 +1,119 @@
+// Terrain component: multipass emerges from where the wheels go; the interface Jacobian is
+// the derivative of the contact outputs with respect to the kinematic inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rovercosim/terrain/terrain_model.hpp"
+
+namespace rovercosim::terrain {
+namespace {
+
+TerrainParams soilB() {
+  TerrainParams p;
+  p.soil = builtinSoil("B");
+  return p;
+}
+
+// Six wheels on two tracks, driving along +x. Wheel i sits at offset x_offsets[i].
+void drive(const TerrainModel& model, TerrainState& state, const std::array<double, 6>& x_offsets,
+           const std::array<double, 6>& y, double distance_m, double v, std::array<TerrainWheelOutput, 6>& out) {
+  const double dt = 0.01;
+  std::array<TerrainWheelInput, 6> in{};
+  for (double x = 0.0; x <= distance_m; x += v * dt) {
+    for (int i = 0; i < 6; ++i) {
+      in[i] = {x + x_offsets[i], y[i], v, 0.0, 0.4, 0.03, 0.0};
+    }
+    model.step(state, in, out);
+  }
+}
+
+TEST(TerrainModel, PassesFollowWhereWheelsRollNotTheirIndex) {
+  const TerrainModel model(soilB());
+  TerrainState state = model.initialState();
+  std::array<TerrainWheelOutput, 6> out{};
+  // Deliberately scrambled indices: on each side the leading wheel has the highest index.
+  const std::array<double, 6> x{-0.59, -0.59, -0.025, -0.025, 0.379, 0.379};
+  const std::array<double, 6> y{0.425, -0.425, 0.425, -0.425, 0.425, -0.425};
+  drive(model, state, x, y, 2.0, 0.03, out);
+  EXPECT_EQ(out[4].passes, 0);  // leading wheels on fresh soil
+  EXPECT_EQ(out[5].passes, 0);
+  EXPECT_EQ(out[2].passes, 1);
+  EXPECT_EQ(out[3].passes, 1);
+  EXPECT_EQ(out[0].passes, 2);  // trailing wheels
+  EXPECT_EQ(out[1].passes, 2);
+  // Compacted soil pulls more at the same slip and sinkage.
+  EXPECT_GT(out[0].force_lon_N, out[4].force_lon_N);
+}
+
+TEST(TerrainModel, OffsetTracksDoNotInteract) {
+  const TerrainModel model(soilB());
+  TerrainState state = model.initialState();
+  std::array<TerrainWheelOutput, 6> out{};
+  const std::array<double, 6> x{0.4, 0.4, 0.0, 0.0, -0.6, -0.6};
+  const std::array<double, 6> y{0.4, -0.4, 0.2, -0.2, 0.0, -0.6};  // all on different lines
+  drive(model, state, x, y, 1.5, 0.03, out);
+  for (const auto& o : out) EXPECT_EQ(o.passes, 0);
+}
+
+TEST(TerrainModel, StandingStillCountsAtMostOnePass) {
+  const TerrainModel model(soilB());
+  TerrainState state = model.initialState();
+  std::array<TerrainWheelInput, 6> in{};
+  for (int i = 0; i < 6; ++i) in[i] = {0.01 + i, 0.0, 0.0, 0.0, 0.0, 0.02, 0.0};
+  std::array<TerrainWheelOutput, 6> out{};
+  for (int k = 0; k < 1000; ++k) model.step(state, in, out);
+  model.finish(state);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(state.grid.cellAt(0.01 + i, 0.0).passes, 1);
+}
+
+TEST(TerrainModel, WheelInTheAirLeavesNoPass) {
+  const TerrainModel model(soilB());
+  TerrainState state = model.initialState();
+  std::array<TerrainWheelInput, 6> in{};
+  std::array<TerrainWheelOutput, 6> out{};
+  for (double x = 0.0; x < 1.0; x += 0.001) {
+    for (int i = 0; i < 6; ++i) in[i] = {x, 1.0 * i, 0.05, 0.0, 0.4, -0.01, 0.0};
+    model.step(state, in, out);
+  }
+  EXPECT_EQ(state.grid.touchedCells(), 0u);
+  for (const auto& o : out) EXPECT_EQ(o.force_normal_N, 0.0);
+}
+
+TEST(TerrainModel, JacobianMatchesFiniteDifferences) {
+  TerrainParams p = soilB();
+  p.contact.c2 = 0.0;  // the analytic Jacobian leaves out the theta_m shift with slip
+  p.multipass_enabled = false;
+  const TerrainModel model(p);
+  const TerrainWheelInput base{0.0, 0.0, 0.03, 0.004, 0.4, 0.035, 0.002};
+  const auto eval = [&](const TerrainWheelInput& w) {
+    TerrainState state = model.initialState();
+    std::array<TerrainWheelInput, 6> in;
+    in.fill(w);
+    std::array<TerrainWheelOutput, 6> out{};
+    model.step(state, in, out);
+    return out[0];
+  };
+  const TerrainWheelOutput o = eval(base);
+  const auto outputs = [](const TerrainWheelOutput& x) {
+    return std::array<double, 4>{x.force_lon_N, x.force_lat_N, x.force_normal_N, x.resisting_torque_Nm};
+  };
+  const double h = 1e-7;
+  for (int col = 0; col < 4; ++col) {
+    TerrainWheelInput plus = base, minus = base;
+    double* fields_p[4] = {&plus.v_lon_m_s, &plus.v_lat_m_s, &plus.omega_rad_s, &plus.sinkage_rate_m_s};
+    double* fields_m[4] = {&minus.v_lon_m_s, &minus.v_lat_m_s, &minus.omega_rad_s, &minus.sinkage_rate_m_s};
+    *fields_p[col] += h;
+    *fields_m[col] -= h;
+    const auto fp = outputs(eval(plus)), fm = outputs(eval(minus));
+    for (int row = 0; row < 4; ++row) {
+      const double fd = (fp[row] - fm[row]) / (2 * h);
+      const double an = o.jacobian[row * 4 + col];
+      // v_lat also enters the lateral slip's reference speed only through |v_lon|: tiny here.
+      EXPECT_NEAR(an, fd, 2e-3 * (1.0 + std::abs(fd))) << "row " << row << " col " << col;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rovercosim::terrain
