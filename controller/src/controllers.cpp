@@ -253,7 +253,18 @@ OptimalController::OptimalController(ControllerParams params)
   lp.drawbar_pull_curves = params_.optimal.drawbar_pull_curves;
   lp.total_load_N = params_.optimal.total_load_N;
   lp.wheels_per_curve = 2;
-  target_ = optimizeLoad(lp);
+  try {
+    target_ = optimizeLoad(lp);
+  } catch (const std::invalid_argument& e) {
+    // Name the scenario key, not the optimiser's field.
+    std::string msg = e.what();
+    const std::string field = "drawbar_pull_curves";
+    for (auto pos = msg.find(field); pos != std::string::npos; pos = msg.find(field, pos)) {
+      msg.insert(pos, "controller.optimal.");
+      pos += field.size() + 19;
+    }
+    throw std::invalid_argument(msg);
+  }
 }
 
 void OptimalController::law(const ControllerInput& input, ControllerOutput& out) {

@@ -244,3 +244,55 @@ TEST(Controllers, OptimalTracksTheTargetSplitAndRearShare) {
   EXPECT_LT(out.payload_position_m, 0.0);
   EXPECT_GE(out.payload_position_m, p.optimal.payload.min_position_m);
 }
+
+TEST(Controllers, RestoredStateContinuesBitForBit) {
+  // Checkpoint/replay: a controller restored from another's state produces identical commands.
+  auto p = optimalParams();
+  p.optimal.payload.enabled = true;
+  rc::OptimalController a(p);
+  rc::OptimalController b(p);
+  const BogiePlant plant;
+  double torque = 0.0;
+  for (int k = 0; k < 1500; ++k) torque = a.step(plant.sense(k * p.step_s, torque)).bogie_torque_Nm[0];
+  b.setState(a.state());
+  for (int k = 1500; k < 3000; ++k) {
+    const auto in = plant.sense(k * p.step_s, torque);
+    const auto oa = a.step(in);
+    const auto ob = b.step(in);
+    ASSERT_EQ(oa.bogie_torque_Nm, ob.bogie_torque_Nm) << k;
+    ASSERT_EQ(oa.payload_position_m, ob.payload_position_m) << k;
+    torque = oa.bogie_torque_Nm[0];
+  }
+  EXPECT_EQ(a.state().steps, 3000u);
+}
+
+TEST(Controllers, FeedbackFilterHasItsTimeConstant) {
+  rc::ControllerParams p;
+  p.mode = "nfd-feedback";
+  p.feedback.filter_time_constant_s = 0.05;
+  rc::NfdFeedbackController c(p);
+  c.step(loads(0.0, 200, 200, 200));  // the filter starts at the first reading
+  EXPECT_EQ(c.state().filtered_normal_N[rc::kML], 200.0);
+  const int steps = static_cast<int>(std::lround(p.feedback.filter_time_constant_s / p.step_s));
+  for (int k = 1; k <= steps; ++k) c.step(loads(k * p.step_s, 200, 300, 200));
+  // After one time constant a first-order filter has covered 1 − 1/e of a 100 N step.
+  EXPECT_NEAR(c.state().filtered_normal_N[rc::kML], 200.0 + 100.0 * (1.0 - std::exp(-1.0)), 0.5);
+  EXPECT_EQ(c.state().filtered_normal_N[rc::kFL], 200.0);
+}
+
+TEST(Controllers, PayloadLimitsAreValidated) {
+  auto p = optimalParams();
+  p.optimal.payload.enabled = true;
+  p.optimal.payload.min_position_m = 0.2;
+  p.optimal.payload.max_position_m = 0.1;
+  std::string m = invalidMessage([&] { rc::makeController(p); });
+  EXPECT_TRUE(contains(m, "controller.optimal.payload.max_position_m")) << m;
+  p.optimal.payload.max_position_m = 0.5;
+  m = invalidMessage([&] { rc::makeController(p); });  // initial 0 m is outside [0.2, 0.5]
+  EXPECT_TRUE(contains(m, "controller.payload_position_m")) << m;
+  p = optimalParams();
+  p.optimal.drawbar_pull_curves[1] = {-1e-4, -0.1, -5.0};  // F_D < 0 everywhere
+  m = invalidMessage([&] { rc::makeController(p); });
+  EXPECT_TRUE(contains(m, "infeasible")) << m;
+  EXPECT_TRUE(contains(m, "controller.optimal.drawbar_pull_curves[1]")) << m;
+}
