@@ -278,8 +278,9 @@ TEST(TransportFactory, BadDomainIdAndMissingBusThrow) {
 
 TEST(TransportFactory, VendorAndDomainAreReported) {
   const int domain = testDomainId();
-  EXPECT_EQ(makeTransport("fastdds", domain)->vendor(), "fastdds");
-  EXPECT_EQ(makeTransport("cyclonedds", domain)->domainId(), domain);
+  const DdsOptions loopback{.loopback_only = true};
+  EXPECT_EQ(makeTransport("fastdds", domain, loopback)->vendor(), "fastdds");
+  EXPECT_EQ(makeTransport("cyclonedds", domain, loopback)->domainId(), domain);
   EXPECT_EQ(makeMemoryTransport(std::make_shared<MemoryBus>())->vendor(), "memory");
 }
 
