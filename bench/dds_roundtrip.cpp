@@ -177,6 +177,9 @@ int main(int argc, char** argv) {
                           {"mixed-reverse", "cyclonedds", "fastdds"}};
     std::printf("# DDS round trip WheelKinematics -> WheelContacts, 2 processes, %d round trips (+%d warm-up)\n",
                 count, warmup);
+    const auto options = rovercosim::transport::ddsOptionsFromEnvironment();
+    std::printf("# loopback_only=%d fastdds_shared_memory=%d (ROVERCOSIM_DDS_LOOPBACK, ROVERCOSIM_FASTDDS_SHM)\n",
+                options.loopback_only ? 1 : 0, options.fastdds_shared_memory ? 1 : 0);
     std::printf("# case ping echo median_us p99_us max_us above_1ms_fraction round_trips_per_s\n");
     int offset = 0;
     for (const auto& c : cases) {

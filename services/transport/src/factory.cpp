@@ -9,18 +9,24 @@
 
 namespace rovercosim::transport {
 
+namespace {
+
+/// Reads a 0/1 environment flag; `fallback` when unset or empty.
+bool flagFromEnvironment(const char* name, bool fallback) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return fallback;
+  const std::string text(value);
+  if (text == "1") return true;
+  if (text == "0") return false;
+  throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: 0 or 1");
+}
+
+}  // namespace
+
 DdsOptions ddsOptionsFromEnvironment() {
   DdsOptions options;
-  const char* value = std::getenv("ROVERCOSIM_DDS_LOOPBACK");
-  if (value == nullptr || *value == '\0') return options;
-  const std::string text(value);
-  if (text == "1") {
-    options.loopback_only = true;
-  } else if (text == "0") {
-    options.loopback_only = false;
-  } else {
-    throw std::invalid_argument("ROVERCOSIM_DDS_LOOPBACK = \"" + text + "\", allowed: 0 or 1");
-  }
+  options.loopback_only = flagFromEnvironment("ROVERCOSIM_DDS_LOOPBACK", options.loopback_only);
+  options.fastdds_shared_memory = flagFromEnvironment("ROVERCOSIM_FASTDDS_SHM", options.fastdds_shared_memory);
   return options;
 }
 

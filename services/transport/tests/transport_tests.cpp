@@ -259,6 +259,21 @@ INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
                                            VendorPair{"cyclonedds", "fastdds"}),
                          pairName);
 
+TEST(FastDdsTransport, RoundTripOverUdpOnlyWithoutSharedMemory) {
+  const DdsOptions udp_only{.loopback_only = true, .fastdds_shared_memory = false};
+  FastDdsTransport a(testDomainId(), udp_only);
+  FastDdsTransport b(testDomainId(), udp_only);
+  Randomizer random{std::mt19937_64(11)};
+  auto writer = a.writer<services::WheelContacts>();
+  auto reader = b.reader<services::WheelContacts>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  const auto sent = randomSample<services::WheelContacts>(random, testRunId());
+  writer->write(sent);
+  services::WheelContacts got;
+  ASSERT_TRUE(receive(*reader, testRunId(), got));
+  expectSame(sent, got);
+}
+
 TEST(TransportFactory, UnknownVendorThrowsNamingIt) {
   try {
     makeTransport("zeromq", 1);
@@ -313,6 +328,12 @@ TEST(DdsOptions, EnvironmentParsing) {
   EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
   ::unsetenv("ROVERCOSIM_DDS_LOOPBACK");
   EXPECT_TRUE(ddsOptionsFromEnvironment().loopback_only);
+  ::setenv("ROVERCOSIM_FASTDDS_SHM", "0", 1);
+  EXPECT_FALSE(ddsOptionsFromEnvironment().fastdds_shared_memory);
+  ::setenv("ROVERCOSIM_FASTDDS_SHM", "2", 1);
+  EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
+  ::unsetenv("ROVERCOSIM_FASTDDS_SHM");
+  EXPECT_TRUE(ddsOptionsFromEnvironment().fastdds_shared_memory);
 }
 
 /// An enum octet out of range from a peer is rejected naming the field, on both vendors.

@@ -12,10 +12,15 @@ struct DdsOptions {
   /// domain ids never cross-talk. false: the vendor's defaults (all interfaces, multicast
   /// discovery), for multi-host runs.
   bool loopback_only = true;
+  /// Loopback mode only: Fast DDS<->Fast DDS over its shared-memory transport (true) or UDP on
+  /// 127.0.0.1 only (false). bench_dds_roundtrip showed no consistent latency difference for the
+  /// step topics on the 2-core machine (both 100-200 µs median); a knob for measuring.
+  bool fastdds_shared_memory = true;
 };
 
-/// Options from the environment: ROVERCOSIM_DDS_LOOPBACK=1 (default when unset) or 0.
-/// Throws std::invalid_argument for any other value.
+/// Options from the environment: ROVERCOSIM_DDS_LOOPBACK=1 (default when unset) or 0, and
+/// ROVERCOSIM_FASTDDS_SHM=1 (default when unset) or 0. Throws std::invalid_argument for any
+/// other value, naming the variable.
 DdsOptions ddsOptionsFromEnvironment();
 
 /// Validates a DDS domain id: throws std::invalid_argument unless 0 <= domain_id <= 232
