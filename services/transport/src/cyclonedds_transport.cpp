@@ -97,8 +97,9 @@ Qos makeQos(QosClass qos_class) {
 class DomainRegistry {
  public:
   static DomainRegistry& instance() {
-    static DomainRegistry registry;
-    return registry;
+    // Never destroyed: a transport released during static destruction must still find it.
+    static auto* registry = new DomainRegistry;
+    return *registry;
   }
   void acquire(int domain_id) {
     const std::lock_guard lock(mutex_);
