@@ -14,6 +14,17 @@ target_compile_features(rovercosim_mcap PUBLIC cxx_std_20)
 # Public: callers of buildFileDescriptorSet hold protobuf descriptors anyway.
 target_link_libraries(rovercosim_mcap PUBLIC protobuf::libprotobuf PRIVATE rovercosim_warnings)
 
+# Steady-state summary and per-step CSV of a run (shared by `run` and `telemetry summary`).
+find_package(nlohmann_json 3 REQUIRED)
+add_library(rovercosim_telemetry_summary src/summary.cpp)
+add_library(rovercosim::telemetry_summary ALIAS rovercosim_telemetry_summary)
+target_include_directories(rovercosim_telemetry_summary PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rovercosim_telemetry_summary
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE rovercosim_warnings)
+# Domain structs of the topics (header-only part of services/).
+target_include_directories(rovercosim_telemetry_summary PUBLIC ${PROJECT_SOURCE_DIR}/services/include)
+
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -14,18 +14,29 @@ target_link_libraries(rovercosim_services_core
   PUBLIC rovercosim::terrain rovercosim::scenario_proto nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE rovercosim_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt)
-  add_subdirectory(transport)
-endif()
+add_subdirectory(transport)
+
+# Step protocol nodes, scenario set-up and the monolithic runner.
+add_library(rovercosim_runtime
+  src/run_setup.cpp
+  src/nodes.cpp
+  src/runner.cpp
+)
+add_library(rovercosim::runtime ALIAS rovercosim_runtime)
+target_link_libraries(rovercosim_runtime
+  PUBLIC rovercosim::services_core rovercosim::plant rovercosim::terrain rovercosim::controller
+         rovercosim::telemetry_summary rovercosim::transport
+  PRIVATE rovercosim_warnings)
 
 add_executable(rovercosim
   cli/main.cpp
   cli/cmd_wheel.cpp
   cli/cmd_optimize_load.cpp
+  cli/cmd_run.cpp
 )
 target_compile_definitions(rovercosim PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rovercosim PRIVATE
-  rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
+  rovercosim::runtime rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
   nlohmann_json::nlohmann_json CLI11::CLI11 rovercosim_warnings)
 
 if(ROVERCOSIM_BUILD_TESTS)

@@ -81,6 +81,7 @@ void RoverParams::validate() const {
 
 void MotorParams::validate() const {
   requireRange("motor.velocity_gain_Nm_s_per_rad", velocity_gain_Nm_s_per_rad, 0.0, 1e5);
+  requireRange("motor.integral_gain_Nm_per_rad", integral_gain_Nm_per_rad, 0.0, 1e7);
   requireRange("motor.torque_limit_Nm", torque_limit_Nm, 0.0, 1e4);
 }
 

@@ -448,7 +448,7 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   std::array<double, kNumWheels> saturated_torque{};
   for (int w = 0; w < kNumWheels; ++w) {
     const int vi = kWheelV + w;
-    const double t = kv * (commands.wheel_speed_rad_s[w] - state.u(vi));
+    const double t = kv * (commands.wheel_speed_rad_s[w] - state.u(vi)) + state.wheel_servo_integral_Nm[w];
     if (std::abs(t) <= tmax) {
       ws.A(vi, vi) += dt_s * kv;
       tau(vi) += t;
@@ -547,7 +547,11 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     const Eigen::Vector4d Fa =
         Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) + Jm * (ws.G[w] * du);
     state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
-    state.wheel_torque_Nm[w] = saturated[w] ? saturated_torque[w] : kv * (commands.wheel_speed_rad_s[w] - u_next(kWheelV + w));
+    const double error = commands.wheel_speed_rad_s[w] - u_next(kWheelV + w);
+    state.wheel_torque_Nm[w] = saturated[w] ? saturated_torque[w] : kv * error + state.wheel_servo_integral_Nm[w];
+    // Integral with anti-windup: it never exceeds what the motor can deliver.
+    state.wheel_servo_integral_Nm[w] = std::clamp(
+        state.wheel_servo_integral_Nm[w] + p.motor.integral_gain_Nm_per_rad * dt_s * error, -tmax, tmax);
   }
   state.winch_tension_N = tension;
   state.time_s += dt_s;

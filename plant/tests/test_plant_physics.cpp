@@ -61,6 +61,7 @@ double maxEnergyDrift(double dt, double duration) {
   PlantParams params;
   params.gravity_m_s2 = 0.0;
   params.motor.velocity_gain_Nm_s_per_rad = 0.0;  // passive wheels
+  params.motor.integral_gain_Nm_per_rad = 0.0;
   const PlantModel model{params};
   PlantWorkspace ws;
   PlantState s = initialState(model);
@@ -288,7 +289,7 @@ TEST(Convergence, TrajectoryConvergesWithDt) {
   EXPECT_LT(e2, 0.75 * e1) << e1 << " -> " << e2;
   RecordProperty("error_dt_2ms", std::to_string(e1));
   RecordProperty("error_dt_1ms", std::to_string(e2));
-  EXPECT_LT(e2, 1e-3);
+  EXPECT_LT(e2, 5e-3);  // metres + radians after 1 s: the PI wheel servo adds fast dynamics
   EXPECT_GT(c.q(0), 0.03);  // it drove forward
 }
 

@@ -2,7 +2,6 @@
 // and load it solves F_n(z) = load and reports sinkage, entry angle, drawbar pull and resisting
 // torque; with --fit, a least-squares polynomial F_D(F_n) per pass and slip.
 #include <CLI/CLI.hpp>
-#include <Eigen/Dense>
 
 #include <cmath>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "rovercosim/controller/polynomial.hpp"
 #include "rovercosim/services/soil_loader.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 
@@ -83,18 +83,6 @@ std::vector<double> parseLoads(const std::string& text) {
   return loads;
 }
 
-// Least-squares polynomial, coefficients highest power first (as in study eq. 14).
-std::vector<double> fitPolynomial(const std::vector<double>& x, const std::vector<double>& y, int degree) {
-  Eigen::MatrixXd a(x.size(), degree + 1);
-  Eigen::VectorXd b(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    for (int p = 0; p <= degree; ++p) a(i, p) = std::pow(x[i], degree - p);
-    b(i) = y[i];
-  }
-  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
-  return {c.data(), c.data() + c.size()};
-}
-
 int runWheel(const WheelOptions& o) {
   terrain::WheelParams wheel{o.radius_m, o.width_m};
   try {
@@ -137,7 +125,7 @@ int runWheel(const WheelOptions& o) {
         fd.push_back(rows.back().q.drawbar_pull_N);
       }
       if (o.fit_degree >= 0) {
-        fits.push_back({{"pass", pass}, {"slip", s}, {"coefficients", fitPolynomial(fn, fd, o.fit_degree)}});
+        fits.push_back({{"pass", pass}, {"slip", s}, {"coefficients", controller::fitPolynomial(fn, fd, o.fit_degree)}});
       }
     }
   }

@@ -28,5 +28,7 @@ inline constexpr int kExitUsage = 2;     ///< bad input: nothing was started
 // stores its action in `action`.
 void registerWheel(CLI::App& app, Action& action);
 void registerOptimizeLoad(CLI::App& app, Action& action);
+void registerRun(CLI::App& app, Action& action);
+void registerMaxSlope(CLI::App& app, Action& action);
 
 }  // namespace rovercosim::cli

@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(ROVERCOSIM_VERSION));
   Action action;
+  registerRun(app, action);
   registerWheel(app, action);
+  registerMaxSlope(app, action);
   registerOptimizeLoad(app, action);
   try {
     app.parse(argc, argv);

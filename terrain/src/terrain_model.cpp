@@ -1,5 +1,6 @@
 #include "rovercosim/terrain/terrain_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -79,16 +80,25 @@ void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput,
       track.contact_samples = 0;
       track.max_sinkage_m = 0.0;
     }
-    const SlipWithDerivatives slip =
-        longitudinalSlip(w.v_lon_m_s, w.omega_rad_s, r, params_.slip_velocity_floor_m_s);
+    // The contact model is written for forward travel. A wheel whose centre travels backward
+    // (or, at exactly zero travel, spins backward) is its mirror image: solve it with v and
+    // omega negated and negate the longitudinal results.
+    const double rw = r * w.omega_rad_s;
+    const bool backward = w.v_lon_m_s != 0.0 ? w.v_lon_m_s < 0.0 : rw < 0.0;
+    const double dir = backward ? -1.0 : 1.0;
+    const double floor = params_.slip_velocity_floor_m_s;
+    const SlipWithDerivatives slip = longitudinalSlip(dir * w.v_lon_m_s, dir * w.omega_rad_s, r, floor);
     const double beta = w.v_lat_m_s / slip.reference_speed_m_s;
-    const WheelSoilForces f = evaluateWheelSoil(track.soil_seen, params_.wheel, params_.contact, rule_,
-                                                {w.sinkage_m, slip.slip, beta, w.sinkage_rate_m_s});
+    WheelSoilInput ws_in{w.sinkage_m, slip.slip, beta, w.sinkage_rate_m_s};
+    ws_in.travel_factor = std::min(1.0, std::abs(w.v_lon_m_s) / floor);
+    ws_in.shear_factor =
+        std::min(1.0, std::max({std::abs(rw), std::abs(w.v_lon_m_s), std::abs(w.v_lat_m_s)}) / floor);
+    const WheelSoilForces f = evaluateWheelSoil(track.soil_seen, params_.wheel, params_.contact, rule_, ws_in);
     TerrainWheelOutput& o = out[i];
-    o.force_lon_N = f.drawbar_pull_N;
+    o.force_lon_N = dir * f.drawbar_pull_N;
     o.force_lat_N = f.lateral_force_N;
     o.force_normal_N = f.normal_force_N;
-    o.resisting_torque_Nm = f.resisting_torque_Nm;
+    o.resisting_torque_Nm = dir * f.resisting_torque_Nm;
     o.slip = slip.slip;
     o.sinkage_m = w.sinkage_m;
     o.passes = track.passes_seen;
@@ -107,6 +117,14 @@ void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput,
     J[11] = f.d_normal_d_sinkage_rate;
     J[12] = f.d_torque_d_slip * slip.d_slip_d_v;
     J[14] = f.d_torque_d_slip * slip.d_slip_d_omega;
+    if (backward) {
+      // Mirror: F_lon and T_r are odd in (v, omega), so their derivatives keep their sign;
+      // F_n and F_lat are even, so theirs flip.
+      J[4] = -J[4];
+      J[6] = -J[6];
+      J[8] = -J[8];
+      J[10] = -J[10];
+    }
     if (w.sinkage_m > 0.0) {
       track.slip_sum += slip.slip;
       track.contact_samples += 1;

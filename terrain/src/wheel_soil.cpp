@@ -25,7 +25,7 @@ struct Sums {
 
 // Everything the integrand needs that does not change along the rim.
 struct Integrand {
-  double r, kz, n, cos1, sin1, theta1, slip_factor, cohesion, tan_phi, inv_K, abs_beta;
+  double r, kz, n, cos1, sin1, theta1, slip_factor, cohesion, tan_phi, inv_K, abs_beta, mu;
   bool unit_exponent;
 
   double pressure(double theta_eq) const {
@@ -36,8 +36,8 @@ struct Integrand {
   // Adds the contribution of one rim point at angle theta with normal stress sigma.
   void add(double theta, double sigma, double weight, Sums& s) const {
     const double sin_t = std::sin(theta), cos_t = std::cos(theta);
-    const double dj_ds = r * (sin1 - sin_t);
-    const double j = r * (theta1 - theta) - slip_factor * (sin1 - sin_t);
+    const double dj_ds = mu * r * (sin1 - sin_t);
+    const double j = mu * (r * (theta1 - theta) - slip_factor * (sin1 - sin_t));
     const double strength = cohesion + sigma * tan_phi;
     const double e = std::exp(-std::abs(j) * inv_K);
     const double tau = std::copysign(strength * (1.0 - e), j);
@@ -50,12 +50,12 @@ struct Integrand {
     s.d_torque += weight * dtau_ds;
     if (abs_beta > 0.0) {
       // Lateral shear: the lateral displacement grows with the arc travelled in contact.
-      const double arc = r * (theta1 - theta);
+      const double arc = mu * r * (theta1 - theta);
       const double ey = std::exp(-arc * abs_beta * inv_K);
       s.lateral += weight * strength * (1.0 - ey);
       s.d_lateral += weight * strength * ey * arc * inv_K;
     } else {
-      s.d_lateral += weight * strength * r * (theta1 - theta) * inv_K;
+      s.d_lateral += weight * strength * mu * r * (theta1 - theta) * inv_K;
     }
   }
 };
@@ -102,9 +102,12 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
   const double z = std::min(input.sinkage_m, r);
   const double s = std::clamp(input.slip, -1.0, 1.0);
   const double theta1 = entryAngle(z, r);
-  const double theta2 =
+  const double travel = std::clamp(input.travel_factor, 0.0, 1.0);
+  const double mu = std::clamp(input.shear_factor, 0.0, 1.0);
+  const double theta2_rolling =
       model.rebound_ratio > 0.0 ? -std::acos(1.0 - model.rebound_ratio * z / r) : 0.0;
-  const double theta_m = std::clamp((model.c1 + model.c2 * s) * theta1, theta2, theta1);
+  const double theta2 = travel * theta2_rolling - (1.0 - travel) * theta1;
+  const double theta_m = travel * std::clamp((model.c1 + model.c2 * s) * theta1, theta2_rolling, theta1);
   out.entry_angle_rad = theta1;
   out.exit_angle_rad = theta2;
   out.max_stress_angle_rad = theta_m;
@@ -120,6 +123,7 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
                     std::tan(soil.friction_angle_rad),
                     1.0 / soil.shear_modulus_m,
                     std::abs(input.lateral_slip),
+                    mu,
                     soil.n == 1.0};
   Sums sums;
   const int np = rule.size();

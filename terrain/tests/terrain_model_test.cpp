@@ -117,3 +117,43 @@ TEST(TerrainModel, JacobianMatchesFiniteDifferences) {
 
 }  // namespace
 }  // namespace rovercosim::terrain
+
+namespace rovercosim::terrain {
+namespace {
+
+TerrainWheelOutput single(const TerrainModel& model, const TerrainWheelInput& w) {
+  TerrainState state = model.initialState();
+  std::array<TerrainWheelInput, 6> in;
+  in.fill(w);
+  std::array<TerrainWheelOutput, 6> out{};
+  model.step(state, in, out);
+  return out[0];
+}
+
+TEST(TerrainModel, BackwardTravelMirrorsForwardTravel) {
+  TerrainParams p = soilB();
+  p.multipass_enabled = false;
+  const TerrainModel model(p);
+  for (auto [v, w] : {std::pair{0.03, 0.4}, {0.1, 0.2}, {0.05, 0.0}}) {
+    const auto fwd = single(model, {0, 0, v, 0.01, w, 0.03, 0.001});
+    const auto bwd = single(model, {0, 0, -v, 0.01, -w, 0.03, 0.001});
+    EXPECT_DOUBLE_EQ(bwd.force_lon_N, -fwd.force_lon_N);
+    EXPECT_DOUBLE_EQ(bwd.resisting_torque_Nm, -fwd.resisting_torque_Nm);
+    EXPECT_DOUBLE_EQ(bwd.force_normal_N, fwd.force_normal_N);
+    EXPECT_DOUBLE_EQ(bwd.force_lat_N, fwd.force_lat_N);
+  }
+}
+
+TEST(TerrainModel, WheelAtRestFeelsNoHorizontalForceOrTorque) {
+  const TerrainModel model(soilB());
+  const auto rest = single(model, {0, 0, 0.0, 0.0, 0.0, 0.03, 0.0});
+  EXPECT_GT(rest.force_normal_N, 0.0);
+  EXPECT_NEAR(rest.force_lon_N, 0.0, 1e-9 * rest.force_normal_N);
+  EXPECT_NEAR(rest.resisting_torque_Nm, 0.0, 1e-12);
+  // Rolling at the same sinkage: the Wong–Reece front contact and rolling resistance apply.
+  const auto rolling = single(model, {0, 0, 0.07, 0.0, 0.4, 0.03, 0.0});
+  EXPECT_LT(rolling.force_lon_N, 0.0);  // zero slip: compaction resistance
+}
+
+}  // namespace
+}  // namespace rovercosim::terrain

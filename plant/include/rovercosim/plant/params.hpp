@@ -58,8 +58,11 @@ struct RoverParams {
 
 /// Wheel motors: angular-velocity servos with torque saturation.
 struct MotorParams {
-  double velocity_gain_Nm_s_per_rad = 50.0;  ///< K_v; 0 makes the wheels passive
-  double torque_limit_Nm = 40.0;             ///< |torque| limit
+  /// Velocity servo: torque = K_v (w_cmd - w) + integral, the integral growing at K_i (w_cmd - w)
+  /// (a geared motor's speed loop: zero steady-state speed error, holds a wheel on a slope).
+  double velocity_gain_Nm_s_per_rad = 200.0;  ///< K_v; 0 makes the wheels passive
+  double integral_gain_Nm_per_rad = 2000.0;   ///< K_i; 0 gives a pure damping servo
+  double torque_limit_Nm = 40.0;              ///< |torque| limit (also bounds the integral)
   /// Throws std::invalid_argument naming the field, value and allowed range.
   void validate() const;
 };

@@ -116,6 +116,7 @@ struct PlantState {
   double payload_position_m = 0.0;                    ///< sliding-payload layout x
   std::array<WheelContactInput, kNumWheels> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
   std::array<double, kNumWheels> wheel_torque_Nm{};   ///< servo torques applied over the last step
+  std::array<double, kNumWheels> wheel_servo_integral_Nm{};  ///< integral part of each wheel servo
   double winch_tension_N = 0.0;                       ///< rope tension over the last step
   std::mt19937_64 rng;                                ///< sensor-noise generator
   double time_s = 0.0;                                ///< simulation time

@@ -36,6 +36,15 @@ struct WheelSoilInput {
   double slip = 0.0;              ///< longitudinal slip s in [-1, 1]
   double lateral_slip = 0.0;      ///< beta = v_lat / v_ref (see lateralSlip), any real
   double sinkage_rate_m_s = 0.0;  ///< dz/dt (> 0 sinking)
+  /// Near standstill the steady-rolling stresses do not apply. Both factors are in [0, 1];
+  /// 1 (default) is steady rolling.
+  /// travel_factor -> 0 (the wheel centre hardly moves): the contact turns symmetric
+  /// (theta2 -> -theta1, theta_m -> 0), so the compaction resistance, which opposes the
+  /// direction of travel, fades out instead of jumping when the travel reverses.
+  double travel_factor = 1.0;
+  /// shear_factor -> 0 (neither the rim nor the centre moves): the shear displacement
+  /// vanishes, so a wheel at rest feels no shear force or torque.
+  double shear_factor = 1.0;
 };
 
 /// Resultants of the contact stresses on the wheel, in the wheel's ground frame.

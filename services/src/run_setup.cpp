@@ -1,0 +1,170 @@
+#include "rovercosim/services/run_setup.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <unistd.h>
+
+#include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/services/json_schema.hpp"
+#include "rovercosim/services/soil_loader.hpp"
+#include "scenario.pb.h"
+
+namespace rovercosim::services {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+plant::MassConfig massConfig(const std::string& name) {
+  if (name == "front") return plant::MassConfig::kFront;
+  if (name == "rear") return plant::MassConfig::kRear;
+  if (name == "sliding") return plant::MassConfig::kSlidingPayload;
+  return plant::MassConfig::kMiddle;
+}
+
+// F_D(F_n) quadratics for the front, middle and rear wheel groups (passes 1, 2, 3 on the same
+// track when multipass is on), fitted from the run's own terrain model at the design slip.
+std::vector<std::vector<double>> fitGroupCurves(const terrain::TerrainParams& t, double slip) {
+  std::vector<std::vector<double>> curves;
+  for (int pass = 0; pass < 3; ++pass) {
+    const terrain::SoilParams soil =
+        t.multipass_enabled ? terrain::soilAfterPasses(t.soil, t.multipass, pass, slip) : t.soil;
+    std::vector<double> fn, fd;
+    for (double w = 100.0; w <= 450.0 + 1e-9; w += 25.0) {
+      fn.push_back(w);
+      fd.push_back(terrain::solveQuasiStatic(soil, t.wheel, t.contact, w, slip).drawbar_pull_N);
+    }
+    curves.push_back(controller::fitPolynomial(fn, fd, 2));
+  }
+  return curves;
+}
+
+}  // namespace
+
+RunSetup setupFromScenarioJson(const std::string& text, const std::string& label,
+                               const std::string& base_dir) {
+  scenario::Scenario sc;
+  messageFromJsonText(text, sc, label);
+  RunSetup s;
+  s.scenario_name = sc.name().empty() ? "unnamed" : sc.name();
+  s.scenario_json = messageToJson(sc).dump();
+  s.dt_s = sc.dt_s();
+  s.duration_s = sc.duration_s();
+  s.settle_s = sc.settle_s();
+  if (s.settle_s >= s.duration_s) {
+    throw SchemaError(label + ".settle_s: " + std::to_string(s.settle_s) +
+                      " must be smaller than duration_s = " + std::to_string(s.duration_s));
+  }
+  s.total_steps = static_cast<std::uint64_t>(std::llround(s.duration_s / s.dt_s));
+
+  // Terrain.
+  scenario::SoilChoice choice = sc.soil();
+  if (!choice.file().empty() && std::filesystem::path(choice.file()).is_relative()) {
+    choice.set_file((std::filesystem::path(base_dir) / choice.file()).string());
+  }
+  if (choice.builtin().empty() && choice.file().empty() && !choice.has_custom()) choice.set_builtin("A");
+  try {
+    s.terrain.soil = soilFromChoice(choice, label + ".soil");
+  } catch (const SchemaError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw SchemaError(label + ".soil: " + e.what());
+  }
+  s.terrain.wheel = {0.175, 0.15};
+  s.terrain.contact.c1 = sc.contact().c1();
+  s.terrain.contact.c2 = sc.contact().c2();
+  s.terrain.contact.rebound_ratio = sc.contact().rebound_ratio();
+  s.terrain.contact.sinkage_damping_Ns_m = sc.contact().sinkage_damping_ns_m();
+  s.terrain.contact.quadrature_points = sc.contact().quadrature_points();
+  s.terrain.slip_velocity_floor_m_s = sc.contact().slip_velocity_floor_m_s();
+  s.terrain.multipass_enabled = !sc.multipass().has_enabled() || sc.multipass().enabled();
+  s.terrain.multipass.k1 = sc.multipass().k1();
+  s.terrain.multipass.k2 = sc.multipass().k2();
+  s.terrain.multipass.k3 = sc.multipass().k3();
+  s.terrain.cell_size_m = sc.multipass().cell_size_m();
+  try {
+    s.terrain.validate();
+  } catch (const std::invalid_argument& e) {
+    throw SchemaError(label + "." + e.what());
+  }
+
+  // Plant.
+  plant::PlantParams& p = s.plant;
+  p.slope_rad = sc.slope_deg() * kDeg;
+  p.rover.mass_config = massConfig(sc.rover().mass_config());
+  p.rover.movable_mass_kg = sc.rover().movable_mass_kg();
+  if (sc.rover().has_body_mass_kg()) {
+    throw SchemaError(label + ".rover.body_mass_kg: not supported yet (set movable_mass_kg)");
+  }
+  p.rover.payload_initial_x_m = sc.rover().payload_position_m();
+  p.motor.torque_limit_Nm = sc.rover().wheel_torque_limit_nm();
+  p.bogie.torque_limit_Nm = sc.rover().bogie_torque_limit_nm();
+  p.bogie.time_constant_s = sc.rover().bogie_actuator_lag_s();
+  p.winch.enabled = sc.winch().enabled();
+  p.winch.speed_m_s = sc.winch().speed_m_s();
+  p.noise.enabled = sc.sensors().force_sigma_n() > 0.0 || sc.sensors().force_bias_n() != 0.0;
+  p.noise.seed = sc.sensors().seed();
+  p.noise.force_std_N = sc.sensors().force_sigma_n();
+  p.noise.force_bias_N = sc.sensors().force_bias_n();
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw SchemaError(label + ".rover: " + e.what());
+  }
+
+  // Controller.
+  const auto& c = sc.controller();
+  s.external_controller = c.mode() == "external";
+  s.command_timeout_s = c.command_timeout_s();
+  controller::ControllerParams& cp = s.controller;
+  cp.mode = s.external_controller ? "passive" : c.mode();
+  cp.step_s = s.dt_s;
+  cp.wheel_speed_rad_s = sc.rover().wheel_speed_rad_s();
+  cp.torque_limit_Nm = c.torque_limit_nm();
+  cp.torque_rate_limit_Nm_s = c.rate_limit_nm_s();
+  cp.payload_position_m = sc.rover().payload_position_m();
+  cp.feedback.kp_Nm_per_N = c.kp_nm_per_n();
+  cp.feedback.ki_Nm_per_N_s = c.ki_nm_per_ns();
+  for (const auto& step : c.schedule()) cp.schedule.push_back({step.time_s(), step.torque_nm()});
+  if (cp.mode == "optimal") {
+    const double rolling = 0.175 * cp.wheel_speed_rad_s;
+    const double slip = p.winch.enabled && rolling > 0.0 ? 1.0 - p.winch.speed_m_s / rolling : 0.5;
+    cp.optimal.drawbar_pull_curves = fitGroupCurves(s.terrain, slip);
+    cp.optimal.total_load_N = p.rover.total_mass_kg * p.gravity_m_s2 * std::cos(p.slope_rad);
+  }
+  try {
+    controller::validateControllerParams(cp);
+  } catch (const std::invalid_argument& e) {
+    throw SchemaError(label + "." + e.what());
+  }
+
+  // Steady-state window: by default the last 40 % of the driving time.
+  s.summary.dt_s = s.dt_s;
+  s.summary.wheel_radius_m = s.terrain.wheel.radius_m;
+  s.summary.steady_end_s = sc.steady_state().has_end_s() ? sc.steady_state().end_s() : s.duration_s;
+  s.summary.steady_start_s = sc.steady_state().has_start_s()
+                                 ? sc.steady_state().start_s()
+                                 : s.duration_s - 0.4 * (s.duration_s - s.settle_s);
+  if (!(s.summary.steady_start_s < s.summary.steady_end_s)) {
+    throw SchemaError(label + ".steady_state: start_s must be smaller than end_s");
+  }
+  return s;
+}
+
+RunSetup setupFromScenarioFile(const std::string& path) {
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return setupFromScenarioJson(readTextFile(path), "scenario", base.empty() ? "." : base);
+}
+
+std::uint64_t makeRunId() {
+  const auto now = static_cast<std::uint64_t>(
+      std::chrono::system_clock::now().time_since_epoch().count());
+  std::uint64_t x = now ^ (static_cast<std::uint64_t>(::getpid()) << 40);
+  x ^= x >> 33;  // splitmix-style mixing
+  x *= 0xff51afd7ed558ccdULL;
+  x ^= x >> 33;
+  return x == 0 ? 1 : x;
+}
+
+}  // namespace rovercosim::services
