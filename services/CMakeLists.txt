@@ -21,6 +21,7 @@ add_library(rovercosim_runtime
   src/run_setup.cpp
   src/nodes.cpp
   src/runner.cpp
+  src/recorders.cpp
 )
 add_library(rovercosim::runtime ALIAS rovercosim_runtime)
 target_link_libraries(rovercosim_runtime

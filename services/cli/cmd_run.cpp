@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "rovercosim/services/json_schema.hpp"
+#include "rovercosim/services/recorders.hpp"
 #include "rovercosim/services/runner.hpp"
 
 namespace rovercosim::cli {
@@ -42,12 +43,15 @@ int runScenario(const RunCliOptions& o) {
     throw UsageError("--mode " + o.mode + ": the distributed runtime is not built yet; use --mode monolithic");
   }
   std::filesystem::create_directories(o.out);
+  services::RecorderOptions recording;
+  recording.csv = o.csv;
   services::RunOptions options;
-  if (o.csv) options.csv_path = (std::filesystem::path(o.out) / "timeseries.csv").string();
+  options.sinks = services::makeRecorders(setup, o.out, recording);
   options.progress = services::terminalProgress("run " + setup.scenario_name);
   const services::RunOutcome outcome = services::runMonolithic(setup, std::move(options));
   const nlohmann::json summary = services::summaryJson(setup, outcome);
   writeJson(std::filesystem::path(o.out) / "summary.json", summary);
+  services::writeRunOutputs(setup, o.out, recording);
   std::cerr << "run " << setup.scenario_name << ": " << summary["status"].get<std::string>() << ", "
             << outcome.steps << " steps in " << outcome.wall_time_s << " s; eta = " << outcome.summary.nfd_N
             << " N, mean slip = " << outcome.summary.mean_slip << "; wrote " << o.out << "/summary.json\n";
