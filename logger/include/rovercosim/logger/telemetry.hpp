@@ -1,0 +1,95 @@
+// Telemetry recordings of a run: the MCAP recorder fed by the logger (one protobuf channel per
+// step topic plus a run header), and the reader that turns a recording, complete or cut by a
+// crash, back into the per-step records the summary, CSV export, plots, compare and replay use.
+//
+// Times in the file: log_time = simulation time of the sample [ns] (t_k = k dt; commands carry
+// the time of the step they are applied from), publish_time = wall clock when the logger wrote
+// it [ns since 1970 UTC], sequence = step index k (the run header has sequence 0, log time 0).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rovercosim/logger/mcap_reader.hpp"
+#include "rovercosim/logger/mcap_writer.hpp"
+#include "rovercosim/logger/summary.hpp"
+
+namespace rovercosim::logger {
+
+/// Channel topics of a recording (the DDS topic names of the step topics).
+inline constexpr std::string_view kTopicRunHeader = "rovercosim/run_header";
+inline constexpr std::string_view kTopicWheelKinematics = "rovercosim/wheel_kinematics";
+inline constexpr std::string_view kTopicWheelContacts = "rovercosim/wheel_contacts";
+inline constexpr std::string_view kTopicSensorReadings = "rovercosim/sensor_readings";
+inline constexpr std::string_view kTopicActuatorCommands = "rovercosim/actuator_commands";
+
+/// What a recording says about its run (message RunHeader of idl/telemetry.proto).
+struct RunHeaderInfo {
+  std::uint64_t run_id = 0;
+  std::string scenario_name;
+  std::string scenario_json;          ///< validated scenario, canonical JSON
+  std::string software_version;       ///< rovercosim version that wrote the file
+  std::string vendors = "memory";     ///< transport(s) of the run
+  std::string mode = "monolithic";    ///< "monolithic" or "distributed"
+  std::uint64_t start_time_unix_ns = 0;  ///< wall-clock start [ns since 1970 UTC]
+  std::uint64_t total_steps = 0;      ///< steps the run was configured for
+  SummaryConfig summary;              ///< dt, steady-state window [s], wheel radius [m]
+};
+
+/// Version string of this build of rovercosim (the project version).
+std::string softwareVersion();
+
+/// Writes one run's telemetry.mcap: schemas (FileDescriptorSet) and channels at construction,
+/// the run header first, then four messages per step. Chunks are committed and fflush'ed at
+/// least every params.chunk_wall_time_s of wall time while steps arrive (crash loss bounded).
+class McapRecorder {
+ public:
+  /// Creates `path`; throws std::runtime_error when it cannot be written.
+  McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params = {});
+  /// Records the four samples of one step.
+  void onStep(const StepRecord& record);
+  /// Commits the open chunk and writes the summary section and footer. Idempotent.
+  void close();
+  /// Messages written so far (header included).
+  std::uint64_t messagesWritten() const { return writer_.statistics().message_count; }
+  /// Bytes committed to the file so far [bytes].
+  std::uint64_t bytesWritten() const { return writer_.bytesWritten(); }
+
+ private:
+  McapWriter writer_;
+  std::uint16_t ch_kinematics_ = 0, ch_contacts_ = 0, ch_sensors_ = 0, ch_commands_ = 0;
+  std::string scratch_;  // serialized payload, reused
+};
+
+/// A recording read back: header, the steps for which all four samples are present (in step
+/// order), and what the file reader found (truncation, counts).
+struct Recording {
+  bool has_header = false;        ///< the run_header message was read
+  RunHeaderInfo header;
+  std::vector<StepRecord> steps;  ///< complete steps, ascending step index
+  std::uint64_t partial_steps = 0;  ///< steps with some but not all four samples (cut files)
+  McapReadResult file;            ///< schemas, channels, statistics, truncation (messages cleared)
+  std::map<std::string, std::uint64_t> messages_per_topic;  ///< messages read per topic
+  std::uint64_t first_log_time_ns = 0, last_log_time_ns = 0;  ///< over step messages [ns]
+};
+
+/// Reads `path` (tolerates a file cut at any byte). Throws std::invalid_argument naming the
+/// file when it is missing, not MCAP, or holds none of the rovercosim channels.
+Recording readRecording(const std::string& path);
+
+/// Steady-state window and constants for the summary of a recording: the header's, or when
+/// the header is missing the whole recording with dt from the step times.
+SummaryConfig summaryConfigOf(const Recording& recording);
+
+/// Summary of a recording over the window of `config` (same numbers as the run's summary.json;
+/// sim_time_s = steps * dt as the runner reports it).
+RunSummary summarizeRecording(const Recording& recording, const SummaryConfig& config);
+
+/// Names of the signals of the wide per-step table (the CSV columns, in order).
+const std::vector<std::string>& signalNames();
+/// Values of one step in the order of signalNames() (resized to fit).
+void signalValues(const StepRecord& record, std::vector<double>& values);
+
+}  // namespace rovercosim::logger
