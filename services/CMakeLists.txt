@@ -34,6 +34,9 @@ add_executable(rovercosim
   cli/cmd_wheel.cpp
   cli/cmd_optimize_load.cpp
   cli/cmd_run.cpp
+  cli/cmd_sweep.cpp
+  cli/cmd_reproduce.cpp
+  src/reproduce.cpp
 )
 target_compile_definitions(rovercosim PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rovercosim PRIVATE

@@ -30,5 +30,7 @@ void registerWheel(CLI::App& app, Action& action);
 void registerOptimizeLoad(CLI::App& app, Action& action);
 void registerRun(CLI::App& app, Action& action);
 void registerMaxSlope(CLI::App& app, Action& action);
+void registerSweep(CLI::App& app, Action& action);
+void registerReproduce(CLI::App& app, Action& action);
 
 }  // namespace rovercosim::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   registerRun(app, action);
   registerWheel(app, action);
   registerMaxSlope(app, action);
+  registerSweep(app, action);
+  registerReproduce(app, action);
   registerOptimizeLoad(app, action);
   try {
     app.parse(argc, argv);
