@@ -1,0 +1,137 @@
+// Study reproduction (issue 7): the quick reproduction must keep every result it checks inside
+// its tolerance (the tolerances live in services/src/reproduce.cpp, copied from issue 7), and
+// the sweep machinery must run, combine and reject bad input.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "rovercosim/services/reproduce.hpp"
+
+namespace fs = std::filesystem;
+using rovercosim::services::parseSweepValues;
+using rovercosim::services::setDottedKey;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("rovercosim-repro-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+int shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(SweepValues, ListAndRange) {
+  EXPECT_EQ(parseSweepValues("1,2.5,-3"), (std::vector<double>{1, 2.5, -3}));
+  const auto r = parseSweepValues("0:1:0.25");
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_DOUBLE_EQ(r.back(), 1.0);
+  EXPECT_THROW(parseSweepValues("1,x"), std::invalid_argument);
+  EXPECT_THROW(parseSweepValues("0:1"), std::invalid_argument);
+  EXPECT_THROW(parseSweepValues("0:1:0"), std::invalid_argument);
+  EXPECT_THROW(parseSweepValues("1:0:1"), std::invalid_argument);
+  EXPECT_THROW(parseSweepValues("1,"), std::invalid_argument);
+}
+
+TEST(DottedKey, SetsNestedKeysAndListEntries) {
+  nlohmann::json j = nlohmann::json::parse(R"({"controller": {"schedule": [{"time_s": 0, "torque_Nm": 0}]}})");
+  setDottedKey(j, "controller.schedule.0.torque_Nm", 20.0);
+  setDottedKey(j, "rover.payload_position_m", 0.3);
+  setDottedKey(j, "slope_deg", 12.0);
+  EXPECT_EQ(j["controller"]["schedule"][0]["torque_Nm"].get<double>(), 20.0);
+  EXPECT_EQ(j["rover"]["payload_position_m"].get<double>(), 0.3);
+  EXPECT_EQ(j["slope_deg"].get<double>(), 12.0);
+  try {
+    setDottedKey(j, "controller.schedule.3.torque_Nm", 1.0);
+    FAIL() << "index out of range accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.schedule.3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(setDottedKey(j, "slope_deg.x", 1.0), std::invalid_argument);
+  EXPECT_THROW(setDottedKey(j, "rover..x", 1.0), std::invalid_argument);
+}
+
+TEST(Sweep, BadKeyExitsTwoNamingIt) {
+  const fs::path dir = scratch("badkey");
+  const std::string cmd = std::string(ROVERCOSIM_EXE) + " sweep " + ROVERCOSIM_SUITE_DIR +
+                          "/table3-case2-T0.json --param rover.no_such_key --values 1,2 --out " + dir.string() +
+                          " 2> " + (dir / "err.txt").string();
+  EXPECT_EQ(shell(cmd), 2);
+  EXPECT_NE(slurp(dir / "err.txt").find("no_such_key"), std::string::npos) << slurp(dir / "err.txt");
+  EXPECT_FALSE(fs::exists(dir / "run-0" / "summary.json")) << "a run started despite the bad key";
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, RunsEveryValueAndCombinesOneRowEach) {
+  const fs::path dir = scratch("sweep");
+  // A short slope run: the sweep machinery is under test here, not the physics.
+  std::ofstream(dir / "short.json") << R"({"name": "short", "duration_s": 1.6, "settle_s": 1.0, "slope_deg": 5,
+    "soil": {"builtin": "A"}, "steady_state": {"start_s": 1.2, "end_s": 1.6}})";
+  const std::string cmd = std::string(ROVERCOSIM_EXE) + " sweep " + (dir / "short.json").string() +
+                          " --param slope_deg --values 0:6:3 --jobs 2 --out " + (dir / "out").string() + " 2> " +
+                          (dir / "err.txt").string();
+  ASSERT_EQ(shell(cmd), 0) << slurp(dir / "err.txt");
+  std::ifstream csv(dir / "out" / "sweep.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("slope_deg,status,nfd_N", 0), 0u) << header;
+  std::set<std::string> seen;
+  while (std::getline(csv, line)) {
+    seen.insert(line.substr(0, line.find(',')));
+    EXPECT_NE(line.find(",completed,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(seen, (std::set<std::string>{"0", "3", "6"}));
+  fs::remove_all(dir);
+}
+
+// The CI version of `rovercosim reproduce`: every result of the quick set inside its tolerance.
+TEST(QuickReproduction, EveryCheckedResultInsideItsTolerance) {
+  const fs::path dir = scratch("quick");
+  const std::string cmd = std::string(ROVERCOSIM_EXE) + " reproduce --quick --no-plots --jobs 2 --suite " +
+                          ROVERCOSIM_SUITE_DIR + " --out " + dir.string() + " 2> " + (dir / "log.txt").string();
+  const int rc = shell(cmd);
+  ASSERT_TRUE(fs::exists(dir / "results.json")) << slurp(dir / "log.txt");
+  const nlohmann::json r = nlohmann::json::parse(slurp(dir / "results.json"));
+  std::set<std::string> ids;
+  int misses = 0;
+  for (const auto& c : r.at("checks")) {
+    const std::string id = c.at("id").get<std::string>();
+    ids.insert(id);
+    EXPECT_TRUE(c.at("pass").get<bool>()) << id << ": ours " << c.at("ours").get<std::string>() << ", study "
+                                          << c.at("study_value").get<std::string>() << ", tolerance "
+                                          << c.at("tolerance").get<std::string>();
+    misses += c.at("pass").get<bool>() ? 0 : 1;
+  }
+  EXPECT_EQ(rc, misses ? 1 : 0) << "exit code must say whether a result missed";
+  // The quick set must really contain the checks it claims (a lost check would pass silently).
+  for (const char* id : {"table9.front", "table9.middle", "table9.rear", "table10.front", "table10.middle", "table10.rear",
+                         "table3.case2.T0.eta", "table3.case2.T20.eta", "table3.case2.T50.eta", "table3.case2.T0.slip",
+                         "table3.case2.T20.slip", "table3.case2.T50.slip", "table3.case2.slip_falls",
+                         "section6.rear_gt_front", "section6.front_gt_front-9Nm", "fig9-default.eta",
+                         "fig9-com-forward-60Nm.eta", "single_wheel.soilB.slip50.pass2_above_pass1",
+                         "single_wheel.soilB.slip50.pass3_above_pass1", "single_wheel.sublinear_B_vs_A.slip50"}) {
+    EXPECT_TRUE(ids.count(id)) << "missing check " << id;
+  }
+  EXPECT_TRUE(fs::exists(dir / "validation.md"));
+  if (!HasFailure()) fs::remove_all(dir);
+}
