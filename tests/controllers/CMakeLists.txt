@@ -1,0 +1,26 @@
+# Controllers in real runs (issue 6) and the example external controller. CTest label "controllers".
+find_package(nlohmann_json 3 REQUIRED)
+
+# The example is its own project-built program (examples/external_controller/CMakeLists.txt).
+# Added from here until the top-level CMakeLists.txt adds examples/ itself.
+if(NOT TARGET rovercosim_external_controller)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/external_controller
+                   ${PROJECT_BINARY_DIR}/examples/external_controller)
+endif()
+
+add_executable(external_controller_logic_tests external_controller_logic_test.cpp)
+target_link_libraries(external_controller_logic_tests PRIVATE
+  rovercosim::external_controller_logic GTest::gtest_main rovercosim_warnings)
+gtest_discover_tests(external_controller_logic_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS controllers)
+
+# Runs `rovercosim run` on scenarios/controllers-*.json and compares summaries.
+add_executable(controllers_run_tests controllers_run_test.cpp)
+target_link_libraries(controllers_run_tests PRIVATE
+  nlohmann_json::nlohmann_json GTest::gtest_main rovercosim_warnings)
+target_compile_definitions(controllers_run_tests PRIVATE
+  ROVERCOSIM_EXE="$<TARGET_FILE:rovercosim>"
+  ROVERCOSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+add_dependencies(controllers_run_tests rovercosim)
+gtest_discover_tests(controllers_run_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS controllers TIMEOUT 120)
