@@ -24,3 +24,14 @@ target_compile_definitions(controllers_run_tests PRIVATE
 add_dependencies(controllers_run_tests rovercosim)
 gtest_discover_tests(controllers_run_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS controllers TIMEOUT 120)
+
+# The example as a separate process over real DDS against a stand-in plant built on the
+# project's transport (both vendors on the plant side).
+add_executable(external_controller_dds_tests external_controller_dds_test.cpp)
+target_link_libraries(external_controller_dds_tests PRIVATE
+  rovercosim::transport GTest::gtest_main rovercosim_warnings)
+target_compile_definitions(external_controller_dds_tests PRIVATE
+  ROVERCOSIM_EXTERNAL_CONTROLLER_EXE="$<TARGET_FILE:rovercosim_external_controller>")
+add_dependencies(external_controller_dds_tests rovercosim_external_controller)
+gtest_discover_tests(external_controller_dds_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS controllers TIMEOUT 120)
