@@ -128,18 +128,12 @@ TEST(ControllersRun, DISABLED_Case2NfdFeedbackLowersSteadySlipBelowPassive) {
 
 // --- multipass, soil B, 50 % slip (winch at 0.175 * 0.4 * 0.5 m/s) --------------------------
 
-TEST(ControllersRun, MultipassOptimalRunCompletesWithinTheTorqueLimit) {
-  const RunResult& opt = runScenario("controllers-multipass-optimal");
-  expectCompleted(opt);
-  EXPECT_GT(number(opt, "winch_tension_N"), 0.0);
-  ASSERT_TRUE(opt.summary.contains("bogie_torque_Nm")) << opt.output;
-  for (const auto& t : opt.summary.at("bogie_torque_Nm")) EXPECT_LE(std::abs(t.get<double>()), 60.0 + 1e-9);
-}
-
-// Disabled: with +-60 N m neither the uniform split nor the (nearly uniform) optimum from the
-// terrain model's pass 1-3 curves is reachable, so both runs end on the torque limit with the
-// same distribution; see docs/controllers.md "In real runs" for what is needed.
-TEST(ControllersRun, DISABLED_MultipassOptimalDevelopsMoreDrawbarPullThanUniform) {
+// Both with 150 N m side-bogie actuators: at 60 N m neither the optimum nor the uniform split
+// is reachable and both runs end identical on the limit (docs/controllers.md "In real runs").
+// "Uniform" is the eta minimum of a constant-torque sweep (70 N m); the optimum's advantage
+// is small (about 0.1 N of 238 N) because the terrain model's pass 1-3 curves put the
+// optimum close to uniform, but the runs are deterministic.
+TEST(ControllersRun, MultipassOptimalDevelopsMoreDrawbarPullThanUniform) {
   const RunResult& opt = runScenario("controllers-multipass-optimal");
   const RunResult& uni = runScenario("controllers-multipass-uniform");
   expectCompleted(opt);
@@ -147,8 +141,15 @@ TEST(ControllersRun, DISABLED_MultipassOptimalDevelopsMoreDrawbarPullThanUniform
   const double pull_opt = number(opt, "winch_tension_N");
   const double pull_uni = number(uni, "winch_tension_N");
   EXPECT_GT(pull_opt, pull_uni) << "optimal " << pull_opt << " N, uniform " << pull_uni << " N";
+  EXPECT_GT(pull_uni, 0.0);
   // The uniform run really is more uniform: otherwise the comparison says nothing.
   EXPECT_LT(number(uni, "nfd_N"), number(opt, "nfd_N"));
+  // The optimal controller tracks its target within the actuator limit, and the trailing
+  // wheels run on passed soil (multipass is what makes the optimum non-uniform).
+  ASSERT_TRUE(opt.summary.contains("bogie_torque_Nm")) << opt.output;
+  for (const auto& t : opt.summary.at("bogie_torque_Nm")) EXPECT_LT(std::abs(t.get<double>()), 150.0);
+  ASSERT_TRUE(opt.summary.contains("wheel_max_passes")) << opt.output;
+  EXPECT_GE(opt.summary.at("wheel_max_passes").at(4).get<int>(), 2) << "rear wheel not on twice-passed soil";
 }
 
 // --- bad controller configuration: exit 2, key named, nothing starts ------------------------
