@@ -1,5 +1,6 @@
 # Study reproduction (issue 7): `rovercosim reproduce --quick` keeps every checked result inside
 # its issue-7 tolerance; `rovercosim sweep` runs, combines and rejects bad keys. Label "reproduction".
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(reproduction_tests
   reproduction_test.cpp
   ${PROJECT_SOURCE_DIR}/services/src/reproduce.cpp)
