@@ -22,6 +22,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -156,12 +157,12 @@ class Participant {
     if (participant_ == nullptr) throw std::runtime_error("cannot create a participant on domain " + std::to_string(domain));
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher_ == nullptr || subscriber_ == nullptr) throw std::runtime_error("cannot create publisher/subscriber");
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      destroy();  // the destructor does not run for a throwing constructor
+      throw std::runtime_error("cannot create publisher/subscriber");
+    }
   }
-  ~Participant() {
-    participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
+  ~Participant() { destroy(); }
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
@@ -188,6 +189,10 @@ class Participant {
   }
 
  private:
+  void destroy() {
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

@@ -51,6 +51,16 @@ RunResult runCommand(const std::string& scenario_path, const std::string& tag) {
   return r;
 }
 
+/// Removes the run folders when the test program ends.
+class TempRootCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(tempRoot(), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new TempRootCleanup);
+
 /// Runs scenarios/NAME.json once per test program (several tests share a run).
 const RunResult& runScenario(const std::string& name) {
   static std::map<std::string, RunResult> cache;
