@@ -29,6 +29,8 @@ target_link_libraries(rovercosim_runtime
          rovercosim::telemetry_summary rovercosim::transport
   PRIVATE rovercosim_warnings)
 
+add_subdirectory(distributed)
+
 add_executable(rovercosim
   cli/main.cpp
   cli/cmd_wheel.cpp
@@ -37,10 +39,11 @@ add_executable(rovercosim
   cli/cmd_sweep.cpp
   cli/cmd_reproduce.cpp
   src/reproduce.cpp
+  cli/cmd_node.cpp
 )
 target_compile_definitions(rovercosim PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rovercosim PRIVATE
-  rovercosim::runtime rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
+  rovercosim::distributed rovercosim::runtime rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
   nlohmann_json::nlohmann_json CLI11::CLI11 rovercosim_warnings)
 
 if(ROVERCOSIM_BUILD_TESTS)

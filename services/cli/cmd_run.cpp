@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "rovercosim/services/distributed.hpp"
 #include "rovercosim/services/json_schema.hpp"
 #include "rovercosim/services/recorders.hpp"
 #include "rovercosim/services/runner.hpp"
@@ -17,11 +18,14 @@ namespace {
 
 struct RunCliOptions {
   std::string scenario;
-  std::string mode = "monolithic";
+  std::string mode = "distributed";
   std::string dds = "fastdds";
   std::string out = "out";
   bool realtime = false;
   bool csv = true;
+  int domain = 0;
+  int controller_delay_ms = 0;
+  double heartbeat_timeout_s = 1.0;
 };
 
 services::RunSetup loadSetup(const std::string& path) {
@@ -36,18 +40,45 @@ void writeJson(const std::filesystem::path& path, const nlohmann::json& j) {
   out << j.dump(2) << '\n';
 }
 
-int runScenario(const RunCliOptions& o) {
-  services::RunSetup setup = loadSetup(o.scenario);
-  setup.run_id = services::makeRunId();
-  if (o.mode != "monolithic") {
-    throw UsageError("--mode " + o.mode + ": the distributed runtime is not built yet; use --mode monolithic");
+int runDistributed(const RunCliOptions& o) {
+  services::LaunchOptions l;
+  l.scenario_path = o.scenario;
+  l.dds = o.dds;
+  l.out_dir = o.out;
+  l.realtime = o.realtime;
+  l.csv = o.csv;
+  l.domain_id = o.domain;
+  l.controller_delay = std::chrono::milliseconds(o.controller_delay_ms);
+  l.heartbeat_timeout_s = o.heartbeat_timeout_s;
+  const int code = services::launchDistributed(l);
+  std::ifstream in(std::filesystem::path(o.out) / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  if (s.is_object()) {
+    std::cerr << "run " << s.value("scenario", std::string("?")) << " (distributed, " << s.value("dds", o.dds)
+              << "): " << s.value("status", std::string("?")) << ", " << s.value("steps", 0) << " steps in "
+              << s.value("wall_time_s", 0.0) << " s (" << s.value("steps_per_s", 0.0) << " steps/s)";
+    if (s.contains("nfd_N")) std::cerr << "; eta = " << s["nfd_N"] << " N, mean slip = " << s.value("mean_slip", 0.0);
+    std::cerr << "; wrote " << o.out << "/summary.json\n";
+    if (s.value("status", std::string()) != "completed") {
+      std::cerr << "aborted: " << s.value("failed_node", std::string("?")) << ": " << s.value("reason", std::string("?")) << '\n';
+    }
   }
+  return code;
+}
+
+int runScenario(const RunCliOptions& o) {
+  services::RunSetup setup = loadSetup(o.scenario);  // bad scenario: exit 2, nothing started
+  setup.run_id = services::makeRunId();
+  if (o.domain < 0 || o.domain > 232) throw UsageError("--domain = " + std::to_string(o.domain) + ", allowed [0, 232]");
+  if (o.controller_delay_ms < 0) throw UsageError("--controller-delay-ms must be >= 0");
+  if (o.mode == "distributed") return runDistributed(o);
   std::filesystem::create_directories(o.out);
   services::RecorderOptions recording;
   recording.csv = o.csv;
   services::RunOptions options;
   options.sinks = services::makeRecorders(setup, o.out, recording);
   options.progress = services::terminalProgress("run " + setup.scenario_name);
+  options.realtime = o.realtime;
   const services::RunOutcome outcome = services::runMonolithic(setup, std::move(options));
   const nlohmann::json summary = services::summaryJson(setup, outcome);
   writeJson(std::filesystem::path(o.out) / "summary.json", summary);
@@ -124,7 +155,8 @@ void registerRun(CLI::App& app, Action& action) {
   auto o = std::make_shared<RunCliOptions>();
   auto* cmd = app.add_subcommand("run", "Run a scenario: writes DIR/summary.json and DIR/timeseries.csv");
   cmd->add_option("SCENARIO", o->scenario, "Scenario JSON file (see scenarios/); default: built-in defaults");
-  cmd->add_option("--mode", o->mode, "monolithic: all components in one process")
+  cmd->add_option("--mode", o->mode,
+                  "distributed: one process per component over DDS; monolithic: all in one process")
       ->check(CLI::IsMember({"monolithic", "distributed"}))
       ->capture_default_str();
   cmd->add_option("--dds", o->dds, "DDS vendor for distributed runs: fastdds, cyclonedds or mixed")
@@ -133,6 +165,14 @@ void registerRun(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--realtime", o->realtime, "Pace steps to the wall clock (hardware in the loop)");
   cmd->add_flag("--csv,!--no-csv", o->csv, "Write the per-step CSV time series (default on)");
+  cmd->add_option("--domain", o->domain, "Distributed: DDS domain id (0: pick a free one in [1, 200])")
+      ->capture_default_str();
+  cmd->add_option("--controller-delay-ms", o->controller_delay_ms,
+                  "Distributed: make the controller answer this late (tests a slow controller)")
+      ->capture_default_str();
+  cmd->add_option("--heartbeat-timeout", o->heartbeat_timeout_s,
+                  "Distributed: a node silent this long aborts the run (s)")
+      ->capture_default_str();
   cmd->callback([o, &action] { action = [o] { return runScenario(*o); }; });
 }
 

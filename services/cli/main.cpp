@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   registerSweep(app, action);
   registerReproduce(app, action);
   registerOptimizeLoad(app, action);
+  registerNode(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -312,6 +312,11 @@ const RejectionLog& PlantNode::rejections() const { return impl_->rejections; }
 std::uint64_t PlantNode::lateCommands() const { return impl_->late; }
 void PlantNode::setRealtime(bool on) { impl_->realtime = on; }
 std::uint64_t PlantNode::deadlineMisses() const { return impl_->misses; }
+bool PlantNode::matched() const {
+  // Kinematics go to terrain and logger, sensors to controller and logger.
+  return impl_->kin_writer->matchedReaders() >= 2 && impl_->sens_writer->matchedReaders() >= 2 &&
+         impl_->contacts_reader->matchedWriters() >= 1 && impl_->commands_reader->matchedWriters() >= 1;
+}
 
 // ============================================================================== terrain ====
 
@@ -368,6 +373,9 @@ bool TerrainNode::poll() { return impl_->poll(); }
 void TerrainNode::waitForInput(std::chrono::nanoseconds timeout) { impl_->reader->waitForData(timeout); }
 std::uint64_t TerrainNode::step() const { return impl_->k; }
 const RejectionLog& TerrainNode::rejections() const { return impl_->rejections; }
+bool TerrainNode::matched() const {
+  return impl_->reader->matchedWriters() >= 1 && impl_->writer->matchedReaders() >= 2;
+}
 
 // =========================================================================== controller ====
 
@@ -385,10 +393,12 @@ struct ControllerNode::Impl {
   std::uint64_t k = 0;
   RejectionLog rejections;
   ActuatorCommands msg;
+  std::chrono::nanoseconds delay{0};
 
   bool poll() {
     return drain(*reader, setup.run_id, rejections, [&](const SensorReadings& s) -> std::string {
       if (s.step != k) return staleReason(s.step, k);
+      if (delay.count() > 0) std::this_thread::sleep_for(delay);
       msg = ActuatorCommands{};
       msg.run_id = setup.run_id;
       msg.step = s.step;
@@ -412,6 +422,10 @@ bool ControllerNode::poll() { return impl_->poll(); }
 void ControllerNode::waitForInput(std::chrono::nanoseconds timeout) { impl_->reader->waitForData(timeout); }
 std::uint64_t ControllerNode::step() const { return impl_->k; }
 const RejectionLog& ControllerNode::rejections() const { return impl_->rejections; }
+bool ControllerNode::matched() const {
+  return impl_->reader->matchedWriters() >= 1 && impl_->writer->matchedReaders() >= 2;
+}
+void ControllerNode::setAnswerDelay(std::chrono::nanoseconds delay) { impl_->delay = delay; }
 
 // =============================================================================== logger ====
 
@@ -441,9 +455,16 @@ struct LoggerNode::Impl {
   logger::StepRecord record;
   bool closed = false;
 
+  // Next step expected per topic. Kinematics, contacts and sensors come once per step, in
+  // order; commands of an external controller may skip steps but never go back. Anything else
+  // (a duplicate, a stale or a future step from a rogue writer) would break the join by step.
+  std::uint64_t next_kin = 0, next_contacts = 0, next_sensors = 0, next_commands = 0;
+
   template <class T>
-  bool take(Reader<T>& reader, std::deque<T>& q) {
+  bool take(Reader<T>& reader, std::deque<T>& q, std::uint64_t& next, bool may_skip) {
     return drain(reader, setup.run_id, rejections, [&](const T& s) -> std::string {
+      if (may_skip ? s.step < next : s.step != next) return staleReason(s.step, next);
+      next = s.step + 1;
       q.push_back(s);
       return {};
     });
@@ -456,10 +477,10 @@ struct LoggerNode::Impl {
   }
 
   bool poll() {
-    bool any = take(*kin, kin_q);
-    any |= take(*contacts, contacts_q);
-    any |= take(*sensors, sensors_q);
-    any |= take(*commands, commands_q);
+    bool any = take(*kin, kin_q, next_kin, false);
+    any |= take(*contacts, contacts_q, next_contacts, false);
+    any |= take(*sensors, sensors_q, next_sensors, false);
+    any |= take(*commands, commands_q, next_commands, setup.external_controller);
     while (r < setup.total_steps) {
       dropBefore(kin_q, r);
       dropBefore(contacts_q, r);
@@ -506,6 +527,10 @@ std::uint64_t LoggerNode::stepsRecorded() const { return impl_->r; }
 bool LoggerNode::complete() const { return impl_->r >= impl_->setup.total_steps; }
 logger::RunSummary LoggerNode::summary() const { return impl_->summary.finish(); }
 const RejectionLog& LoggerNode::rejections() const { return impl_->rejections; }
+bool LoggerNode::matched() const {
+  return impl_->kin->matchedWriters() >= 1 && impl_->contacts->matchedWriters() >= 1 &&
+         impl_->sensors->matchedWriters() >= 1 && impl_->commands->matchedWriters() >= 1;
+}
 void LoggerNode::close() {
   if (impl_->closed) return;
   impl_->closed = true;

@@ -21,6 +21,7 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
   TerrainNode terrain(setup, *t_terrain);
   ControllerNode controller(setup, *t_controller);
   PlantNode plant(setup, *t_plant);
+  plant.setRealtime(options.realtime);
   if (!options.csv_path.empty()) logger.addSink(makeCsvSink(options.csv_path));
   for (auto& sink : options.sinks) logger.addSink(std::move(sink));
 
@@ -34,8 +35,10 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
     progressed |= logger.poll();
     if (!progressed && !plant.done() && !plant.failed()) {
       // In one thread every answer is already there; no progress means a node rejected the
-      // only sample it could use. Fail loudly rather than spin.
-      break;
+      // only sample it could use (fail loudly rather than spin), or, paced, that the next step
+      // is not due yet.
+      if (!options.realtime) break;
+      plant.waitForInput(std::chrono::milliseconds(1));
     }
     if (options.progress && plant.step() >= next_report) {
       options.progress(plant.step(), setup.total_steps);
@@ -62,6 +65,7 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
     out.first_rejections.insert(out.first_rejections.end(), log->first().begin(), log->first().end());
   }
   out.late_commands = plant.lateCommands();
+  out.deadline_misses = plant.deadlineMisses();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.progress) options.progress(out.steps, setup.total_steps);
   return out;

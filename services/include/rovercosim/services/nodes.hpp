@@ -5,6 +5,7 @@
 // anything; it never blocks. Inputs are taken at one seam per step (STYLE.md rule 3).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -61,6 +62,9 @@ class PlantNode {
   /// Real-time pacing: set a wall-clock deadline per step (see RealtimePacer).
   void setRealtime(bool on);
   std::uint64_t deadlineMisses() const;
+  /// Every step endpoint sees its peers (writers: terrain/controller and logger readers;
+  /// readers: a writer), from both sides of this process. Before it, volatile samples may be lost.
+  bool matched() const;
 
  private:
   struct Impl;
@@ -76,6 +80,8 @@ class TerrainNode {
   void waitForInput(std::chrono::nanoseconds timeout);
   std::uint64_t step() const;  ///< next step expected
   const RejectionLog& rejections() const;
+  /// Reader sees the plant's writer, writer sees the plant and logger readers.
+  bool matched() const;
 
  private:
   struct Impl;
@@ -91,6 +97,11 @@ class ControllerNode {
   void waitForInput(std::chrono::nanoseconds timeout);
   std::uint64_t step() const;
   const RejectionLog& rejections() const;
+  /// Reader sees the plant's writer, writer sees the plant and logger readers.
+  bool matched() const;
+  /// Test and demo knob: sleep this long (wall clock) before answering each step, to play a
+  /// slow external controller. Zero (default): answer at once.
+  void setAnswerDelay(std::chrono::nanoseconds delay);
 
  private:
   struct Impl;
@@ -119,6 +130,8 @@ class LoggerNode {
   logger::RunSummary summary() const;
   void close();
   const RejectionLog& rejections() const;
+  /// Each of the four step readers sees a writer.
+  bool matched() const;
 
  private:
   struct Impl;

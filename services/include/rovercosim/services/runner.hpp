@@ -36,6 +36,7 @@ struct RunOptions {
   std::string csv_path;        ///< per-step CSV time series; empty: none
   ProgressFn progress;         ///< may be empty
   std::vector<std::unique_ptr<StepSink>> sinks;  ///< extra recorders (e.g. MCAP)
+  bool realtime = false;       ///< pace the plant to the wall clock (PlantNode::setRealtime)
 };
 
 /// Runs the scenario with all components in this process. Deterministic: the same setup gives

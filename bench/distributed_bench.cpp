@@ -1,0 +1,110 @@
+// Distributed vs monolithic throughput, in one run on one machine (SPEC.md §8): monolithic
+// steps/s in this process; distributed steps/s for fastdds, cyclonedds and mixed (the real
+// launcher, `rovercosim run --mode distributed`, five processes; steps/s from START to the
+// plant's last step as the coordinator measures it); the DDS round trip between two processes
+// per vendor (bench_dds_roundtrip, run here); the ratios. Plain printed numbers, not a test.
+//
+//   bench_distributed [--scenario FILE] [--duration S] [--roundtrips N]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "rovercosim/services/runner.hpp"
+
+namespace {
+
+/// Runs a command, returns its standard output; throws on a non-zero exit.
+std::string capture(const std::string& cmd) {
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + cmd);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  if (status != 0) throw std::runtime_error(cmd + " failed (status " + std::to_string(status) + ")");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string scenario = std::string(ROVERCOSIM_SCENARIOS) + "/slope-climb-case2.json";
+    double duration_s = 10.0;
+    int roundtrips = 5000;
+    for (int i = 1; i + 1 < argc; i += 2) {
+      const std::string flag = argv[i];
+      if (flag == "--scenario") scenario = argv[i + 1];
+      else if (flag == "--duration") duration_s = std::stod(argv[i + 1]);
+      else if (flag == "--roundtrips") roundtrips = std::stoi(argv[i + 1]);
+      else throw std::invalid_argument("unknown option " + flag);
+    }
+    const auto work = std::filesystem::temp_directory_path() / ("rovercosim-bench-dist-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(work);
+    // The scenario with the benchmark's duration (steady window inside it).
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(scenario));
+    j["duration_s"] = duration_s;
+    j["steady_state"] = {{"start_s", duration_s / 2}, {"end_s", duration_s}};
+    const auto scen = (work / "scenario.json").string();
+    std::ofstream(scen) << j.dump();
+
+    std::printf("# distributed co-simulation benchmark: %s, %.1f s simulated at dt from the scenario\n", scenario.c_str(),
+                duration_s);
+    auto setup = rovercosim::services::setupFromScenarioFile(scen);
+    setup.run_id = 1;
+    const auto mono = rovercosim::services::runMonolithic(setup, {});
+    const double mono_sps = static_cast<double>(mono.steps) / mono.wall_time_s;
+    std::printf("monolithic steps=%llu wall_s=%.3f steps_per_s=%.0f\n", static_cast<unsigned long long>(mono.steps),
+                mono.wall_time_s, mono_sps);
+    std::fflush(stdout);
+
+    // Round trips, same run, same machine.
+    std::map<std::string, double> rt_us;
+    std::istringstream rt(capture(std::string(ROVERCOSIM_ROUNDTRIP_EXE) + " --count " + std::to_string(roundtrips) +
+                                  " --warmup 500"));
+    std::printf("# DDS round trip (bench_dds_roundtrip, %d round trips): case median_us p99_us\n", roundtrips);
+    for (std::string line; std::getline(rt, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream f(line);
+      std::string name, ping, echo;
+      double median = 0, p99 = 0;
+      f >> name >> ping >> echo >> median >> p99;
+      rt_us[name] = median;
+      std::printf("roundtrip %s median_us=%.1f p99_us=%.1f\n", name.c_str(), median, p99);
+    }
+    std::fflush(stdout);
+
+    std::printf("# case steps steps_per_s us_per_step roundtrip_median_us step_over_roundtrip distributed_over_monolithic\n");
+    for (const std::string dds : {"fastdds", "cyclonedds", "mixed"}) {
+      const auto out = work / dds;
+      const std::string cmd = std::string(ROVERCOSIM_EXE) + " run " + scen + " --mode distributed --dds " + dds +
+                              " --no-csv --out " + out.string() + " 2>" + (work / (dds + ".log")).string();
+      if (std::system(cmd.c_str()) != 0) {
+        std::printf("distributed %s FAILED (see %s)\n", dds.c_str(), (work / (dds + ".log")).c_str());
+        continue;
+      }
+      const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+      const double sps = s.at("steps_per_s").get<double>();
+      const double us = 1e6 / sps;
+      const double rtt = rt_us.count(dds) ? rt_us[dds] : 0.0;
+      std::printf("distributed %s steps=%llu steps_per_s=%.0f us_per_step=%.1f roundtrip_median_us=%.1f "
+                  "step_over_roundtrip=%.2f distributed_over_monolithic=%.3f\n",
+                  dds.c_str(), static_cast<unsigned long long>(s.at("steps").get<std::uint64_t>()), sps, us, rtt,
+                  rtt > 0 ? us / rtt : 0.0, sps / mono_sps);
+      std::fflush(stdout);
+    }
+    std::filesystem::remove_all(work);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_distributed: %s\n", e.what());
+    return 1;
+  }
+}

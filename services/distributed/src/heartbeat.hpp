@@ -1,0 +1,52 @@
+// Periodic NodeStatus publisher of one process (internal to services/distributed). Runs in its
+// own small thread so a node keeps reporting while it builds its models or blocks in a write;
+// the main loop only stores its state and step (atomics) and, now and then, its report.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "rovercosim/services/transport.hpp"
+
+namespace rovercosim::services::detail {
+
+class Heartbeat {
+ public:
+  /// Publishes on `transport` as `role`, every `period` and whenever something changed.
+  Heartbeat(Transport& transport, Role role, std::chrono::milliseconds period = std::chrono::milliseconds(100));
+  ~Heartbeat();
+  Heartbeat(const Heartbeat&) = delete;
+  Heartbeat& operator=(const Heartbeat&) = delete;
+
+  void setRunId(std::uint64_t run_id);
+  /// Cheap: an atomic store (hot loop).
+  void setStep(std::uint64_t step) { step_.store(step, std::memory_order_relaxed); }
+  /// New state, with the report that goes with it; published at once.
+  void setState(NodeState state, std::string report);
+  /// New report (same state); published with the next beat.
+  void setReport(std::string report);
+  /// Publishes now (e.g. after a state change others wait for).
+  void kick();
+  /// Stops the thread (after a last beat).
+  void stop();
+
+ private:
+  void loop();
+
+  std::unique_ptr<Writer<NodeStatus>> writer_;
+  std::chrono::milliseconds period_;
+  NodeStatus status_;
+  std::atomic<std::uint64_t> step_{0};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool kicked_ = false;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace rovercosim::services::detail

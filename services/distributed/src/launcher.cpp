@@ -1,0 +1,272 @@
+// `rovercosim run --mode distributed`: the coordinator and the four nodes as children of this
+// process (the same executable, `rovercosim node ...`), on a domain id of their own.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "rovercosim/services/distributed.hpp"
+#include "rovercosim/transport/dds_options.hpp"
+
+namespace rovercosim::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+/// A domain id held for this run: an flock'ed file per id under /tmp, released when the
+/// process ends however it ends.
+class DomainLock {
+ public:
+  explicit DomainLock(int requested) {
+    if (requested != 0) {
+      transport::validateDomainId(requested);
+      id_ = requested;
+      tryLock(requested);  // best effort: an explicit id is used even if another run holds it
+      return;
+    }
+    std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
+    std::uniform_int_distribution<int> pick(1, 200);
+    for (int attempt = 0; attempt < 400; ++attempt) {
+      const int id = pick(rng);
+      if (tryLock(id)) {
+        id_ = id;
+        return;
+      }
+    }
+    throw std::runtime_error("no free DDS domain id in [1, 200] (all locked under /tmp)");
+  }
+  ~DomainLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  DomainLock(const DomainLock&) = delete;
+  DomainLock& operator=(const DomainLock&) = delete;
+  int id() const { return id_; }
+
+ private:
+  bool tryLock(int id) {
+    const std::string path = "/tmp/rovercosim-domain-" + std::to_string(id) + ".lock";
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) return false;
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);
+      return false;
+    }
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = fd;
+    return true;
+  }
+  int id_ = 0;
+  int fd_ = -1;
+};
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onLauncherSignal(int sig) { g_interrupted = sig; }
+
+struct Child {
+  Role role;
+  pid_t pid = -1;
+  bool running = false;
+  int status = 0;
+};
+
+std::string describeExit(int status) {
+  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status));
+  return "ended";
+}
+
+}  // namespace
+
+std::array<std::string, 5> vendorsForRoles(const std::string& dds) {
+  if (dds == "fastdds" || dds == "cyclonedds") return {dds, dds, dds, dds, dds};
+  // Index order: coordinator, plant, terrain, controller, logger.
+  if (dds == "mixed") return {"fastdds", "fastdds", "cyclonedds", "fastdds", "cyclonedds"};
+  throw std::invalid_argument("dds = \"" + dds + "\", allowed: fastdds, cyclonedds, mixed");
+}
+
+int launchDistributed(const LaunchOptions& o) {
+  const auto vendors = vendorsForRoles(o.dds);
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  DomainLock domain(o.domain_id);
+  std::filesystem::create_directories(o.out_dir);
+  const auto out = std::filesystem::path(o.out_dir);
+  for (const char* stale : {"summary.json", "result.json"}) std::filesystem::remove(out / stale);
+
+  // Arguments of every child, built before any fork (only exec runs in the child).
+  std::vector<std::vector<std::string>> argvs;
+  std::vector<Role> roles = {Role::kLogger, Role::kTerrain, Role::kController, Role::kPlant, Role::kCoordinator};
+  for (Role role : roles) {
+    std::vector<std::string> a = {self, "node", "--role", roleName(role), "--domain", std::to_string(domain.id()),
+                                  "--dds", vendors[static_cast<int>(role)]};
+    if (role == Role::kCoordinator) {
+      if (!o.scenario_path.empty()) a.insert(a.end(), {"--scenario", o.scenario_path});
+      a.insert(a.end(), {"--out", o.out_dir, "--progress", "--heartbeat-timeout", std::to_string(o.heartbeat_timeout_s)});
+    }
+    if (role == Role::kLogger) {
+      a.insert(a.end(), {"--out", o.out_dir});
+      if (!o.csv) a.push_back("--no-csv");
+    }
+    if (role == Role::kPlant && o.realtime) a.push_back("--realtime");
+    if (role == Role::kController && o.controller_delay.count() > 0) {
+      a.insert(a.end(), {"--delay-ms", std::to_string(o.controller_delay.count())});
+    }
+    argvs.push_back(std::move(a));
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = onLauncherSignal;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+
+  std::vector<Child> children;
+  pid_t group = 0;
+  const pid_t parent = ::getpid();
+  const auto killGroup = [&](int sig) {
+    if (group > 0) ::kill(-group, sig);
+  };
+  const auto reap = [&](bool block_ms) {
+    (void)block_ms;
+    for (Child& c : children) {
+      if (!c.running) continue;
+      int status = 0;
+      if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
+        c.running = false;
+        c.status = status;
+      }
+    }
+  };
+  const auto anyRunning = [&] {
+    for (const Child& c : children) if (c.running) return true;
+    return false;
+  };
+  // Ends every child: a polite SIGTERM, then SIGKILL after `grace`. No orphans.
+  const auto endAll = [&](std::chrono::milliseconds grace) {
+    reap(false);
+    if (!anyRunning()) return;
+    killGroup(SIGTERM);
+    for (auto until = Clock::now() + grace; anyRunning() && Clock::now() < until;) {
+      std::this_thread::sleep_for(10ms);
+      reap(false);
+    }
+    if (anyRunning()) killGroup(SIGKILL);
+    for (Child& c : children) {
+      if (c.running) {
+        ::waitpid(c.pid, &c.status, 0);
+        c.running = false;
+      }
+    }
+  };
+
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    std::vector<char*> argv;
+    for (auto& s : argvs[i]) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      endAll(500ms);
+      throw std::runtime_error("fork failed");
+    }
+    if (pid == 0) {
+      ::setpgid(0, group);  // own group (the first child leads it): Ctrl-C reaches us only
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the launcher dies -> the children die
+      if (::getppid() != parent) ::_exit(127);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    ::setpgid(pid, group);  // also from here: no race with the child's own call
+    if (group == 0) group = pid;
+    children.push_back({roles[i], pid, true, 0});
+  }
+  std::cerr << "run: distributed on DDS domain " << domain.id() << " (" << o.dds << "), " << children.size()
+            << " processes, output " << o.out_dir << '\n';
+
+  Child& coordinator = children.back();
+  int exit_code = 1;
+  std::string launcher_reason;
+  Role early_role = Role::kCoordinator;
+  std::optional<Clock::time_point> node_died_at;
+  while (true) {
+    std::this_thread::sleep_for(10ms);
+    reap(false);
+    if (g_interrupted) {
+      launcher_reason = "interrupted by signal " + std::to_string(static_cast<int>(g_interrupted));
+      endAll(1500ms);
+      exit_code = 130;
+      break;
+    }
+    if (!coordinator.running) {
+      exit_code = WIFEXITED(coordinator.status) && WEXITSTATUS(coordinator.status) == 0 ? 0 : 1;
+      if (!(WIFEXITED(coordinator.status) && (WEXITSTATUS(coordinator.status) <= 1))) {
+        launcher_reason = "coordinator " + describeExit(coordinator.status);
+        early_role = Role::kCoordinator;
+      }
+      // Completed: the nodes leave on STOP (the logger may still draw plots). Aborted: quickly.
+      const auto grace = exit_code == 0 ? 60s : 1s;
+      for (auto until = Clock::now() + grace; anyRunning() && Clock::now() < until && !g_interrupted;) {
+        std::this_thread::sleep_for(10ms);
+        reap(false);
+      }
+      endAll(500ms);
+      break;
+    }
+    if (!node_died_at) {
+      for (const Child& c : children) {
+        if (!c.running && &c != &coordinator) {
+          node_died_at = Clock::now();
+          early_role = c.role;
+          launcher_reason = roleName(c.role) + " process " + describeExit(c.status);
+        }
+      }
+    } else if (Clock::now() - *node_died_at > 3s) {
+      // The coordinator should have ended the run by now; do it for it.
+      endAll(500ms);
+      exit_code = 1;
+      break;
+    }
+  }
+
+  // summary.json: the logger's; else the coordinator's result; else what the launcher saw. When
+  // the coordinator itself died, only the launcher knows who failed.
+  nlohmann::json j;
+  for (const char* name : {"summary.json", "result.json"}) {
+    if (j.is_object() || !std::filesystem::exists(out / name)) continue;
+    std::ifstream in(out / name);
+    j = nlohmann::json::parse(in, nullptr, false);
+    if (!j.is_object()) j = nullptr;
+  }
+  const bool have = j.is_object();
+  if (!have) j = nlohmann::json{{"mode", "distributed"}, {"dds", o.dds}, {"steps", 0}};
+  const bool coordinator_died = !launcher_reason.empty() && early_role == Role::kCoordinator;
+  if (exit_code != 0) {
+    j["status"] = "aborted";
+    if (coordinator_died || !j.contains("failed_node") || j["failed_node"] == "") {
+      j["failed_node"] = roleName(early_role);
+      j["reason"] = launcher_reason.empty() ? std::string("run ended without a result") : launcher_reason;
+    }
+  }
+  if (exit_code == 130) {
+    j["failed_node"] = "launcher";
+    j["reason"] = launcher_reason;
+  }
+  if (!have || exit_code != 0) {
+    std::ofstream f(out / "summary.json.tmp");
+    f << j.dump(2) << '\n';
+    f.close();
+    std::filesystem::rename(out / "summary.json.tmp", out / "summary.json");
+  }
+  return exit_code;
+}
+
+}  // namespace rovercosim::services

@@ -1,0 +1,38 @@
+# Multi-process tests of the distributed shell (label "distributed"). Every test has its own
+# DDS domain ids (110..139 here; the transport tests hash into [1, 200], the launcher's own
+# pick is random in [1, 200] with lock files).
+find_program(ROVERCOSIM_NODE_JS node)
+add_executable(distributed_rogue_writer rogue_writer.cpp)
+target_link_libraries(distributed_rogue_writer PRIVATE rovercosim::transport rovercosim_warnings)
+
+if(NOT ROVERCOSIM_NODE_JS)
+  message(STATUS "tests/distributed: node (nodejs) not found, tests not registered")
+  return()
+endif()
+
+set(_d ${CMAKE_CURRENT_SOURCE_DIR})
+set(_scen ${PROJECT_SOURCE_DIR}/scenarios)
+set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(_exe $<TARGET_FILE:rovercosim>)
+function(rovercosim_distributed_test name)
+  add_test(NAME distributed.${name} COMMAND bash ${ARGN})
+  set_tests_properties(distributed.${name} PROPERTIES LABELS "distributed" TIMEOUT 120)
+endfunction()
+
+set(_domain 110)
+foreach(dds fastdds cyclonedds mixed)
+  rovercosim_distributed_test(equal.${dds} ${_d}/equal_test.sh ${_exe} ${_scen} ${_work}/equal-${dds} ${dds} ${_domain})
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
+set(_kill_vendors fastdds cyclonedds mixed fastdds cyclonedds)
+set(_i 0)
+foreach(role plant terrain controller logger coordinator)
+  list(GET _kill_vendors ${_i} dds)
+  rovercosim_distributed_test(kill.${role} ${_d}/kill_test.sh ${_exe} ${_scen} ${_work}/kill-${role} ${dds} ${_domain} ${role})
+  math(EXPR _domain "${_domain} + 1")
+  math(EXPR _i "${_i} + 1")
+endforeach()
+rovercosim_distributed_test(order_and_parallel ${_d}/order_test.sh ${_exe} ${_scen} ${_work}/order 130 131)
+rovercosim_distributed_test(rogue_samples ${_d}/rogue_test.sh ${_exe} ${_scen} ${_work}/rogue
+  $<TARGET_FILE:distributed_rogue_writer> mixed 132)
+rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 133)

@@ -1,0 +1,60 @@
+# Helpers shared by the distributed tests. Usage: source lib.sh ROVERCOSIM SCENARIOS_DIR WORK_DIR
+set -euo pipefail
+ROVERCOSIM="$1"; SCENARIOS="$2"; WORK="$3"
+mkdir -p "$WORK"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# short_scenario SRC DST DURATION_S [node expression applied to the object j]
+short_scenario() {
+  node -e '
+    const fs = require("fs");
+    const [src, dst, dur, extra] = process.argv.slice(1);
+    const j = JSON.parse(fs.readFileSync(src, "utf8"));
+    j.duration_s = Number(dur);
+    j.settle_s = 0.3;
+    j.steady_state = {start_s: Math.min(0.5, j.duration_s / 2), end_s: j.duration_s};
+    if (extra) eval(extra);
+    fs.writeFileSync(dst, JSON.stringify(j, null, 1));
+  ' "$1" "$2" "$3" "${4:-}"
+}
+
+# Short copies of the two study scenarios (torque steps moved into the window).
+slope_scenario() { short_scenario "$SCENARIOS/slope-climb-case2.json" "$1" "${2:-1.5}"; }
+torque_scenario() {
+  short_scenario "$SCENARIOS/torque-step.json" "$1" "${2:-1.5}" \
+    'j.controller.schedule = [{time_s: 0, torque_Nm: 0}, {time_s: 0.6, torque_Nm: 20}, {time_s: 1.0, torque_Nm: 50}];'
+}
+
+json_get() { node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")); const v = j[process.argv[2]]; console.log(typeof v === "object" ? JSON.stringify(v) : v);' "$1" "$2"; }
+
+run_mono() { "$ROVERCOSIM" run "$1" --mode monolithic --out "$2" 2>"$2.log" || { cat "$2.log"; fail "monolithic run of $1"; }; }
+
+# run_dist SCENARIO OUT DDS DOMAIN [extra run options...]
+run_dist() {
+  local scen="$1" out="$2" dds="$3" domain="$4"; shift 4
+  "$ROVERCOSIM" run "$scen" --mode distributed --dds "$dds" --domain "$domain" --out "$out" "$@" 2>"$out.log"
+}
+
+# Same series bit for bit (timeseries.csv prints shortest round-trip doubles).
+same_series() {
+  [ -s "$1/timeseries.csv" ] || fail "$1/timeseries.csv missing or empty"
+  [ -s "$2/timeseries.csv" ] || fail "$2/timeseries.csv missing or empty"
+  cmp -s "$1/timeseries.csv" "$2/timeseries.csv" || {
+    diff <(head -c 2000 "$1/timeseries.csv") <(head -c 2000 "$2/timeseries.csv") | head -5 >&2 || true
+    fail "$1 and $2: timeseries.csv differ ($(wc -l <"$1/timeseries.csv") vs $(wc -l <"$2/timeseries.csv") lines)"
+  }
+}
+
+expect_status() {
+  local got; got="$(json_get "$1/summary.json" status)"
+  [ "$got" = "$2" ] || { cat "$1.log" >&2 || true; fail "$1: status $got, expected $2"; }
+}
+
+# No process of the run on DOMAIN is left (orphans).
+no_orphans() {
+  local left
+  sleep 0.2
+  left="$(pgrep -af -- "node --role [a-z]+ --domain $1 " || true)"
+  [ -z "$left" ] || fail "processes left on domain $1: $left"
+}
