@@ -260,7 +260,7 @@ struct Batch {
     fs::create_directories(dir);
     WorkerJob j;
     // 0.1 deg resolution (SPEC §2.4), 90 % slip rule (study Fig. 9).
-    j.argv = {c.opt.executable, "max-slope", scenario.string(), "--json", "--low", "0", "--high", "25",
+    j.argv = {c.opt.executable, "max-slope", scenario.string(), "--json", "--low", "0", "--high", "45",
               "--tolerance", "0.1", "--threshold", "0.9"};
     j.log_path = (dir / "log.txt").string();
     j.stdout_path = (dir / "max_slope.json").string();
@@ -574,6 +574,7 @@ std::vector<StudyCheck> reproduceStudy(const ReproduceOptions& o) {
   t3out << "# case T study_eta study_slip ours_eta ours_slip\n";
   for (int cs : t3_cases) {
     std::array<double, 3> slips{};
+    std::string study_slips;
     int k = 0;
     for (const auto& row : paper.at("table3_slope_climbing").at("rows")) {
       if (row[0].get<int>() != cs) continue;
@@ -591,10 +592,11 @@ std::vector<StudyCheck> reproduceStudy(const ReproduceOptions& o) {
              << fmt(slip) << " | " << fmt(100.0 * num(r, "rover_slip")) << " |\n";
       t3out << cs << ' ' << t << ' ' << eta_s << ' ' << slip_s << ' ' << eta << ' ' << slip << '\n';
       slips[k++] = slip;
+      study_slips += (study_slips.empty() ? "" : " / ") + fmt(slip_s, 0);
     }
     const bool falling = slips[0] > slips[1] && slips[1] > slips[2];
     checkRelation(c, "table3.case" + std::to_string(cs) + ".slip_falls", "Table 3",
-                  "case " + std::to_string(cs) + ": slip falls as T rises (0 > 20 > 50 N m)", "89/53/42 style: falling",
+                  "case " + std::to_string(cs) + ": slip falls as T rises (0 > 20 > 50 N m)", "falling: " + study_slips + " %",
                   fmt(slips[0]) + " / " + fmt(slips[1]) + " / " + fmt(slips[2]) + " %", falling);
   }
   t3out.close();
@@ -648,6 +650,8 @@ std::vector<StudyCheck> reproduceStudy(const ReproduceOptions& o) {
     double ms = NAN;
     if (!o.quick) {
       ms = c.results[std::string(f.name) + "-max-slope"].max_slope_deg;
+      // The bisection range ends at 45 deg: a result there means "climbs all of it".
+      if (ms >= 45.0) c.body << "\n(" << f.name << ": steady slip stayed <= 90 % up to the 45 deg end of the search range.)\n";
       checkRel(c, std::string(f.name) + ".max_slope", "Fig. 9", std::string(f.name) + ": max slope (deg)",
                st.at("max_slope_deg").get<double>(), ms, 0.20, 0.0, "±20 %");
     }
