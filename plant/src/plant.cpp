@@ -109,15 +109,20 @@ void wheelMaps(const PlantModel& model, PlantWorkspace& ws, int wheel) {
   const auto Jc = ws.J.topRows<3>();
   const auto Jw = ws.J.bottomRows<3>();
   auto& G = ws.G[wheel];
+  // The lateral force acts at the contact patch, centre - (r - sinkage) n = centre - height n,
+  // so the lateral slip velocity is measured there too: then the lateral force's generalised
+  // map is the transpose of its velocity map (B = G^T for every row). Measured at the centre
+  // but applied at the patch, a lateral force that opposes the centre velocity does positive
+  // work on a roll about any axis between the ground and the wheel centres, which destabilised
+  // the side-to-side motion on the slopes (symmetric runs broke symmetry).
+  const Vec3 d = -cf.centre_m.dot(cf.n) * cf.n;
   G.row(0) = cf.e_lon.transpose() * Jc;
-  G.row(1) = cf.e_lat.transpose() * Jc;
+  G.row(1) = cf.e_lat.transpose() * (Jc - spatial::skew(d) * Jw);
   G.row(2) = cf.axle.transpose() * Jw;
   G.row(3) = -cf.n.transpose() * Jc;
-  // Lateral force acts at the contact patch: centre - (r - sinkage) n = centre - height * n.
-  const Vec3 d = -cf.centre_m.dot(cf.n) * cf.n;
   auto& B = ws.B[wheel];
   B.col(0) = G.row(0).transpose();
-  B.col(1) = (Jc - spatial::skew(d) * Jw).transpose() * cf.e_lat;
+  B.col(1) = G.row(1).transpose();
   B.col(2) = -G.row(3).transpose();
   B.col(3) = -G.row(2).transpose();
 }
@@ -441,24 +446,19 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   VecV tau = -rnea(model, ws, state.u, zero);
   ws.A = ws.M;
 
-  // Wheel servos: unsaturated damping is taken implicitly (A += dt K_v), saturated torque is constant.
+  // Wheel servos: tau_w = clamp(K_v (w_cmd - w_{k+1}) + I_w, +/- tau_max), solved with the step
+  // (an active set over the six wheels). A servo inside its limit is a stiff implicit damper
+  // (A += dt K_v, as MuJoCo does for joint damping); a saturated one is the constant limit.
+  // Deciding the saturation on w_k instead (explicitly) lets the implicit torque overshoot the
+  // limit and the set toggle every few steps: on the Table 2 slopes, where the loaded middle
+  // wheels need close to the limit, the wheel speeds chattered by +/- 4 rad/s.
   const double kv = p.motor.velocity_gain_Nm_s_per_rad;
   const double tmax = p.motor.torque_limit_Nm;
-  std::array<bool, kNumWheels> saturated{};
-  std::array<double, kNumWheels> saturated_torque{};
-  for (int w = 0; w < kNumWheels; ++w) {
-    const int vi = kWheelV + w;
-    const double t = kv * (commands.wheel_speed_rad_s[w] - state.u(vi)) + state.wheel_servo_integral_Nm[w];
-    if (std::abs(t) <= tmax) {
-      ws.A(vi, vi) += dt_s * kv;
-      tau(vi) += t;
-    } else {
-      saturated[w] = true;
-      saturated_torque[w] = std::copysign(tmax, t);
-      tau(vi) += saturated_torque[w];
-    }
-  }
   for (int b = 0; b < kNumBogies; ++b) tau(kBogieV + b) += state.bogie_torque_Nm[b];
+  // Servo torque of wheel w at the free (unsaturated) value of u.
+  const auto servoTorque = [&](int w, double u_w) {
+    return kv * (commands.wheel_speed_rad_s[w] - u_w) + state.wheel_servo_integral_Nm[w];
+  };
 
   // Contact: F(u_{k+1}) ~ F_k + J G du  =>  A -= dt B J G.
   for (int w = 0; w < kNumWheels; ++w) {
@@ -482,25 +482,56 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
       }
     }
   }
-
-  ws.rhs = dt_s * tau;
-  ws.lu.compute(ws.A);
-  VecV du = ws.lu.solve(ws.rhs);
-  if (!du.allFinite()) return {StepError::kSingularSystem, -1, "A"};
-
-  // Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c * Lambda, Lambda >= 0.
+  // Active set: start from the previous step's saturation (usually right), solve, fix any wheel
+  // whose servo torque violates the limit or whose limit is no longer needed, repeat. Six
+  // wheels, each switch monotone: a handful of passes at most.
+  std::array<int, kNumWheels> sat = state.wheel_servo_saturation;  // -1, 0, +1
+  VecV du = VecV::Zero();
   double tension = 0.0;
-  if (p.winch.enabled) {
-    const Vec3 attach = ws.p_G_m[kBody] + ws.R_G[kBody] * model.winch_attachment_B_m;
-    pointJacobian(model, ws, kBody, attach, ws.J);
-    const VecV crow = ws.J.row(0).transpose();
-    const VecV y = ws.lu.solve(crow);
-    const double schur = crow.dot(y);
-    if (!(schur > 0.0) || !y.allFinite()) return {StepError::kSingularSystem, -1, "winch"};
-    const double impulse = (crow.dot(state.u + du) - p.winch.speed_m_s) / schur;
-    if (impulse > 0.0) {  // otherwise the rope is slack
-      du -= y * impulse;
-      tension = impulse / dt_s;
+  bool settled = false;
+  for (int pass = 0; pass < 2 * kNumWheels + 2 && !settled; ++pass) {
+    MatV& A = ws.S;
+    A = ws.A;
+    ws.rhs = tau;  // everything but the servos
+    for (int w = 0; w < kNumWheels; ++w) {
+      const int vi = kWheelV + w;
+      if (sat[w] == 0) {
+        A(vi, vi) += dt_s * kv;
+        ws.rhs(vi) += servoTorque(w, state.u(vi));
+      } else {
+        ws.rhs(vi) += sat[w] * tmax;
+      }
+    }
+    ws.rhs *= dt_s;
+    ws.lu.compute(A);
+    du = ws.lu.solve(ws.rhs);
+    if (!du.allFinite()) return {StepError::kSingularSystem, -1, "A"};
+    // Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c Lambda, Lambda >= 0
+    // (inside the active-set loop: the rope changes the wheel speeds the servos see).
+    tension = 0.0;
+    if (p.winch.enabled) {
+      const Vec3 attach = ws.p_G_m[kBody] + ws.R_G[kBody] * model.winch_attachment_B_m;
+      pointJacobian(model, ws, kBody, attach, ws.J);
+      const VecV crow = ws.J.row(0).transpose();
+      const VecV y = ws.lu.solve(crow);
+      const double schur = crow.dot(y);
+      if (!(schur > 0.0) || !y.allFinite()) return {StepError::kSingularSystem, -1, "winch"};
+      const double impulse = (crow.dot(state.u + du) - p.winch.speed_m_s) / schur;
+      if (impulse > 0.0) {  // otherwise the rope is slack
+        du -= y * impulse;
+        tension = impulse / dt_s;
+      }
+    }
+    settled = true;
+    for (int w = 0; w < kNumWheels; ++w) {
+      const double t = servoTorque(w, state.u(kWheelV + w) + du(kWheelV + w));
+      if (sat[w] == 0 && std::abs(t) > tmax) {
+        sat[w] = t > 0.0 ? 1 : -1;
+        settled = false;
+      } else if (sat[w] != 0 && t * sat[w] < tmax) {
+        sat[w] = 0;  // the servo can hold the speed within its limit
+        settled = false;
+      }
     }
   }
 
@@ -548,7 +579,9 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
         Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) + Jm * (ws.G[w] * du);
     state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
     const double error = commands.wheel_speed_rad_s[w] - u_next(kWheelV + w);
-    state.wheel_torque_Nm[w] = saturated[w] ? saturated_torque[w] : kv * error + state.wheel_servo_integral_Nm[w];
+    // The torque applied over the step (implicit servo: evaluated at u_{k+1}).
+    state.wheel_torque_Nm[w] = std::clamp(kv * error + state.wheel_servo_integral_Nm[w], -tmax, tmax);
+    state.wheel_servo_saturation[w] = sat[w];
     // Integral with anti-windup: it never exceeds what the motor can deliver.
     state.wheel_servo_integral_Nm[w] = std::clamp(
         state.wheel_servo_integral_Nm[w] + p.motor.integral_gain_Nm_per_rad * dt_s * error, -tmax, tmax);

@@ -152,6 +152,22 @@ TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
   s1.q(5) = qn.y();
   s1.q(6) = qn.z();
   s1.q.tail<9>() += h * s.u.tail<9>();
+  // v_lat is the lateral velocity of the material point at the contact patch (where the
+  // lateral force acts): follow that point of the wheel body from s to s1.
+  std::array<Vec3, kNumWheels> patch1{};
+  std::array<Vec3, kNumWheels> patch0{};
+  updateKinematics(model, ws, s);
+  std::array<Mat3, kNumWheels> R0{};
+  std::array<Vec3, kNumWheels> c0{};
+  for (int w = 0; w < kNumWheels; ++w) {
+    R0[w] = ws.R_G[4 + w];
+    c0[w] = ws.p_G_m[4 + w];
+    patch0[w] = Vec3(c0[w].x(), c0[w].y(), 0.0);
+  }
+  updateKinematics(model, ws, s1);
+  for (int w = 0; w < kNumWheels; ++w) {
+    patch1[w] = ws.p_G_m[4 + w] + ws.R_G[4 + w] * R0[w].transpose() * (patch0[w] - c0[w]);
+  }
   computeWheelKinematics(model, ws, s1, k1);
   for (int w = 0; w < kNumWheels; ++w) {
     const double vx = (k1.position_x_m[w] - k0.position_x_m[w]) / h;
@@ -159,7 +175,8 @@ TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
     const double c = std::cos(k0.heading_rad[w]);
     const double sn = std::sin(k0.heading_rad[w]);
     EXPECT_NEAR(vx * c + vy * sn, k0.v_lon_m_s[w], 1e-5) << "wheel " << w;
-    EXPECT_NEAR(-vx * sn + vy * c, k0.v_lat_m_s[w], 1e-5) << "wheel " << w;
+    const Vec3 vp = (patch1[w] - patch0[w]) / h;
+    EXPECT_NEAR(-vp.x() * sn + vp.y() * c, k0.v_lat_m_s[w], 1e-5) << "wheel " << w;
     EXPECT_NEAR((k1.sinkage_m[w] - k0.sinkage_m[w]) / h, k0.sinkage_rate_m_s[w], 1e-5) << "wheel " << w;
   }
 }

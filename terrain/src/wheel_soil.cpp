@@ -125,31 +125,52 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
                     std::abs(input.lateral_slip),
                     mu,
                     soil.n == 1.0};
-  Sums sums;
   const int np = rule.size();
   // Both regions are integrated in u in [0, 1] with theta quadratic in u, clustered at the end
   // where sigma -> 0 like (distance)^n: for n < 1 this removes the endpoint singularity of the
   // integrand, so the rule converges fast for every exponent (see the convergence test).
-  // Front region [theta_m, theta1]: theta = theta1 - (theta1 - theta_m) u^2.
-  {
-    const double span = theta1 - theta_m;
-    for (int i = 0; i < np; ++i) {
-      const double u = 0.5 * (1.0 + rule.nodes[i]);
-      const double theta = theta1 - span * u * u;
-      f.add(theta, f.pressure(theta), span * u * rule.weights[i], sums);
+  const auto integrate = [&](double tm) {
+    Sums sums;
+    // Front region [theta_m, theta1]: theta = theta1 - (theta1 - theta_m) u^2.
+    {
+      const double span = theta1 - tm;
+      for (int i = 0; i < np; ++i) {
+        const double u = 0.5 * (1.0 + rule.nodes[i]);
+        const double theta = theta1 - span * u * u;
+        f.add(theta, f.pressure(theta), span * u * rule.weights[i], sums);
+      }
     }
-  }
-  // Rear region [theta2, theta_m]: Wong–Reece mapping onto an equivalent front angle,
-  // theta = theta2 + (theta_m - theta2) u^2.
-  if (theta_m > theta2) {
-    const double span = theta_m - theta2;
-    const double map = (theta1 - theta_m) / span;
-    for (int i = 0; i < np; ++i) {
-      const double u = 0.5 * (1.0 + rule.nodes[i]);
-      const double theta = theta2 + span * u * u;
-      const double theta_eq = theta1 - (theta - theta2) * map;
-      f.add(theta, f.pressure(theta_eq), span * u * rule.weights[i], sums);
+    // Rear region [theta2, theta_m]: Wong–Reece mapping onto an equivalent front angle,
+    // theta = theta2 + (theta_m - theta2) u^2.
+    if (tm > theta2) {
+      const double span = tm - theta2;
+      const double map = (theta1 - tm) / span;
+      for (int i = 0; i < np; ++i) {
+        const double u = 0.5 * (1.0 + rule.nodes[i]);
+        const double theta = theta2 + span * u * u;
+        const double theta_eq = theta1 - (theta - theta2) * map;
+        f.add(theta, f.pressure(theta_eq), span * u * rule.weights[i], sums);
+      }
     }
+    return sums;
+  };
+  Sums sums = integrate(theta_m);
+  // The maximum-stress angle moves with slip (theta_m = (c1 + c2 s) theta1): at fixed sinkage
+  // this is what makes F_n and, at high slip, F_D fall as slip rises. Its share of the slip
+  // derivatives is taken by a one-sided difference in theta_m (the stresses are smooth in it)
+  // so the interface Jacobian has the right sign; without it dF_n/ds came out positive where
+  // the true value is strongly negative, and the slope runs chattered.
+  const double dtm_ds = travel * model.c2 * theta1;
+  const bool tm_free = (model.c1 + model.c2 * s) * theta1 > theta2_rolling &&
+                       (model.c1 + model.c2 * s) * theta1 < theta1;
+  if (dtm_ds != 0.0 && tm_free) {
+    const double h = 1e-6 * std::max(theta1, 1e-3);
+    const double tm_h = theta_m + h <= theta1 ? theta_m + h : theta_m - h;
+    const Sums shifted = integrate(tm_h);
+    const double scale = dtm_ds / (tm_h - theta_m);
+    sums.d_drawbar += (shifted.drawbar - sums.drawbar) * scale;
+    sums.d_normal += (shifted.normal - sums.normal) * scale;
+    sums.d_torque += (shifted.torque - sums.torque) * scale;
   }
   const double rb = r * b;
   out.drawbar_pull_N = rb * sums.drawbar;

@@ -62,7 +62,9 @@ struct MotorParams {
   /// (a geared motor's speed loop: zero steady-state speed error, holds a wheel on a slope).
   double velocity_gain_Nm_s_per_rad = 200.0;  ///< K_v; 0 makes the wheels passive
   double integral_gain_Nm_per_rad = 2000.0;   ///< K_i; 0 gives a pure damping servo
-  double torque_limit_Nm = 40.0;              ///< |torque| limit (also bounds the integral)
+  /// |torque| limit (also bounds the integral). 100 N m: on the Table 2 slopes at the study's
+  /// 87 % slip a middle wheel carrying ~500 N needs ~50 N m; 40 N m stalled it.
+  double torque_limit_Nm = 100.0;
   /// Throws std::invalid_argument naming the field, value and allowed range.
   void validate() const;
 };

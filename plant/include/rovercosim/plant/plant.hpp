@@ -117,6 +117,7 @@ struct PlantState {
   std::array<WheelContactInput, kNumWheels> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
   std::array<double, kNumWheels> wheel_torque_Nm{};   ///< servo torques applied over the last step
   std::array<double, kNumWheels> wheel_servo_integral_Nm{};  ///< integral part of each wheel servo
+  std::array<int, kNumWheels> wheel_servo_saturation{};  ///< servo at its limit over the last step: -1, 0, +1 (active-set start)
   double winch_tension_N = 0.0;                       ///< rope tension over the last step
   std::mt19937_64 rng;                                ///< sensor-noise generator
   double time_s = 0.0;                                ///< simulation time
@@ -133,7 +134,8 @@ struct PlantWorkspace {
   std::array<spatial::Mat6, kNumBodies> Ic{};      ///< composite inertias (CRBA)
   std::array<spatial::Vec6, kNumBodies> v{}, a{}, f{};  ///< RNEA velocities, accelerations, forces
   MatV M = MatV::Zero();                           ///< mass matrix
-  MatV A = MatV::Zero();                           ///< step system matrix
+  MatV A = MatV::Zero();                           ///< step system matrix without the wheel servos
+  MatV S = MatV::Zero();                           ///< step system matrix with the servos of the active set
   VecV bias = VecV::Zero();                        ///< C(q, u) + g(q)
   VecV rhs = VecV::Zero();                         ///< step right-hand side
   std::array<Eigen::Matrix<double, 4, kNv>, kNumWheels> G{};   ///< wheel kinematic maps w = G u

@@ -56,8 +56,8 @@ struct WheelSoilForces {
   double entry_angle_rad = 0.0;     ///< theta1
   double exit_angle_rad = 0.0;      ///< theta2 (<= 0)
   double max_stress_angle_rad = 0.0;///< theta_m
-  // Partial derivatives used as the co-simulation interface Jacobian. The shift of theta_m with
-  // slip is left out of the slip derivatives (it only matters for the step's stability).
+  // Partial derivatives used as the co-simulation interface Jacobian. The slip derivatives are
+  // total at fixed sinkage: they include the shift of theta_m with slip (which gives dF_n/ds < 0).
   double d_drawbar_d_slip = 0.0;    ///< dF_D/ds [N]
   double d_normal_d_slip = 0.0;     ///< dF_n/ds [N]
   double d_torque_d_slip = 0.0;     ///< dT_r/ds [N m]
