@@ -233,7 +233,8 @@ void messageFromJsonText(const std::string& text, pb::Message& message, const st
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double range (e.g. 1e400).
     fail(path, std::string("malformed JSON: ") + e.what());
   }
   messageFromJson(json, message, path);
