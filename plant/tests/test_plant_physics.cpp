@@ -384,11 +384,30 @@ TEST(Actuators, BogieTorqueFollowsFirstOrderLagAndLimit) {
 
 TEST(Actuators, WheelServoSaturatesAtTorqueLimit) {
   PlantParams params;
+  params.motor.torque_limit_Nm = 40.0;
   StandInSim sim(params);
-  sim.commands.wheel_speed_rad_s.fill(5.0);  // K_v * 5 = 250 N m > 40 N m
+  sim.commands.wheel_speed_rad_s.fill(5.0);  // K_v * 5 = 1000 N m > 40 N m
   ASSERT_TRUE(sim.run(1, kDt).ok());
   for (int w = 0; w < kNumWheels; ++w) EXPECT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 40.0 + 1e-12);
   EXPECT_NEAR(std::abs(sim.state.wheel_torque_Nm[0]), 40.0, 1e-12);
+}
+
+TEST(Actuators, ImplicitServoNeverExceedsItsLimitAndLeavesItWhenNotNeeded) {
+  // Command steps that the servo meets within one step only by overshooting the limit if the
+  // saturation were decided on the old speed: the active set keeps |torque| <= limit every step
+  // and the wheels end at the command, unsaturated.
+  PlantParams params;
+  params.motor.torque_limit_Nm = 5.0;
+  StandInSim sim(params);
+  sim.commands.wheel_speed_rad_s.fill(0.4);
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_TRUE(sim.run(1, kDt).ok());
+    for (int w = 0; w < kNumWheels; ++w) ASSERT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 5.0 + 1e-12);
+  }
+  for (int w = 0; w < kNumWheels; ++w) {
+    EXPECT_NEAR(sim.state.u(kWheelV + w), 0.4, 0.05) << "wheel " << w;
+    EXPECT_EQ(sim.state.wheel_servo_saturation[w], 0) << "wheel " << w;
+  }
 }
 
 }  // namespace
