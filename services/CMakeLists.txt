@@ -40,11 +40,15 @@ add_executable(rovercosim
   cli/cmd_reproduce.cpp
   src/reproduce.cpp
   cli/cmd_node.cpp
+  cli/cmd_telemetry.cpp
+  cli/cmd_replay.cpp
 )
 target_compile_definitions(rovercosim PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rovercosim PRIVATE
   rovercosim::distributed rovercosim::runtime rovercosim::services_core rovercosim::terrain rovercosim::controller rovercosim::scenario_proto
   nlohmann_json::nlohmann_json CLI11::CLI11 rovercosim_warnings)
+# telemetry/replay commands: recordings and DDS replay.
+target_link_libraries(rovercosim PRIVATE rovercosim::telemetry rovercosim::transport)
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)

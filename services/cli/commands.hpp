@@ -32,6 +32,8 @@ void registerRun(CLI::App& app, Action& action);
 void registerMaxSlope(CLI::App& app, Action& action);
 void registerSweep(CLI::App& app, Action& action);
 void registerReproduce(CLI::App& app, Action& action);
+void registerTelemetry(CLI::App& app, Action& action);
+void registerReplay(CLI::App& app, Action& action);
 void registerNode(CLI::App& app, Action& action);
 
 }  // namespace rovercosim::cli

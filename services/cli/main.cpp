@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   registerSweep(app, action);
   registerReproduce(app, action);
   registerOptimizeLoad(app, action);
+  registerTelemetry(app, action);
+  registerReplay(app, action);
   registerNode(app, action);
   try {
     app.parse(argc, argv);

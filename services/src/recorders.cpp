@@ -1,16 +1,79 @@
 #include "rovercosim/services/recorders.hpp"
 
 #include <filesystem>
+#include <iostream>
+
+#include "rovercosim/logger/plots.hpp"
+#include "rovercosim/logger/telemetry.hpp"
 
 namespace rovercosim::services {
+namespace {
 
-std::vector<std::unique_ptr<StepSink>> makeRecorders(const RunSetup& /*setup*/, const std::string& out_dir,
+namespace fs = std::filesystem;
+
+// StepSink face of the logger's MCAP recorder (logger/ does not depend on the runtime).
+class McapSink final : public StepSink {
+ public:
+  McapSink(const std::string& path, const logger::RunHeaderInfo& header) : recorder_(path, header) {}
+  void onStep(const logger::StepRecord& record) override { recorder_.onStep(record); }
+  void close() override { recorder_.close(); }
+
+ private:
+  logger::McapRecorder recorder_;
+};
+
+logger::RunHeaderInfo headerOf(const RunSetup& setup, const RecorderOptions& options) {
+  logger::RunHeaderInfo h;
+  h.run_id = setup.run_id;
+  h.scenario_name = setup.scenario_name;
+  h.scenario_json = setup.scenario_json;
+  h.vendors = options.vendors;
+  h.mode = options.mode;
+  h.total_steps = setup.total_steps;
+  h.summary = setup.summary;
+  return h;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
                                                      const RecorderOptions& options) {
   std::vector<std::unique_ptr<StepSink>> sinks;
-  if (options.csv) sinks.push_back(makeCsvSink((std::filesystem::path(out_dir) / "timeseries.csv").string()));
+  if (options.csv) sinks.push_back(makeCsvSink((fs::path(out_dir) / "timeseries.csv").string()));
+  if (options.mcap) {
+    sinks.push_back(std::make_unique<McapSink>((fs::path(out_dir) / kTelemetryFileName).string(),
+                                               headerOf(setup, options)));
+  }
   return sinks;
 }
 
-void writeRunOutputs(const RunSetup& /*setup*/, const std::string& /*out_dir*/, const RecorderOptions& /*options*/) {}
+void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const RecorderOptions& options) {
+  if (!options.plots) return;
+  try {
+    const fs::path recording = fs::path(out_dir) / kTelemetryFileName;
+    if (!options.mcap || !fs::exists(recording)) {
+      std::cerr << "plots: skipped, they are drawn from " << recording.string() << " (not recorded)\n";
+      return;
+    }
+    if (logger::findGnuplot().empty()) {
+      std::cerr << "plots: skipped, gnuplot not found on PATH (apt-get install gnuplot-nox)\n";
+      return;
+    }
+    const logger::Recording rec = logger::readRecording(recording.string());
+    if (rec.steps.empty()) {
+      std::cerr << "plots: skipped, " << recording.string() << " holds no complete step\n";
+      return;
+    }
+    logger::PlotInput input;
+    input.label = setup.scenario_name;
+    input.steps = &rec.steps;
+    input.summary = logger::summarizeRecording(rec, logger::summaryConfigOf(rec));
+    const auto files = logger::writeStandardPlots({input}, (fs::path(out_dir) / kPlotsDirName).string());
+    std::cerr << "plots: wrote " << files.size() << " files into " << (fs::path(out_dir) / kPlotsDirName).string()
+              << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "plots: not written: " << e.what() << '\n';
+  }
+}
 
 }  // namespace rovercosim::services

@@ -12,12 +12,19 @@
 
 namespace rovercosim::services {
 
+/// Which recorders a run uses, and what its run header says about it.
 struct RecorderOptions {
   bool csv = true;    ///< DIR/timeseries.csv
   bool mcap = true;   ///< DIR/telemetry.mcap
-  bool plots = true;  ///< standard plots after the run
+  bool plots = true;  ///< standard plots after the run (DIR/plots/*.png, *.svg; needs mcap)
   std::string vendors = "memory";  ///< recorded in the run header
+  std::string mode = "monolithic"; ///< recorded in the run header
 };
+
+/// File name of the MCAP recording inside a run's output directory.
+inline constexpr const char* kTelemetryFileName = "telemetry.mcap";
+/// Sub-directory of a run's output directory holding the standard plots.
+inline constexpr const char* kPlotsDirName = "plots";
 
 /// The sinks the logger feeds for a run writing into `out_dir`.
 std::vector<std::unique_ptr<StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,

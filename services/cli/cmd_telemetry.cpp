@@ -1,0 +1,328 @@
+// `rovercosim telemetry info|summary|export|plot|compare` (SPEC.md §4, §5): analysis of MCAP
+// recordings written by `run`. Bad input (missing file, not a recording, bad option) exits 2
+// naming it; `compare` exits 1 when a signal differs by more than the tolerance.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "rovercosim/logger/plots.hpp"
+#include "rovercosim/logger/telemetry.hpp"
+
+namespace rovercosim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace rl = rovercosim::logger;
+
+rl::Recording load(const std::string& path, const std::string& what) {
+  if (!fs::is_regular_file(path)) throw UsageError(what + ": no such file: " + path);
+  try {
+    return rl::readRecording(path);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(what + ": " + e.what());
+  }
+}
+
+std::string cutNote(const rl::Recording& rec) {
+  std::ostringstream s;
+  s << "file was cut (incomplete recording): readable up to byte " << rec.file.stop_offset << ", "
+    << rec.steps.size() << " complete steps";
+  if (!rec.steps.empty()) s << " up to t = " << rec.steps.back().kinematics.time_s << " s";
+  return s.str();
+}
+
+// ---- info ---------------------------------------------------------------------------------
+int runInfo(const std::string& file, bool json) {
+  const rl::Recording rec = load(file, "FILE");
+  const double duration_s = static_cast<double>(rec.last_log_time_ns - rec.first_log_time_ns) * 1e-9;
+  nlohmann::json j;
+  j["file"] = file;
+  j["file_size_bytes"] = fs::file_size(file);
+  j["truncated"] = rec.file.truncated;
+  j["readable_up_to_byte"] = rec.file.stop_offset;
+  j["complete_steps"] = rec.steps.size();
+  j["partial_steps"] = rec.partial_steps;
+  j["duration_s"] = duration_s;
+  j["chunks"] = rec.file.chunk_count;
+  j["problems"] = rec.file.problems;
+  nlohmann::json schemas = nlohmann::json::array();
+  for (const auto& [id, s] : rec.file.schemas) {
+    schemas.push_back({{"id", id}, {"name", s.name}, {"encoding", s.encoding}, {"bytes", s.data.size()}});
+  }
+  j["schemas"] = schemas;
+  nlohmann::json channels = nlohmann::json::array();
+  for (const auto& [id, c] : rec.file.channels) {
+    const auto it = rec.messages_per_topic.find(c.topic);
+    const std::uint64_t n = it == rec.messages_per_topic.end() ? 0 : it->second;
+    const auto schema = rec.file.schemas.find(c.schema_id);
+    channels.push_back({{"id", id},
+                        {"topic", c.topic},
+                        {"encoding", c.message_encoding},
+                        {"schema", schema == rec.file.schemas.end() ? "" : schema->second.name},
+                        {"messages", n}});
+  }
+  j["channels"] = channels;
+  if (rec.has_header) {
+    j["run"] = {{"run_id", std::to_string(rec.header.run_id)}, {"scenario", rec.header.scenario_name},
+                {"software_version", rec.header.software_version}, {"vendors", rec.header.vendors},
+                {"mode", rec.header.mode}, {"start_time_unix_ns", rec.header.start_time_unix_ns},
+                {"total_steps", rec.header.total_steps}, {"dt_s", rec.header.summary.dt_s}};
+  }
+  if (json) {
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  std::cout << file << ": " << fs::file_size(file) << " bytes, " << rec.file.chunk_count << " chunks\n";
+  if (rec.has_header) {
+    std::cout << "run " << rec.header.run_id << " scenario '" << rec.header.scenario_name << "' ("
+              << rec.header.mode << ", " << rec.header.vendors << ", rovercosim " << rec.header.software_version
+              << "), " << rec.header.total_steps << " steps of " << rec.header.summary.dt_s << " s configured\n";
+  } else {
+    std::cout << "no run header\n";
+  }
+  std::cout << "steps: " << rec.steps.size() << " complete";
+  if (rec.partial_steps) std::cout << ", " << rec.partial_steps << " partial";
+  std::cout << "; duration " << duration_s << " s (log time " << rec.first_log_time_ns * 1e-9 << " .. "
+            << rec.last_log_time_ns * 1e-9 << " s)\n";
+  std::cout << "channels:\n";
+  for (const auto& c : channels) {
+    std::cout << "  " << std::setw(2) << c["id"].get<int>() << "  " << std::left << std::setw(32)
+              << c["topic"].get<std::string>() << std::setw(38) << c["schema"].get<std::string>() << std::right
+              << c["messages"].get<std::uint64_t>() << " messages\n";
+  }
+  std::cout << "schemas:\n";
+  for (const auto& s : schemas) {
+    std::cout << "  " << std::setw(2) << s["id"].get<int>() << "  " << s["name"].get<std::string>() << " ("
+              << s["encoding"].get<std::string>() << ", " << s["bytes"].get<std::size_t>() << " bytes)\n";
+  }
+  if (rec.file.truncated) {
+    std::cout << cutNote(rec) << '\n';
+  } else {
+    std::cout << "file is complete (footer and summary present)\n";
+  }
+  for (const auto& p : rec.file.problems) std::cout << "note: " << p << '\n';
+  return kExitOk;
+}
+
+// ---- summary ------------------------------------------------------------------------------
+struct SummaryCliOptions {
+  std::string file;
+  double start_s = NAN, end_s = NAN;
+  bool json = false;
+};
+
+int runSummary(const SummaryCliOptions& o) {
+  const rl::Recording rec = load(o.file, "FILE");
+  rl::SummaryConfig config = rl::summaryConfigOf(rec);
+  if (!std::isnan(o.start_s)) config.steady_start_s = o.start_s;
+  if (!std::isnan(o.end_s)) config.steady_end_s = o.end_s;
+  if (!std::isfinite(config.steady_start_s) || !std::isfinite(config.steady_end_s) ||
+      !(config.steady_start_s < config.steady_end_s)) {
+    throw UsageError("--start/--end: need START < END (s), got " + std::to_string(config.steady_start_s) +
+                     " .. " + std::to_string(config.steady_end_s));
+  }
+  const rl::RunSummary s = rl::summarizeRecording(rec, config);
+  nlohmann::json j = rl::summaryToJson(s);
+  j["status"] = rec.file.truncated ? "truncated" : "completed";
+  if (rec.has_header) {
+    j["scenario"] = rec.header.scenario_name;
+    j["run_id"] = std::to_string(rec.header.run_id);
+    j["dt_s"] = config.dt_s;
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << "steady-state window " << s.steady_start_s << " .. " << s.steady_end_s << " s (" << s.steady_samples
+              << " samples of " << s.steps << " steps)\n"
+              << "eta = " << s.nfd_N << " N (sample form " << s.nfd_sample_N << " N)\n"
+              << "mean slip = " << s.mean_slip << ", rover slip = " << s.rover_slip << "\n"
+              << "drawbar pull = " << s.drawbar_pull_N << " N, winch tension = " << s.winch_tension_N << " N\n"
+              << "body speed = " << s.body_speed_m_s << " m/s\n"
+              << "wheel normal forces (FL FR ML MR RL RR) [N]:";
+    for (double f : s.wheel_normal_forces_N) std::cout << ' ' << f;
+    std::cout << '\n';
+    if (rec.file.truncated) std::cout << cutNote(rec) << '\n';
+  }
+  return kExitOk;
+}
+
+// ---- export -------------------------------------------------------------------------------
+int runExport(const std::string& file, const std::string& csv) {
+  if (csv.empty()) throw UsageError("--csv: output file required");
+  const rl::Recording rec = load(file, "FILE");
+  std::ofstream out(csv);
+  if (!out) throw UsageError("--csv: cannot write " + csv);
+  rl::writeCsvHeader(out);
+  for (const auto& r : rec.steps) rl::writeCsvRow(out, r);
+  out.close();
+  if (!out) throw std::runtime_error(csv + ": write failed");
+  std::cerr << "export: " << rec.steps.size() << " steps, " << rl::signalNames().size() << " columns -> " << csv
+            << '\n';
+  if (rec.file.truncated) std::cerr << "export: " << cutNote(rec) << '\n';
+  return kExitOk;
+}
+
+// ---- plot ---------------------------------------------------------------------------------
+int runPlot(const std::vector<std::string>& files, const std::string& out_dir, const std::string& format) {
+  if (files.empty()) throw UsageError("FILE: at least one recording required");
+  rl::PlotParams params;
+  params.png = format == "png" || format == "both";
+  params.svg = format == "svg" || format == "both";
+  if (!params.png && !params.svg) throw UsageError("--format " + format + ": allowed png, svg, both");
+  std::vector<rl::Recording> recs;
+  recs.reserve(files.size());
+  for (const auto& f : files) {
+    recs.push_back(load(f, "FILE"));
+    if (recs.back().steps.empty()) throw UsageError("FILE: " + f + " holds no complete step");
+  }
+  std::vector<rl::PlotInput> inputs;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    rl::PlotInput in;
+    const auto& rec = recs[i];
+    in.label = rec.has_header && !rec.header.scenario_name.empty() ? rec.header.scenario_name
+                                                                    : fs::path(files[i]).stem().string();
+    // Same scenario twice: the file name tells them apart.
+    for (std::size_t k = 0; k < i; ++k) {
+      if (inputs[k].label == in.label) in.label += " (" + fs::path(files[i]).parent_path().filename().string() + ")";
+    }
+    in.steps = &rec.steps;
+    in.summary = rl::summarizeRecording(rec, rl::summaryConfigOf(rec));
+    inputs.push_back(in);
+  }
+  if (rl::findGnuplot().empty()) {
+    std::cerr << "error: gnuplot not found on PATH (apt-get install gnuplot-nox)\n";
+    return kExitFailure;
+  }
+  const auto written = rl::writeStandardPlots(inputs, out_dir, params);
+  for (const auto& w : written) std::cout << w << '\n';
+  return kExitOk;
+}
+
+// ---- compare ------------------------------------------------------------------------------
+struct CompareCliOptions {
+  std::string a, b;
+  double tolerance = 0.0;
+  bool json = false;
+};
+
+int runCompare(const CompareCliOptions& o) {
+  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance)) {
+    throw UsageError("--tolerance " + std::to_string(o.tolerance) + ": must be a finite value >= 0");
+  }
+  const rl::Recording a = load(o.a, "A");
+  const rl::Recording b = load(o.b, "B");
+  const auto& names = rl::signalNames();
+  std::vector<double> max_diff(names.size(), 0.0);
+  std::vector<std::uint64_t> at_step(names.size(), 0);
+  std::vector<double> va, vb;
+  const std::size_t n = std::min(a.steps.size(), b.steps.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    rl::signalValues(a.steps[k], va);
+    rl::signalValues(b.steps[k], vb);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      // NaN on one side only counts as an infinite difference; NaN on both as equal.
+      double d = std::abs(va[i] - vb[i]);
+      if (std::isnan(d)) d = (std::isnan(va[i]) && std::isnan(vb[i])) ? 0.0 : INFINITY;
+      if (d > max_diff[i]) {
+        max_diff[i] = d;
+        at_step[i] = a.steps[k].kinematics.step;
+      }
+    }
+  }
+  const bool same_length = a.steps.size() == b.steps.size();
+  std::size_t over = 0;
+  nlohmann::json signals = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const bool bad = max_diff[i] > o.tolerance;
+    over += bad ? 1 : 0;
+    signals[names[i]] = {{"max_abs_diff", std::isinf(max_diff[i]) ? nlohmann::json("inf") : nlohmann::json(max_diff[i])},
+                         {"at_step", at_step[i]},
+                         {"exceeds", bad}};
+  }
+  const bool equal = over == 0 && same_length;
+  if (o.json) {
+    nlohmann::json j{{"a", o.a},
+                     {"b", o.b},
+                     {"tolerance", o.tolerance},
+                     {"steps_a", a.steps.size()},
+                     {"steps_b", b.steps.size()},
+                     {"compared_steps", n},
+                     {"signals_over_tolerance", over},
+                     {"within_tolerance", equal},
+                     {"signals", signals}};
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << "compared " << n << " steps (A " << a.steps.size() << ", B " << b.steps.size() << "), "
+              << names.size() << " signals, tolerance " << o.tolerance << '\n';
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (max_diff[i] > o.tolerance) {
+        std::cout << "  " << std::left << std::setw(24) << names[i] << std::right << " max |A-B| = " << max_diff[i]
+                  << " at step " << at_step[i] << '\n';
+      }
+    }
+    if (!same_length) std::cout << "step counts differ\n";
+    std::cout << (equal ? "within tolerance\n" : std::to_string(over) + " signal(s) past tolerance\n");
+  }
+  return equal ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void registerTelemetry(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("telemetry", "Analyse MCAP recordings (DIR/telemetry.mcap of `run`)");
+  cmd->require_subcommand(1);
+
+  auto info_file = std::make_shared<std::string>();
+  auto info_json = std::make_shared<bool>(false);
+  auto* info = cmd->add_subcommand("info", "Channels, schemas, message counts, duration; says if the file was cut");
+  info->add_option("FILE", *info_file, "MCAP recording")->required();
+  info->add_flag("--json", *info_json, "Print as JSON");
+  info->callback([info_file, info_json, &action] { action = [=] { return runInfo(*info_file, *info_json); }; });
+
+  auto so = std::make_shared<SummaryCliOptions>();
+  auto* summary = cmd->add_subcommand("summary", "Steady-state statistics (the numbers of summary.json)");
+  summary->add_option("FILE", so->file, "MCAP recording")->required();
+  summary->add_option("--start", so->start_s, "Window start, simulation time [s] (default: the run's)");
+  summary->add_option("--end", so->end_s, "Window end, simulation time [s] (default: the run's)");
+  summary->add_flag("--json", so->json, "Print the summary.json keys as JSON");
+  summary->callback([so, &action] { action = [so] { return runSummary(*so); }; });
+
+  auto ef = std::make_shared<std::string>();
+  auto ecsv = std::make_shared<std::string>();
+  auto* exp = cmd->add_subcommand("export", "Wide per-step table, the columns of timeseries.csv (docs/telemetry.md)");
+  exp->add_option("FILE", *ef, "MCAP recording")->required();
+  exp->add_option("--csv", *ecsv, "Output CSV file")->required();
+  exp->callback([ef, ecsv, &action] { action = [=] { return runExport(*ef, *ecsv); }; });
+
+  auto pfiles = std::make_shared<std::vector<std::string>>();
+  auto pout = std::make_shared<std::string>("plots");
+  auto pformat = std::make_shared<std::string>("both");
+  auto* plot = cmd->add_subcommand("plot", "Standard plots (gnuplot); with several files also drawbar pull vs eta");
+  plot->add_option("FILE", *pfiles, "MCAP recordings")->required();
+  plot->add_option("--out", *pout, "Output directory")->capture_default_str();
+  plot->add_option("--format", *pformat, "png, svg or both")
+      ->check(CLI::IsMember({"png", "svg", "both"}))
+      ->capture_default_str();
+  plot->callback([=, &action] { action = [=] { return runPlot(*pfiles, *pout, *pformat); }; });
+
+  auto co = std::make_shared<CompareCliOptions>();
+  auto* compare = cmd->add_subcommand("compare", "Max abs difference per signal; exit 1 past --tolerance");
+  compare->add_option("A", co->a, "First recording")->required();
+  compare->add_option("B", co->b, "Second recording")->required();
+  compare->add_option("--tolerance", co->tolerance, "Largest acceptable abs difference, any signal (SI units)")
+      ->capture_default_str();
+  compare->add_flag("--json", co->json, "Print per-signal differences as JSON");
+  compare->callback([co, &action] { action = [co] { return runCompare(*co); }; });
+}
+
+}  // namespace rovercosim::cli
