@@ -74,7 +74,7 @@ struct WheelKinematics {
   WheelArray position_y_m{};
   WheelArray heading_rad{};        ///< direction of the wheel's longitudinal axis about z
   WheelArray v_lon_m_s{};          ///< wheel-centre velocity along the wheel's longitudinal axis
-  WheelArray v_lat_m_s{};          ///< ... along its lateral (axle, projected) axis
+  WheelArray v_lat_m_s{};          ///< contact-patch velocity along the lateral (axle, projected) axis
   WheelArray omega_rad_s{};        ///< absolute spin rate about the axle, positive forward
   WheelArray sinkage_m{};          ///< depth of the lowest rim point below the soil surface
   WheelArray sinkage_rate_m_s{};   ///< d(sinkage)/dt
