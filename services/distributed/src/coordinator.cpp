@@ -99,6 +99,10 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
   while (!ended && !stopRequested().load()) {
     status_reader->waitForData(20ms);
     drain();
+    // A lost node can stall its peers' writes (and so their heartbeats) soon after: blame the
+    // one that went silent first.
+    const Seen* lost = nullptr;
+    Role lost_role = Role::kPlant;
     for (Role role : kRequired) {
       const Seen& r = seen[static_cast<int>(role)];
       if (r.any && r.state == NodeState::kFailed) {
@@ -107,12 +111,16 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
         ended = true;
         break;
       }
-      if (started && secondsSince(r.last) > o.heartbeat_timeout_s) {
-        abort(role, roleName(role) + " lost: no heartbeat for " + fmt(secondsSince(r.last)) + " s (last at its step " +
-                        std::to_string(r.step) + "; plant at step " + std::to_string(plant.step) + ")");
-        ended = true;
-        break;
+      if (started && secondsSince(r.last) > o.heartbeat_timeout_s && (!lost || r.last < lost->last)) {
+        lost = &r;
+        lost_role = role;
       }
+    }
+    if (!ended && lost) {
+      abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(secondsSince(lost->last)) +
+                           " s (last at its step " + std::to_string(lost->step) + "; plant at step " +
+                           std::to_string(plant.step) + ")");
+      ended = true;
     }
     if (ended) break;
     if (!started) {
@@ -202,7 +210,7 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
     c.reason = out.failed_node + ": " + out.reason;
     control_writer->write(c);
   }
-  const auto ack_deadline = Clock::now() + (out.completed ? 10s : 1s);
+  const auto ack_deadline = Clock::now() + (out.completed ? 10s : 500ms);
   while (logger_alive && !logger.report.summary_written && Clock::now() < ack_deadline) {
     status_reader->waitForData(20ms);
     drain();

@@ -197,6 +197,7 @@ int launchDistributed(const LaunchOptions& o) {
   std::string launcher_reason;
   Role early_role = Role::kCoordinator;
   std::optional<Clock::time_point> node_died_at;
+  std::optional<Clock::time_point> result_seen_at;
   while (true) {
     std::this_thread::sleep_for(10ms);
     reap(false);
@@ -219,6 +220,24 @@ int launchDistributed(const LaunchOptions& o) {
         reap(false);
       }
       endAll(500ms);
+      break;
+    }
+    // result.json is the coordinator's last act before its (DDS) teardown, which can linger on
+    // writers whose readers died: once it is there, the run is over.
+    if (!result_seen_at && std::filesystem::exists(out / "result.json")) result_seen_at = Clock::now();
+    if (result_seen_at && Clock::now() - *result_seen_at > 1s) {
+      std::ifstream in(out / "result.json");
+      const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+      exit_code = r.is_object() && r.value("status", std::string()) == "completed" ? 0 : 1;
+      if (exit_code == 0) {  // completed: the logger may still be drawing plots
+        for (auto until = Clock::now() + 60s; anyRunning() && Clock::now() < until && !g_interrupted;) {
+          std::this_thread::sleep_for(10ms);
+          reap(false);
+          if (!coordinator.running) break;
+        }
+        if (!coordinator.running) continue;  // the normal path above takes it from here
+      }
+      endAll(300ms);
       break;
     }
     if (!node_died_at) {
