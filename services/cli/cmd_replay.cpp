@@ -29,7 +29,7 @@ struct ReplayCliOptions {
   std::string rate = "1.0";
   std::vector<std::string> topics{"sensors"};
   double wait_readers_s = 10.0;
-  double linger_s = 1.0;
+  double linger_s = 4.0;  // > Fast DDS default heartbeat period (3 s): resends can finish
 };
 
 // Short topic names accepted by --topics, and the recorded topic each one is.
