@@ -20,6 +20,7 @@ packages=(
   gnuplot-nox                        # plots (PNG, SVG)
   nodejs                             # MCAP conformance test with the official @mcap/core reader
   iproute2 nftables procps psmisc    # network-namespace test bed, packet loss, process tools
+  clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
 )
 
 missing=()
