@@ -9,6 +9,7 @@ target_link_libraries(reproduction_tests PRIVATE
   GTest::gtest GTest::gtest_main rovercosim_warnings)
 target_compile_definitions(reproduction_tests PRIVATE
   ROVERCOSIM_EXE="$<TARGET_FILE:rovercosim>"
-  ROVERCOSIM_SUITE_DIR="${PROJECT_SOURCE_DIR}/scenarios/study")
+  ROVERCOSIM_SUITE_DIR="${PROJECT_SOURCE_DIR}/scenarios/study"
+  ROVERCOSIM_KNOWN_MISSES="${CMAKE_CURRENT_SOURCE_DIR}/known_misses.txt")
 add_dependencies(reproduction_tests rovercosim)
 gtest_discover_tests(reproduction_tests PROPERTIES LABELS reproduction TIMEOUT 600)

@@ -146,6 +146,7 @@ struct LoggerAdapter {
     RecorderOptions rec;
     rec.csv = o.csv;
     rec.vendors = t.vendor();
+    rec.mode = "distributed";
     for (auto& sink : makeRecorders(s, o.out_dir, rec)) node.addSink(std::move(sink));
   }
   std::uint64_t step() const { return node.stepsRecorded(); }
@@ -214,6 +215,7 @@ End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Rea
     RecorderOptions rec;
     rec.csv = o.csv;
     rec.vendors = outcome.vendors;
+    rec.mode = "distributed";
     writeRunOutputs(setup, o.out_dir, rec);
   }
   return end;
