@@ -196,6 +196,7 @@ int launchDistributed(const LaunchOptions& o) {
   int exit_code = 1;
   std::string launcher_reason;
   Role early_role = Role::kCoordinator;
+  bool early_signaled = false;  // the first node process to end was killed by a signal
   std::optional<Clock::time_point> node_died_at;
   std::optional<Clock::time_point> result_seen_at;
   while (true) {
@@ -245,6 +246,7 @@ int launchDistributed(const LaunchOptions& o) {
         if (!c.running && &c != &coordinator) {
           node_died_at = Clock::now();
           early_role = c.role;
+          early_signaled = WIFSIGNALED(c.status);
           launcher_reason = roleName(c.role) + " process " + describeExit(c.status);
         }
       }
@@ -270,7 +272,9 @@ int launchDistributed(const LaunchOptions& o) {
   const bool coordinator_died = !launcher_reason.empty() && early_role == Role::kCoordinator;
   if (exit_code != 0) {
     j["status"] = "aborted";
-    if (coordinator_died || !j.contains("failed_node") || j["failed_node"] == "") {
+    // A node process killed by a signal is the one that failed, whatever the coordinator
+    // guessed from heartbeats: a dead peer can stall the others' heartbeats too.
+    if (coordinator_died || early_signaled || !j.contains("failed_node") || j["failed_node"] == "") {
       j["failed_node"] = roleName(early_role);
       j["reason"] = launcher_reason.empty() ? std::string("run ended without a result") : launcher_reason;
     }
