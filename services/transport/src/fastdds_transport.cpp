@@ -11,8 +11,10 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -73,11 +75,72 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
   }
 }
 
+// --- Opt-in loss injection for tests (Fast DDS test_UDPv4Transport). Every variable unset:
+// no effect at all. Any of them set: the participant's only transport is test_UDPv4Transport,
+// which drops that percentage of the RTPS submessages of each kind it sends (reliable QoS has to
+// repair them; the result must not change).
+struct LossInjection {
+  bool enabled = false;
+  uint8_t data_pct = 0;       ///< DATA submessages (user and discovery data), %
+  uint8_t data_frag_pct = 0;  ///< DATA_FRAG submessages, %
+  uint8_t heartbeat_pct = 0;  ///< HEARTBEAT submessages, %
+  uint8_t acknack_pct = 0;    ///< ACKNACK submessages, %
+  uint8_t gap_pct = 0;        ///< GAP submessages, %
+  uint8_t all_pct = 0;        ///< any datagram, %
+};
+
+/// Reads a percentage (0..100) from environment variable `name` into pct; false when unset.
+bool percentFromEnvironment(const char* name, uint8_t& pct) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return false;
+  const std::string text(value);
+  const bool digits = text.size() <= 3 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const int parsed = digits ? std::stoi(text) : -1;
+  if (parsed < 0 || parsed > 100) {
+    throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: integer 0..100 (%)");
+  }
+  pct = static_cast<uint8_t>(parsed);
+  return true;
+}
+
+LossInjection lossInjectionFromEnvironment() {
+  LossInjection loss;
+  // Non-short-circuit: every variable is validated.
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_DATA_PCT", loss.data_pct);
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_DATAFRAG_PCT", loss.data_frag_pct);
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_HEARTBEAT_PCT", loss.heartbeat_pct);
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_ACKNACK_PCT", loss.acknack_pct);
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_GAP_PCT", loss.gap_pct);
+  loss.enabled |= percentFromEnvironment("ROVERCOSIM_FASTDDS_TEST_DROP_ALL_PCT", loss.all_pct);
+  return loss;
+}
+
+/// Replaces the participant's transports by one lossy UDPv4 transport (no SHM: it would bypass
+/// the loss). Keeps the loopback-only restriction when that mode is on.
+void applyLossInjection(const LossInjection& loss, bool loopback_only, dds::DomainParticipantQos& qos) {
+  auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+  lossy->dropDataMessagesPercentage = loss.data_pct;
+  lossy->dropDataFragMessagesPercentage = loss.data_frag_pct;
+  lossy->dropHeartbeatMessagesPercentage = loss.heartbeat_pct;
+  lossy->dropAckNackMessagesPercentage = loss.acknack_pct;
+  lossy->dropGapMessagesPercentage = loss.gap_pct;
+  lossy->percentageOfMessagesToDrop = loss.all_pct;
+  if (loopback_only) lossy->interfaceWhiteList.emplace_back("127.0.0.1");
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.clear();
+  qos.transport().user_transports.push_back(lossy);
+}
+
 dds::DomainParticipantQos participantQos(const DdsOptions& options) {
   // The factory's default includes an XML profile (FASTRTPS_DEFAULT_PROFILES_FILE), e.g. a
   // discovery-server setup for multi-host runs.
   dds::DomainParticipantQos qos;
-  dds::DomainParticipantFactory::get_instance()->get_default_participant_qos(qos);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Fast DDS 2.9 reads the XML profiles lazily, in the first create_participant(): without this
+  // the first participant of a process got the built-in default (SIMPLE discovery, UDP + SHM)
+  // and the profile file was silently ignored. Loopback runs keep the built-in default.
+  if (!options.loopback_only) factory->load_profiles();
+  factory->get_default_participant_qos(qos);
   qos.name("rovercosim");
   if (options.loopback_only) {
     // Shared memory between Fast DDS processes, UDP on 127.0.0.1 for everything else
@@ -90,6 +153,9 @@ dds::DomainParticipantQos participantQos(const DdsOptions& options) {
           std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
     }
     qos.transport().user_transports.push_back(udp);
+  }
+  if (const LossInjection loss = lossInjectionFromEnvironment(); loss.enabled) {
+    applyLossInjection(loss, options.loopback_only, qos);
   }
   return qos;
 }

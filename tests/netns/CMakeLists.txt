@@ -1,0 +1,35 @@
+# Multi-host test bed (label "netns"): every node in its own network namespace, bridged, with
+# the environment of docker/compose*.yaml. Needs root (CI has it); each test exits 77 = SKIP
+# where namespaces are not permitted. DDS domain ids 140..159 belong to these tests; every test
+# builds its own isolated network (bridge in a namespace of its own), so tests run in parallel.
+find_program(ROVERCOSIM_NETNS_NODE_JS node)
+if(NOT ROVERCOSIM_NETNS_NODE_JS)
+  message(STATUS "tests/netns: node (nodejs) not found, tests not registered")
+  return()
+endif()
+
+set(_d ${CMAKE_CURRENT_SOURCE_DIR})
+set(_scen ${PROJECT_SOURCE_DIR}/scenarios)
+set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(_exe $<TARGET_FILE:rovercosim>)
+
+# rovercosim_netns_test(NAME DOMAIN SCRIPT ARGS...)
+function(rovercosim_netns_test name domain script)
+  add_test(NAME netns.${name} COMMAND bash ${_d}/${script} ${_exe} ${_scen} ${_work}/${name} ${domain} ${ARGN})
+  set_tests_properties(netns.${name} PROPERTIES LABELS "netns" TIMEOUT 150 SKIP_RETURN_CODE 77)
+endfunction()
+
+# Discovery variants: the run equals the single-namespace loopback run bit for bit.
+rovercosim_netns_test(multicast.fastdds 140 netns_test.sh fastdds multicast)
+rovercosim_netns_test(multicast.cyclonedds 141 netns_test.sh cyclonedds multicast)
+rovercosim_netns_test(multicast.mixed 142 netns_test.sh mixed multicast)
+rovercosim_netns_test(discovery_server.fastdds 143 netns_test.sh fastdds discovery)
+rovercosim_netns_test(unicast_peers.cyclonedds 144 netns_test.sh cyclonedds discovery)
+# Packet loss (5 % and 20 %): nftables on every namespace's output, and the vendors' own loss
+# injection; still equal bit for bit, slowdown printed.
+rovercosim_netns_test(loss_nft.fastdds 145 netns_test.sh fastdds multicast nft 5 20)
+rovercosim_netns_test(loss_nft.cyclonedds 146 netns_test.sh cyclonedds multicast nft 5 20)
+rovercosim_netns_test(loss_vendor.fastdds 147 netns_test.sh fastdds multicast vendor 5 20)
+rovercosim_netns_test(loss_vendor.cyclonedds 148 netns_test.sh cyclonedds multicast vendor 5 20)
+# The bed removes every namespace and process when it is stopped mid-run.
+rovercosim_netns_test(cleanup_on_sigterm 149 cleanup_test.sh)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The test bed removes everything it created when it is stopped mid-run: SIGTERM to bed.sh while
+# the nodes run leaves no namespace and no node process, and bed.sh exits 143.
+# Usage: cleanup_test.sh EXE SCENARIOS WORK DOMAIN
+set -euo pipefail
+exe="$1"; scenarios="$2"; work="$3"; domain="$4"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/lib.sh"
+
+require_netns
+mkdir -p "$work"
+short_slope "$scenarios/slope-climb-case2.json" "$work/slope.json"
+prefix="rc${domain}-$$-term"
+bash "$here/bed.sh" --exe "$exe" --scenario "$work/slope.json" --out "$work/term" --domain "$domain" \
+  --dds cyclonedds --prefix "$prefix" --hold-s 30 >"$work/term.log" 2>&1 &
+bed=$!
+# Bounded: wait until every node runs inside its namespace.
+for _ in $(seq 200); do
+  [ "$(pgrep -fc -- "node --role [a-z]+ --domain $domain " || true)" = 5 ] && break
+  kill -0 "$bed" 2>/dev/null || { cat "$work/term.log"; fail "bed.sh ended before the nodes ran"; }
+  sleep 0.05
+done
+[ "$(pgrep -fc -- "node --role [a-z]+ --domain $domain " || true)" = 5 ] || { kill "$bed"; fail "nodes did not start"; }
+[ -n "$(ip netns list | grep -F -- "$prefix-coordinator" || true)" ] || { kill "$bed"; fail "no coordinator namespace"; }
+t0=$(date +%s.%N)
+kill -TERM "$bed"
+for _ in $(seq 100); do kill -0 "$bed" 2>/dev/null || break; sleep 0.05; done
+kill -0 "$bed" 2>/dev/null && { kill -KILL "$bed"; fail "bed.sh still running 5 s after SIGTERM"; }
+set +e; wait "$bed"; code=$?; set -e
+t1=$(date +%s.%N)
+[ "$code" = 143 ] || { cat "$work/term.log"; fail "bed.sh exit $code after SIGTERM, expected 143"; }
+nothing_left "$prefix" "$domain"
+echo "SIGTERM mid-run: bed.sh exit $code, everything removed after $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }') s"
