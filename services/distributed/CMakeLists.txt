@@ -2,6 +2,7 @@
 add_library(rovercosim_distributed
   src/reports.cpp
   src/heartbeat.cpp
+  src/fault.cpp
   src/node_process.cpp
   src/coordinator.cpp
   src/launcher.cpp

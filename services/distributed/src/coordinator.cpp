@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
+#include "fault.hpp"
 #include "heartbeat.hpp"
 #include "rovercosim/services/distributed.hpp"
 #include "rovercosim/transport/factory.hpp"
@@ -44,6 +46,7 @@ std::string fmt(double v) {
 RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
   if (!(o.heartbeat_timeout_s > 0.0)) throw std::invalid_argument("heartbeat_timeout_s must be > 0 s");
   if (!(o.ready_timeout_s > 0.0)) throw std::invalid_argument("ready_timeout_s must be > 0 s");
+  std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(Role::kCoordinator);  // tests only
   auto t = transport::makeTransport(o.vendor, o.domain_id);
   auto status_reader = t->reader<NodeStatus>();  // before anything is published: miss no beat
   auto config_writer = t->writer<RunConfig>();
@@ -82,10 +85,12 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
 
   RunOutcome out;
   out.mode = "distributed";
-  const auto abort = [&](Role role, std::string reason) {
+  std::uint64_t failed_step = 0;  // step of the failure: the failed role's last reported step
+  const auto abort = [&](Role role, std::string reason, std::uint64_t step) {
     out.completed = false;
     out.failed_node = roleName(role);
     out.reason = std::move(reason);
+    failed_step = step;
   };
   const auto begin = Clock::now();
   ProgressFn progress = o.progress ? terminalProgress("run " + setup.scenario_name) : ProgressFn{};
@@ -107,7 +112,7 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
       const Seen& r = seen[static_cast<int>(role)];
       if (r.any && r.state == NodeState::kFailed) {
         abort(role, roleName(role) + " failed at step " + std::to_string(r.step) + ": " +
-                        (r.report.error.empty() ? "no reason given" : r.report.error));
+                        (r.report.error.empty() ? "no reason given" : r.report.error), r.step);
         ended = true;
         break;
       }
@@ -119,7 +124,7 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
     if (!ended && lost) {
       abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(secondsSince(lost->last)) +
                            " s (last at its step " + std::to_string(lost->step) + "; plant at step " +
-                           std::to_string(plant.step) + ")");
+                           std::to_string(plant.step) + ")", lost->step);
       ended = true;
     }
     if (ended) break;
@@ -148,16 +153,18 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
           }
           return Role::kPlant;
         }();
-        abort(first, "not ready after " + fmt(o.ready_timeout_s) + " s: " + missing);
+        abort(first, "not ready after " + fmt(o.ready_timeout_s) + " s: " + missing, 0);
         ended = true;
       }
       continue;
     }
+    detail::maybeInjectFault(fault, plant.step);  // tests only (ROVERCOSIM_FAULT)
     if (plant.step != last_plant_step) {
       last_plant_step = plant.step;
       plant_moved = Clock::now();
     } else if (plant.state != NodeState::kDone && secondsSince(plant_moved) > o.stall_timeout_s) {
-      abort(Role::kPlant, "run stalled at step " + std::to_string(plant.step) + " for " + fmt(o.stall_timeout_s) + " s");
+      abort(Role::kPlant, "run stalled at step " + std::to_string(plant.step) + " for " + fmt(o.stall_timeout_s) + " s",
+            plant.step);
       ended = true;
     }
     if (plant.state == NodeState::kDone && out.wall_time_s == 0.0) out.wall_time_s = secondsSince(started_at);
@@ -170,7 +177,7 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
       progress(plant.step, setup.total_steps);
     }
   }
-  if (!ended) abort(Role::kCoordinator, "coordinator interrupted by a signal at step " + std::to_string(plant.step));
+  if (!ended) abort(Role::kCoordinator, "coordinator interrupted by a signal at step " + std::to_string(plant.step), plant.step);
   if (started && out.wall_time_s == 0.0) out.wall_time_s = secondsSince(started_at);
   if (progress && out.completed) progress(setup.total_steps, setup.total_steps);
 
@@ -197,7 +204,9 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
   result.steps = out.steps;
   result.failed_node = out.failed_node;
   result.reason = out.reason;
-  result.summary_json = outcomeToJson(out);
+  nlohmann::json result_extra = nlohmann::json::parse(outcomeToJson(out));
+  if (!out.completed) result_extra["failed_step"] = failed_step;  // the logger copies it to summary.json
+  result.summary_json = result_extra.dump();
   result_writer->write(result);
   RunControl c;
   c.run_id = setup.run_id;
@@ -224,7 +233,9 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
     std::filesystem::create_directories(o.out_dir);
     const auto path = std::filesystem::path(o.out_dir) / "result.json";
     std::ofstream f(path.string() + ".tmp");
-    f << summaryJson(setup, out).dump(2) << '\n';
+    nlohmann::json j = summaryJson(setup, out);
+    if (!out.completed) j["failed_step"] = failed_step;
+    f << j.dump(2) << '\n';
     f.close();
     std::filesystem::rename(path.string() + ".tmp", path);
   }

@@ -79,7 +79,49 @@ struct Child {
   pid_t pid = -1;
   bool running = false;
   int status = 0;
+  int stop_signal = 0;  ///< the signal that stopped it (a hung process), 0 if never stopped
 };
+
+/// Loopback-only Cyclone DDS configuration, as the transport's own (cyclonedds_transport.cpp):
+/// a secure Cyclone child gets its configuration from CYCLONEDDS_URI, which the transport's
+/// built-in loopback domain would replace, so the launcher passes both in the variable.
+constexpr const char* kCycloneLoopbackFragment =
+    "<CycloneDDS><Domain Id=\"any\"><General>"
+    "<Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/></Interfaces>"
+    "<AllowMulticast>spdp</AllowMulticast>"
+    "</General></Domain></CycloneDDS>";
+
+/// Environment of one child: the parent's, plus its own DDS Security credentials when
+/// ROVERCOSIM_SECURITY_DIR names a directory made by security/make_pki.sh (DIR/ROLE/...).
+std::vector<std::string> childEnvironment(Role role, const std::string& vendor) {
+  std::vector<std::string> env;
+  const char* dir = std::getenv("ROVERCOSIM_SECURITY_DIR");
+  const bool secure = dir != nullptr && *dir != '\0';
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    if (secure && (entry.rfind("FASTRTPS_DEFAULT_PROFILES_FILE=", 0) == 0 || entry.rfind("CYCLONEDDS_URI=", 0) == 0 ||
+                   entry.rfind("ROVERCOSIM_DDS_LOOPBACK=", 0) == 0)) {
+      continue;  // replaced below
+    }
+    env.push_back(entry);
+  }
+  if (!secure) return env;
+  const auto base = std::filesystem::absolute(std::filesystem::path(dir) / roleName(role));
+  const auto fast = base / "fastdds.xml";
+  const auto cyclone = base / "cyclonedds.xml";
+  if (!std::filesystem::is_regular_file(vendor == "fastdds" ? fast : cyclone)) {
+    throw std::invalid_argument("ROVERCOSIM_SECURITY_DIR = \"" + std::string(dir) + "\": no " +
+                                (vendor == "fastdds" ? fast : cyclone).string() + " (make it with security/make_pki.sh)");
+  }
+  const char* loop = std::getenv("ROVERCOSIM_DDS_LOOPBACK");
+  const bool loopback = loop == nullptr || *loop == '\0' || std::string(loop) == "1";
+  env.push_back("FASTRTPS_DEFAULT_PROFILES_FILE=" + fast.string());
+  env.push_back("CYCLONEDDS_URI=" + std::string(loopback ? kCycloneLoopbackFragment : "") + (loopback ? "," : "") +
+                "file://" + cyclone.string());
+  // Fast DDS applies the profile on top of its loopback transports; Cyclone reads only the URI.
+  env.push_back(std::string("ROVERCOSIM_DDS_LOOPBACK=") + (vendor == "cyclonedds" ? "0" : (loopback ? "1" : "0")));
+  return env;
+}
 
 std::string describeExit(int status) {
   if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
@@ -105,7 +147,7 @@ int launchDistributed(const LaunchOptions& o) {
   for (const char* stale : {"summary.json", "result.json"}) std::filesystem::remove(out / stale);
 
   // Arguments of every child, built before any fork (only exec runs in the child).
-  std::vector<std::vector<std::string>> argvs;
+  std::vector<std::vector<std::string>> argvs, envs;
   std::vector<Role> roles = {Role::kLogger, Role::kTerrain, Role::kController, Role::kPlant, Role::kCoordinator};
   for (Role role : roles) {
     std::vector<std::string> a = {self, "node", "--role", roleName(role), "--domain", std::to_string(domain.id()),
@@ -119,10 +161,15 @@ int launchDistributed(const LaunchOptions& o) {
       if (!o.csv) a.push_back("--no-csv");
     }
     if (role == Role::kPlant && o.realtime) a.push_back("--realtime");
+    if (role != Role::kCoordinator) {
+      // Nodes give up on a silent coordinator a little after it would give up on them.
+      a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.25)});
+    }
     if (role == Role::kController && o.controller_delay.count() > 0) {
       a.insert(a.end(), {"--delay-ms", std::to_string(o.controller_delay.count())});
     }
     argvs.push_back(std::move(a));
+    envs.push_back(childEnvironment(role, vendors[static_cast<int>(role)]));
   }
 
   struct sigaction sa {};
@@ -141,7 +188,12 @@ int launchDistributed(const LaunchOptions& o) {
     for (Child& c : children) {
       if (!c.running) continue;
       int status = 0;
-      if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      // WUNTRACED: a stopped (hung) child is seen too; it stays running until killed.
+      if (::waitpid(c.pid, &status, WNOHANG | WUNTRACED) == c.pid) {
+        if (WIFSTOPPED(status)) {
+          c.stop_signal = WSTOPSIG(status);
+          continue;
+        }
         c.running = false;
         c.status = status;
       }
@@ -173,6 +225,9 @@ int launchDistributed(const LaunchOptions& o) {
     std::vector<char*> argv;
     for (auto& s : argvs[i]) argv.push_back(s.data());
     argv.push_back(nullptr);
+    std::vector<char*> envp;
+    for (auto& s : envs[i]) envp.push_back(s.data());
+    envp.push_back(nullptr);
     const pid_t pid = ::fork();
     if (pid < 0) {
       endAll(500ms);
@@ -182,7 +237,7 @@ int launchDistributed(const LaunchOptions& o) {
       ::setpgid(0, group);  // own group (the first child leads it): Ctrl-C reaches us only
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the launcher dies -> the children die
       if (::getppid() != parent) ::_exit(127);
-      ::execv(argv[0], argv.data());
+      ::execve(argv[0], argv.data(), envp.data());
       ::_exit(127);
     }
     ::setpgid(pid, group);  // also from here: no race with the child's own call
@@ -196,7 +251,7 @@ int launchDistributed(const LaunchOptions& o) {
   int exit_code = 1;
   std::string launcher_reason;
   Role early_role = Role::kCoordinator;
-  bool early_signaled = false;  // the first node process to end was killed by a signal
+  bool early_signaled = false;  // the first node process to end crashed (signal, stop, exit code >= 2)
   std::optional<Clock::time_point> node_died_at;
   std::optional<Clock::time_point> result_seen_at;
   while (true) {
@@ -243,11 +298,18 @@ int launchDistributed(const LaunchOptions& o) {
     }
     if (!node_died_at) {
       for (const Child& c : children) {
-        if (!c.running && &c != &coordinator) {
+        // A stopped process (SIGSTOP: hung) counts as failed like a killed one; the coordinator
+        // sees its silence, the launcher sees why.
+        const bool stopped = c.running && c.stop_signal != 0;
+        if ((!c.running && &c != &coordinator) || stopped) {
           node_died_at = Clock::now();
           early_role = c.role;
-          early_signaled = WIFSIGNALED(c.status);
-          launcher_reason = roleName(c.role) + " process " + describeExit(c.status);
+          // Exit codes 0 and 1 are a node's own ends (run over, aborted); anything else is a crash.
+          early_signaled = stopped || WIFSIGNALED(c.status) || (WIFEXITED(c.status) && WEXITSTATUS(c.status) >= 2);
+          launcher_reason = roleName(c.role) + " process " +
+                            (stopped ? "stopped by signal " + std::to_string(c.stop_signal) + " (hung)"
+                                     : describeExit(c.status));
+          break;
         }
       }
     } else if (Clock::now() - *node_died_at > 3s) {
@@ -275,9 +337,14 @@ int launchDistributed(const LaunchOptions& o) {
     // A node process killed by a signal is the one that failed, whatever the coordinator
     // guessed from heartbeats: a dead peer can stall the others' heartbeats too.
     if (coordinator_died || early_signaled || !j.contains("failed_node") || j["failed_node"] == "") {
+      // A step the logger or coordinator gave for another node is not this node's step.
+      const std::string named = j.value("failed_node", std::string());
+      if (!named.empty() && named != roleName(early_role)) j.erase("failed_step");
       j["failed_node"] = roleName(early_role);
       j["reason"] = launcher_reason.empty() ? std::string("run ended without a result") : launcher_reason;
     }
+    // The step of the failure: the coordinator's word if it named this node, else the steps done.
+    if (!j.contains("failed_step")) j["failed_step"] = j.value("steps", std::uint64_t{0});
   }
   if (exit_code == 130) {
     j["failed_node"] = "launcher";

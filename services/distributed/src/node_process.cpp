@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 
+#include "fault.hpp"
 #include "heartbeat.hpp"
 #include "rovercosim/services/distributed.hpp"
 #include "rovercosim/services/recorders.hpp"
@@ -57,13 +59,20 @@ class ControlWatch {
     }
     NodeStatus s;
     while (status_->take(s)) {
-      if (s.role == Role::kCoordinator && s.run_id == run_id_) coordinator_seen_ = Clock::now();
+      if (s.role == Role::kCoordinator && s.run_id == run_id_) {
+        coordinator_seen_ = Clock::now();
+        step_at_coordinator_seen_ = step_;
+      }
     }
     if (end_ != End::kNone) return end_;
     if (secondsSince(coordinator_seen_) > timeout_s_) return End::kCoordinatorLost;
     return End::kNone;
   }
   bool started() const { return started_; }
+  /// This node's step, for stepAtCoordinatorSeen() (cheap, every loop).
+  void noteStep(std::uint64_t step) { step_ = step; }
+  /// This node's step when the coordinator was last heard: where a lost coordinator left the run.
+  std::uint64_t stepAtCoordinatorSeen() const { return step_at_coordinator_seen_; }
   const std::string& reason() const { return reason_; }
   /// Blocks until a control sample may be there, at most `timeout`.
   void wait(std::chrono::nanoseconds timeout) { control_->waitForData(timeout); }
@@ -75,6 +84,8 @@ class ControlWatch {
   std::uint64_t run_id_ = 0;
   Clock::time_point coordinator_seen_ = Clock::now();
   bool started_ = false;
+  std::uint64_t step_ = 0;
+  std::uint64_t step_at_coordinator_seen_ = 0;
   End end_ = End::kNone;
   std::string reason_;
 };
@@ -173,9 +184,12 @@ End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Rea
   RunOutcome outcome;
   outcome.mode = "distributed";
   bool have = false;
-  // Completed recording: wait as long as the coordinator lives. Otherwise the result is
-  // published just before the abort command: a short wait is enough.
-  auto deadline = Clock::now() + (end == End::kNone ? 24h : 1s);
+  std::optional<std::uint64_t> failed_step;  // from the coordinator's result, when aborted
+  // Completed recording: wait as long as the coordinator lives. Aborted: the result is
+  // published just before the abort command, a short wait is enough. Coordinator lost or a
+  // signal: no result is coming, write at once (the launcher kills us soon after SIGTERM).
+  const bool result_may_come = end == End::kNone || end == End::kAbort || end == End::kStop;
+  auto deadline = Clock::now() + (end == End::kNone ? 24h : result_may_come ? 1s : 0s);
   RunResult r;
   while (!have && Clock::now() < deadline) {
     if (end == End::kNone) {
@@ -188,6 +202,10 @@ End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Rea
       if (r.run_id != setup.run_id) continue;
       try {
         outcomeFromJson(r.summary_json, outcome);
+        const nlohmann::json extra = nlohmann::json::parse(r.summary_json, nullptr, false);
+        if (extra.is_object() && extra.contains("failed_step") && extra["failed_step"].is_number_unsigned()) {
+          failed_step = extra["failed_step"].get<std::uint64_t>();
+        }
         have = true;
       } catch (const std::invalid_argument& e) {
         std::cerr << "logger: " << e.what() << '\n';
@@ -207,7 +225,10 @@ End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Rea
     outcome.first_rejections = mine.first_rejections;
   }
   outcome.summary = logger.node.summary();
-  writeJsonFile(std::filesystem::path(o.out_dir) / "summary.json", summaryJson(setup, outcome));
+  nlohmann::json summary = summaryJson(setup, outcome);
+  // Without the coordinator's word, the step of the failure is where it was last heard from.
+  if (!outcome.completed) summary["failed_step"] = failed_step.value_or(control.stepAtCoordinatorSeen());
+  writeJsonFile(std::filesystem::path(o.out_dir) / "summary.json", summary);
   NodeReport rep = logger.report();
   rep.summary_written = true;
   hb.setState(outcome.completed ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(rep));
@@ -223,7 +244,7 @@ End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Rea
 
 template <class Adapter>
 int runRole(const NodeProcessOptions& o, Transport& t, const RunSetup& setup, ControlWatch& control,
-            detail::Heartbeat& hb, Reader<RunResult>* results) {
+            detail::Heartbeat& hb, Reader<RunResult>* results, std::optional<detail::FaultParams> fault) {
   Adapter a(setup, t, o);
   // Ready once every step endpoint sees its peers from this side too (README of transport:
   // a volatile sample written before the remote reader matched is lost).
@@ -249,6 +270,8 @@ int runRole(const NodeProcessOptions& o, Transport& t, const RunSetup& setup, Co
     if (!finished) {
       if (!a.node.poll()) a.node.waitForInput(20ms);
       hb.setStep(a.step());
+      detail::maybeInjectFault(fault, a.step());  // tests only (ROVERCOSIM_FAULT)
+      control.noteStep(a.step());
       if (a.failed()) {
         hb.setState(NodeState::kFailed, encodeNodeReport(a.report()));
         end = End::kFailed;
@@ -307,6 +330,7 @@ void installStopHandlers() {
 int runNodeProcess(const NodeProcessOptions& o) {
   if (o.role == Role::kCoordinator) throw std::invalid_argument("role = \"coordinator\": use runCoordinator");
   installStopHandlers();
+  const std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
   auto t = transport::makeTransport(o.vendor, o.domain_id);
   auto config_reader = t->reader<RunConfig>();
   std::unique_ptr<Reader<RunResult>> results;
@@ -337,10 +361,10 @@ int runNodeProcess(const NodeProcessOptions& o) {
   control.setRunId(setup.run_id);
   try {
     switch (o.role) {
-      case Role::kPlant: return runRole<PlantAdapter>(o, *t, setup, control, hb, nullptr);
-      case Role::kTerrain: return runRole<TerrainAdapter>(o, *t, setup, control, hb, nullptr);
-      case Role::kController: return runRole<ControllerAdapter>(o, *t, setup, control, hb, nullptr);
-      case Role::kLogger: return runRole<LoggerAdapter>(o, *t, setup, control, hb, results.get());
+      case Role::kPlant: return runRole<PlantAdapter>(o, *t, setup, control, hb, nullptr, fault);
+      case Role::kTerrain: return runRole<TerrainAdapter>(o, *t, setup, control, hb, nullptr, fault);
+      case Role::kController: return runRole<ControllerAdapter>(o, *t, setup, control, hb, nullptr, fault);
+      case Role::kLogger: return runRole<LoggerAdapter>(o, *t, setup, control, hb, results.get(), fault);
       case Role::kCoordinator: break;
     }
   } catch (const std::exception& e) {
