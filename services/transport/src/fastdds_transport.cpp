@@ -42,10 +42,28 @@ dds::DataRepresentationQosPolicy& representationOf(dds::DataReaderQos& qos) {
   return qos.type_consistency().representation;
 }
 
+/// Writer heartbeat period while samples are unacknowledged (Fast DDS default 3 s).
+const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 10'000'000};
+/// Delay before a writer repairs on a NACK / a reader answers a heartbeat (default 5 ms each).
+const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
+
+// Repair timing. A Fast DDS reader asks for a lost sample only when a heartbeat announces it, and
+// the run is lock-step (the next sample comes only after the answer): with the default 3 s
+// period one lost datagram stalled the run for seconds and a lost status sample read as a silent
+// node (heartbeat timeout 1 s), so 5 % packet loss aborted every run. 10 ms bounds the stall per
+// loss like Cyclone DDS's adaptive heartbeats do; periodic heartbeats are sent only while
+// something is unacknowledged, so a clean network sees few of them.
+void applyRepairTimes(dds::DataWriterQos& qos) {
+  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
+}
+void applyRepairTimes(dds::DataReaderQos& qos) { qos.reliable_reader_qos().times.heartbeatResponseDelay = kRepairDelay; }
+
 // --- QoS: the one place where QosClass maps to Fast DDS policies (see qosDescription()).
 template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.reliability().max_blocking_time = kMaxBlocking;
+  applyRepairTimes(qos);
   // XCDR1 for @final types on both vendors: Cyclone DDS is configured alike (interop).
   auto& representation = representationOf(qos);
   representation.m_value.clear();
