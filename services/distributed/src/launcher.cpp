@@ -71,6 +71,9 @@ class DomainLock {
   int fd_ = -1;
 };
 
+/// Pause between the starts of two children of a secure run.
+constexpr auto kSecureStartGap = std::chrono::milliseconds(300);
+
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onLauncherSignal(int sig) { g_interrupted = sig; }
 
@@ -115,11 +118,13 @@ std::vector<std::string> childEnvironment(Role role, const std::string& vendor) 
   }
   const char* loop = std::getenv("ROVERCOSIM_DDS_LOOPBACK");
   const bool loopback = loop == nullptr || *loop == '\0' || std::string(loop) == "1";
-  env.push_back("FASTRTPS_DEFAULT_PROFILES_FILE=" + fast.string());
+  // The transport's loopback mode ignores both vendors' configuration (Fast DDS does not load
+  // XML profiles, Cyclone gets a built-in domain configuration): a secure child runs in the
+  // vendors' configured mode, with loopback-only settings in its configuration instead.
+  env.push_back("FASTRTPS_DEFAULT_PROFILES_FILE=" + (loopback ? (base / "fastdds-loopback.xml").string() : fast.string()));
   env.push_back("CYCLONEDDS_URI=" + std::string(loopback ? kCycloneLoopbackFragment : "") + (loopback ? "," : "") +
                 "file://" + cyclone.string());
-  // Fast DDS applies the profile on top of its loopback transports; Cyclone reads only the URI.
-  env.push_back(std::string("ROVERCOSIM_DDS_LOOPBACK=") + (vendor == "cyclonedds" ? "0" : (loopback ? "1" : "0")));
+  env.push_back("ROVERCOSIM_DDS_LOOPBACK=0");
   return env;
 }
 
@@ -148,6 +153,8 @@ int launchDistributed(const LaunchOptions& o) {
 
   // Arguments of every child, built before any fork (only exec runs in the child).
   std::vector<std::vector<std::string>> argvs, envs;
+  const char* security_dir = std::getenv("ROVERCOSIM_SECURITY_DIR");
+  const bool secure = security_dir != nullptr && *security_dir != '\0';
   std::vector<Role> roles = {Role::kLogger, Role::kTerrain, Role::kController, Role::kPlant, Role::kCoordinator};
   for (Role role : roles) {
     std::vector<std::string> a = {self, "node", "--role", roleName(role), "--domain", std::to_string(domain.id()),
@@ -243,6 +250,10 @@ int launchDistributed(const LaunchOptions& o) {
     ::setpgid(pid, group);  // also from here: no race with the child's own call
     if (group == 0) group = pid;
     children.push_back({roles[i], pid, true, 0});
+    // Secure Fast DDS participants that discover each other at the same instant sometimes never
+    // finish the authentication handshake (Fast DDS 2.9.1; about 1 run in 8 hung before START,
+    // docs/security.md): start them a little apart.
+    if (secure && i + 1 < roles.size()) std::this_thread::sleep_for(kSecureStartGap);
   }
   std::cerr << "run: distributed on DDS domain " << domain.id() << " (" << o.dds << "), " << children.size()
             << " processes, output " << o.out_dir << '\n';

@@ -1,0 +1,22 @@
+# DDS Security tests (issue 8, item 6; label "security", domain ids 190..199): secure runs on
+# Fast DDS and Cyclone DDS with credentials from security/make_pki.sh; intruders without
+# credentials or with another CA's certificate receive nothing; a plain run is the control.
+add_executable(security_intruder intruder.cpp)
+target_link_libraries(security_intruder PRIVATE rovercosim::transport rovercosim_warnings)
+
+find_program(ROVERCOSIM_NODE_JS node)
+find_program(ROVERCOSIM_OPENSSL openssl)
+if(NOT ROVERCOSIM_NODE_JS OR NOT ROVERCOSIM_OPENSSL)
+  message(STATUS "tests/security: node (nodejs) or openssl not found, tests not registered")
+  return()
+endif()
+
+set(_domain 190)
+foreach(dds fastdds cyclonedds)
+  add_test(NAME security.${dds}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios
+            ${CMAKE_CURRENT_BINARY_DIR}/work/${dds} $<TARGET_FILE:security_intruder>
+            ${PROJECT_SOURCE_DIR}/security/make_pki.sh ${dds} ${_domain})
+  set_tests_properties(security.${dds} PROPERTIES LABELS "security" TIMEOUT 120)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
