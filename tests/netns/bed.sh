@@ -32,7 +32,7 @@ project="$(cd "$here/../.." && pwd)"
 docker_dir="$project/docker"
 
 exe="" scenario="" out="" domain="" dds="fastdds" net="multicast" loss=0 vendor_loss=0
-timeout_s=90 prefix="" hold_s=""
+timeout_s=90 prefix="" hold_s="" loss_hook="${ROVERCOSIM_BED_LOSS_HOOK:-output}"
 while [ $# -gt 0 ]; do
   case "$1" in
     --exe) exe="$2"; shift 2 ;;
@@ -134,8 +134,16 @@ loss_rules() {
     echo "    type filter hook output priority 0; policy accept;"
     # No multicast at all in the discovery variant: proves discovery does not depend on it.
     [ "$net" = discovery ] && echo "    ip daddr 224.0.0.0/4 counter drop"
-    [ "$loss" -gt 0 ] && echo "    meta l4proto udp numgen random mod 100 < $loss counter drop"
+    [ "$loss" -gt 0 ] && [ "$loss_hook" = output ] && echo "    meta l4proto udp numgen random mod 100 < $loss counter drop"
     echo "  }"
+    # Input hook: a silent loss (the sender's sendmsg succeeds, as on a real wire); on the
+    # output hook the kernel answers a dropped datagram with EPERM to the sender.
+    if [ "$loss" -gt 0 ] && [ "$loss_hook" = input ]; then
+      echo "  chain in {"
+      echo "    type filter hook input priority 0; policy accept;"
+      echo "    meta l4proto udp numgen random mod 100 < $loss counter drop"
+      echo "  }"
+    fi
     echo "}"
   } | ip netns exec "$ns" nft -f -
 }
@@ -236,7 +244,10 @@ for role in "${roles[@]}"; do
 done
 
 if [ -n "$hold_s" ]; then
-  sleep "$hold_s"
+  # In the background: bash runs a signal trap only between foreground commands.
+  sleep "$hold_s" &
+  pids+=($!)
+  wait $!
   bed_fail "--hold-s: stopped after $hold_s s (test of the clean-up)"
 fi
 

@@ -11,6 +11,16 @@ require_netns
 mkdir -p "$work"
 short_slope "$scenarios/slope-climb-case2.json" "$work/slope.json"
 prefix="rc${domain}-$$-term"
+# If this test fails half-way, still leave the machine clean (the bed's own clean-up is what
+# is tested, so this runs only after the checks).
+leftovers() {
+  local ns pid
+  for ns in $(ip netns list | awk '{ print $1 }' | grep -F -- "$prefix-" || true); do
+    for pid in $(ip netns pids "$ns"); do kill -KILL "$pid" 2>/dev/null || true; done
+    ip netns del "$ns" || true
+  done
+}
+trap leftovers EXIT
 bash "$here/bed.sh" --exe "$exe" --scenario "$work/slope.json" --out "$work/term" --domain "$domain" \
   --dds cyclonedds --prefix "$prefix" --hold-s 30 >"$work/term.log" 2>&1 &
 bed=$!
