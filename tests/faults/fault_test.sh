@@ -65,7 +65,9 @@ fi
 # the fault), or, for the coordinator, where the nodes last heard of it.
 fstep="$(json_get "$out/summary.json" failed_step)"
 [[ "$fstep" =~ ^[0-9]+$ ]] || fail "summary.json failed_step = '$fstep', not a step"
-lo=$((at_step - 400)); hi=$((at_step + 50))
+# The coordinator's STEP is the plant's step as it last heard it (a heartbeat behind), so the
+# nodes may have gone on a little past it.
+lo=$((at_step - 400)); hi=$((at_step + $([ "$role" = coordinator ] && echo 400 || echo 0)))
 [ "$fstep" -ge "$lo" ] && [ "$fstep" -le "$hi" ] || fail "failed_step $fstep not near the fault step $at_step ([$lo, $hi])"
 echo "failed_step $fstep (fault at $at_step); reason: $(json_get "$out/summary.json" reason)"
 

@@ -1,6 +1,7 @@
 # DDS Security tests (issue 8, item 6; label "security", domain ids 190..199): secure runs on
 # Fast DDS and Cyclone DDS with credentials from security/make_pki.sh; intruders without
 # credentials or with another CA's certificate receive nothing; a plain run is the control.
+# Mixed vendors under security work with these settings (docs/security.md): tested too.
 add_executable(security_intruder intruder.cpp)
 target_link_libraries(security_intruder PRIVATE rovercosim::transport rovercosim_warnings)
 
@@ -12,7 +13,7 @@ if(NOT ROVERCOSIM_NODE_JS OR NOT ROVERCOSIM_OPENSSL)
 endif()
 
 set(_domain 190)
-foreach(dds fastdds cyclonedds)
+foreach(dds fastdds cyclonedds mixed)
   add_test(NAME security.${dds}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios
             ${CMAKE_CURRENT_BINARY_DIR}/work/${dds} $<TARGET_FILE:security_intruder>

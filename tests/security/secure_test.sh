@@ -6,10 +6,12 @@
 # the same intruder without credentials does receive samples from a plain run (control: the
 # eavesdropper works).
 #
-#   secure_test.sh ROVERCOSIM SCENARIOS WORK INTRUDER MAKE_PKI DDS DOMAIN [INTRUDER_DDS]
+#   secure_test.sh ROVERCOSIM SCENARIOS WORK INTRUDER MAKE_PKI DDS DOMAIN
+# (DDS mixed: intruders of both vendors.)
 source "$(dirname "$0")/../distributed/lib.sh" "$1" "$2" "$3"
-intruder="$4"; make_pki="$5"; dds="$6"; domain="$7"; idds="${8:-$dds}"
-[ "$idds" = mixed ] && idds=fastdds
+intruder="$4"; make_pki="$5"; dds="$6"; domain="$7"
+intruder_vendors="$dds"
+[ "$dds" = mixed ] && intruder_vendors="fastdds cyclonedds"
 
 rm -rf "$WORK/pki" "$WORK/foreign"
 bash "$make_pki" "$WORK/pki" --days 2 >/dev/null || fail "make_pki.sh"
@@ -21,9 +23,9 @@ openssl verify -CAfile "$WORK/pki/ca.pem" "$WORK/foreign/plant/cert.pem" >/dev/n
 # transport's built-in loopback domain would replace it), as the launcher does for nodes.
 cyclone_loop='<CycloneDDS><Domain Id="any"><General><Interfaces><NetworkInterface address="127.0.0.1" multicast="true"/></Interfaces><AllowMulticast>spdp</AllowMulticast></General></Domain></CycloneDDS>'
 
-# listen OUT CREDENTIALS(none|foreign): runs the intruder for 4 s in the background.
+# listen OUT CREDENTIALS(none|foreign) VENDOR: runs the intruder for 4 s in the background.
 listen() {
-  local out="$1" creds="$2"
+  local out="$1" creds="$2" idds="$3"
   if [ "$creds" = foreign ]; then
     FASTRTPS_DEFAULT_PROFILES_FILE="$WORK/foreign/plant/fastdds.xml" ROVERCOSIM_DDS_LOOPBACK=$([ "$idds" = cyclonedds ] && echo 0 || echo 1) \
       CYCLONEDDS_URI="$cyclone_loop,file://$WORK/foreign/plant/cyclonedds.xml" \
@@ -49,25 +51,29 @@ slope_scenario "$WORK/rt.json" 5.0
 ROVERCOSIM_SECURITY_DIR="$WORK/pki" run_dist "$WORK/rt.json" "$WORK/secure-rt" "$dds" "$domain" --realtime &
 run=$!
 sleep 0.5
-listen "$WORK/none.txt" none
-p1=$!
-listen "$WORK/foreign.txt" foreign
-p2=$!
-wait "$p1" || { cat "$WORK/none.txt.err"; fail "intruder (no credentials) failed"; }
-wait "$p2" || { cat "$WORK/foreign.txt.err"; fail "intruder (foreign CA) failed"; }
+pids=()
+for v in $intruder_vendors; do
+  for creds in none foreign; do
+    listen "$WORK/$creds-$v.txt" "$creds" "$v"
+    pids+=($!)
+  done
+done
+for p in "${pids[@]}"; do wait "$p" || { cat "$WORK"/*.txt.err; fail "an intruder failed"; }; done
 set +e; wait "$run"; code=$?; set -e
-cat "$WORK/none.txt" "$WORK/foreign.txt"
 [ "$code" -eq 0 ] || { tail -20 "$WORK/secure-rt.log"; fail "secure real-time run with intruders: exit $code"; }
-read -r n_none w_none <<<"$(samples_of "$WORK/none.txt")"
-read -r n_foreign w_foreign <<<"$(samples_of "$WORK/foreign.txt")"
-[ "${n_none:-x}" = 0 ] && [ "${w_none:-x}" = 0 ] || fail "intruder without credentials got $n_none samples, $w_none writers"
-[ "${n_foreign:-x}" = 0 ] && [ "${w_foreign:-x}" = 0 ] || fail "intruder with a foreign CA got $n_foreign samples, $w_foreign writers"
+for v in $intruder_vendors; do
+  for creds in none foreign; do
+    cat "$WORK/$creds-$v.txt"
+    read -r n w <<<"$(samples_of "$WORK/$creds-$v.txt")"
+    [ "${n:-x}" = 0 ] && [ "${w:-x}" = 0 ] || fail "$v intruder ($creds credentials) got ${n:-?} samples, ${w:-?} matched writers"
+  done
+done
 
 # 3. Control: the same eavesdropper on a plain run hears it.
 run_dist "$WORK/rt.json" "$WORK/plain-rt" "$dds" "$domain" --realtime &
 run=$!
 sleep 0.5
-listen "$WORK/control.txt" none
+listen "$WORK/control.txt" none "${intruder_vendors%% *}"
 p1=$!
 wait "$p1" || { cat "$WORK/control.txt.err"; fail "intruder (control) failed"; }
 set +e; wait "$run"; code=$?; set -e

@@ -170,7 +170,7 @@ int launchDistributed(const LaunchOptions& o) {
     if (role == Role::kPlant && o.realtime) a.push_back("--realtime");
     if (role != Role::kCoordinator) {
       // Nodes give up on a silent coordinator a little after it would give up on them.
-      a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.25)});
+      a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.5)});
     }
     if (role == Role::kController && o.controller_delay.count() > 0) {
       a.insert(a.end(), {"--delay-ms", std::to_string(o.controller_delay.count())});
