@@ -18,6 +18,7 @@ x-node: &node
   environment:
     ROVERCOSIM_DDS_LOOPBACK: "0"
     FASTRTPS_DEFAULT_PROFILES_FILE: /opt/rovercosim/docker/fastdds-udp.xml
+    CYCLONEDDS_URI: file:///opt/rovercosim/docker/cyclonedds-udp.xml
   volumes:
     - ${ROVERCOSIM_OUT:-./out}:/data
   init: true

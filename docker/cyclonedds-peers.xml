@@ -8,6 +8,12 @@
     <General>
       <AllowMulticast>false</AllowMulticast>
     </General>
+    <!-- Repair timing for lock-step runs under packet loss: see cyclonedds-udp.xml. -->
+    <Internal>
+      <NackDelay>1ms</NackDelay>
+      <HeartbeatInterval min="1ms" minsched="2ms" max="100ms">10ms</HeartbeatInterval>
+      <AutoReschedNackDelay>50ms</AutoReschedNackDelay>
+    </Internal>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>

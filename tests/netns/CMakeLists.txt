@@ -31,11 +31,5 @@ rovercosim_netns_test(loss_nft.fastdds 145 netns_test.sh fastdds multicast nft 5
 rovercosim_netns_test(loss_nft.cyclonedds 146 netns_test.sh cyclonedds multicast nft 5 20)
 rovercosim_netns_test(loss_vendor.fastdds 147 netns_test.sh fastdds multicast vendor 5 20)
 rovercosim_netns_test(loss_vendor.cyclonedds 148 netns_test.sh cyclonedds multicast vendor 5 20)
-# Known failure, not hidden: with Cyclone's own XmitLossiness (a silent loss, unlike the nftables
-# output hook, which answers EPERM to the sender) 5 % took ~60 s for 1500 steps and 20 % aborted
-# on a 1 s node silence (Cyclone repair timing: heartbeat interval 100 ms, re-NACK after 1 s).
-# docs/multihost.md, "Packet loss". Run it by hand: ctest -R loss_vendor.cyclonedds -C ... (after
-# removing this line) or tests/netns/bed.sh --dds cyclonedds --vendor-loss 5.
-set_tests_properties(netns.loss_vendor.cyclonedds PROPERTIES DISABLED TRUE)
 # The bed removes every namespace and process when it is stopped mid-run.
 rovercosim_netns_test(cleanup_on_sigterm 149 cleanup_test.sh)

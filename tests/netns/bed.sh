@@ -186,7 +186,7 @@ vendor_of() {
 base_env=(PATH="$PATH" HOME="${HOME:-/root}" ROVERCOSIM_DDS_LOOPBACK=0)
 if [ "$net" = multicast ]; then
   base_env+=(FASTRTPS_DEFAULT_PROFILES_FILE="$docker_dir/fastdds-udp.xml")
-  cyclone_uri=""
+  cyclone_uri="file://$docker_dir/cyclonedds-udp.xml"
 else
   base_env+=(FASTRTPS_DEFAULT_PROFILES_FILE="$docker_dir/fastdds-discovery-client.xml")
   cyclone_uri="file://$docker_dir/cyclonedds-peers.xml"
