@@ -33,3 +33,6 @@ rovercosim_netns_test(loss_vendor.fastdds 147 netns_test.sh fastdds multicast ve
 rovercosim_netns_test(loss_vendor.cyclonedds 148 netns_test.sh cyclonedds multicast vendor 5 20)
 # The bed removes every namespace and process when it is stopped mid-run.
 rovercosim_netns_test(cleanup_on_sigterm 149 cleanup_test.sh)
+# The Fast DDS loss-injection variables themselves (no root needed).
+add_test(NAME netns.fastdds_loss_env COMMAND bash ${_d}/loss_env_test.sh ${_exe} ${_scen} ${_work}/loss_env 150)
+set_tests_properties(netns.fastdds_loss_env PROPERTIES LABELS "netns" TIMEOUT 60)
