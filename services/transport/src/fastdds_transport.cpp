@@ -121,6 +121,7 @@ bool percentFromEnvironment(const char* name, uint8_t& pct) {
   return true;
 }
 
+/// Loss injection settings from ROVERCOSIM_FASTDDS_TEST_DROP_{DATA,DATAFRAG,HEARTBEAT,ACKNACK,GAP,ALL}_PCT.
 LossInjection lossInjectionFromEnvironment() {
   LossInjection loss;
   // Non-short-circuit: every variable is validated.
