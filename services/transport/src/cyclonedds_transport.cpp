@@ -2,6 +2,7 @@
 
 #include <dds/dds.h>
 
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -22,14 +23,41 @@ constexpr dds_duration_t kMaxBlocking = DDS_SECS(10);
 /// History bound of keep-all topics (samples), as on Fast DDS.
 constexpr int32_t kKeepAllMaxSamples = 100000;
 
+/// Repair timing for lock-step runs under packet loss (as docker/cyclonedds-udp.xml, which
+/// gives the measurements): a run waits on every lost datagram, and Cyclone's defaults (a reader
+/// waits NackDelay = 100 ms before asking for a sample a heartbeat announced missing) made 5 %
+/// loss cost ~40 ms per step and 20 % abort on the coordinator's 1 s heartbeat timeout.
+/// NackDelay 1 ms, writer heartbeats adaptive in [1 ms, 100 ms] from 10 ms (at most one per
+/// 2 ms), unanswered NACKs re-sent after 50 ms.
+constexpr const char* kRepairTiming =
+    "<Internal><NackDelay>1ms</NackDelay>"
+    "<HeartbeatInterval min=\"1ms\" minsched=\"2ms\" max=\"100ms\">10ms</HeartbeatInterval>"
+    "<AutoReschedNackDelay>50ms</AutoReschedNackDelay></Internal>";
+
 /// Loopback-only domain configuration. Linux's lo does multicast but does not set the flag,
 /// hence multicast="true"; multicast is used for participant discovery only (which is also how
-/// Fast DDS peers find us), data goes unicast.
-constexpr const char* kLoopbackConfig =
-    "<CycloneDDS><Domain Id=\"any\"><General>"
-    "<Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/></Interfaces>"
-    "<AllowMulticast>spdp</AllowMulticast>"
-    "</General></Domain></CycloneDDS>";
+/// Fast DDS peers find us), data goes unicast. Plus the repair timing.
+std::string loopbackConfig() {
+  return std::string("<CycloneDDS><Domain Id=\"any\"><General>"
+                     "<Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/></Interfaces>"
+                     "<AllowMulticast>spdp</AllowMulticast>"
+                     "</General>") +
+         kRepairTiming + "</Domain></CycloneDDS>";
+}
+
+/// Configuration of a non-loopback domain when the user gives no CYCLONEDDS_URI: Cyclone's
+/// defaults (all interfaces, multicast discovery) plus the repair timing, so a multi-host run
+/// does not depend on docker/cyclonedds-udp.xml for it.
+std::string repairOnlyConfig() {
+  return std::string("<CycloneDDS><Domain Id=\"any\">") + kRepairTiming + "</Domain></CycloneDDS>";
+}
+
+/// True when CYCLONEDDS_URI is set and not empty (Cyclone reads it only for domains it creates
+/// implicitly, i.e. in dds_create_participant; an explicit configuration replaces it).
+bool userConfigGiven() {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  return uri != nullptr && *uri != '\0';
+}
 
 /// Throws for a negative Cyclone return code, naming the operation.
 dds_entity_t check(dds_entity_t result, const std::string& what) {
@@ -92,8 +120,10 @@ Qos makeQos(QosClass qos_class) {
   return qos;
 }
 
-/// Process-wide registry of the loopback-configured domains: a Cyclone domain exists once per
-/// process and id, and deleting it deletes every participant in it, so it is reference counted.
+/// Process-wide registry of the domains this backend creates with its own configuration
+/// (loopback, or repair timing only): a Cyclone domain exists once per process and id, and
+/// deleting it deletes every participant in it, so it is reference counted. The first
+/// transport on an id decides the configuration; later ones join it.
 class DomainRegistry {
  public:
   static DomainRegistry& instance() {
@@ -101,13 +131,14 @@ class DomainRegistry {
     static auto* registry = new DomainRegistry;
     return *registry;
   }
-  void acquire(int domain_id) {
+  /// Takes a reference on domain `domain_id`, creating it with `config` (Cyclone XML) if new.
+  void acquire(int domain_id, const std::string& config) {
     const std::lock_guard lock(mutex_);
     auto& slot = domains_[domain_id];
     if (slot.refs++ > 0) return;
-    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), kLoopbackConfig);
+    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
     // PRECONDITION_NOT_MET: the domain already exists with another configuration (e.g. a
-    // non-loopback participant in this process); join it as it is.
+    // participant configured by CYCLONEDDS_URI in this process); join it as it is.
     if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
       --slot.refs;
       check(domain, "dds_create_domain(" + std::to_string(domain_id) + ")");
@@ -139,8 +170,9 @@ struct CycloneDdsTransport::Impl {
   std::map<std::string, Entity, std::less<>> topics;
 
   Impl(int domain, const DdsOptions& options) : domain_id(domain) {
-    if (options.loopback_only) {
-      DomainRegistry::instance().acquire(domain_id);
+    // A user's CYCLONEDDS_URI is applied as given (implicit domain in dds_create_participant).
+    if (options.loopback_only || !userConfigGiven()) {
+      DomainRegistry::instance().acquire(domain_id, options.loopback_only ? loopbackConfig() : repairOnlyConfig());
       owns_domain_ref = true;
     }
     try {
