@@ -80,13 +80,21 @@ void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput,
       track.contact_samples = 0;
       track.max_sinkage_m = 0.0;
     }
-    // The contact model is written for forward travel. A wheel whose centre travels backward
-    // (or, at exactly zero travel, spins backward) is its mirror image: solve it with v and
-    // omega negated and negate the longitudinal results.
+    // The contact model is written for a wheel rolling forward. A wheel rolling backward is its
+    // mirror image: solve it with v and omega negated and negate the longitudinal results.
+    // The rolling sense is the wheel's spin, not its centre's travel: a driven wheel that slides
+    // back (slip > 1, e.g. on a slope it cannot climb) keeps digging forward, and its force must
+    // stay continuous through v = 0 (pure spinning, s = 1). Deciding by the sign of v instead
+    // jumped from the driving branch (s = 1) to the skid branch (s = -1) there, whose traction is
+    // about twice as large: it made stick-slip on steep slopes pump the rover uphill.
+    // Only a wheel spinning slower than the slip floor is mirrored by its travel (a locked wheel
+    // sliding back skids backward).
     const double rw = r * w.omega_rad_s;
-    const bool backward = w.v_lon_m_s != 0.0 ? w.v_lon_m_s < 0.0 : rw < 0.0;
-    const double dir = backward ? -1.0 : 1.0;
     const double floor = params_.slip_velocity_floor_m_s;
+    const bool backward = std::abs(rw) > floor ? rw < 0.0
+                          : w.v_lon_m_s != 0.0  ? w.v_lon_m_s < 0.0
+                                                : rw < 0.0;
+    const double dir = backward ? -1.0 : 1.0;
     const SlipWithDerivatives slip = longitudinalSlip(dir * w.v_lon_m_s, dir * w.omega_rad_s, r, floor);
     const double beta = w.v_lat_m_s / slip.reference_speed_m_s;
     WheelSoilInput ws_in{w.sinkage_m, slip.slip, beta, w.sinkage_rate_m_s};

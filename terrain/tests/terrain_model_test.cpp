@@ -144,6 +144,25 @@ TEST(TerrainModel, BackwardTravelMirrorsForwardTravel) {
   }
 }
 
+TEST(TerrainModel, DrivenWheelSlidingBackKeepsItsDrivingForce) {
+  // A driven wheel spinning forward while its centre creeps forward (slip just below 1) or slides
+  // back (slip above 1), both faster than the standstill fade: the same digging contact, so
+  // nearly the same force. Mirroring the one sliding back by its travel put it on the skid
+  // branch (s = -1) instead, with about twice the traction.
+  TerrainParams p = soilB();
+  p.multipass_enabled = false;
+  const TerrainModel model(p);
+  const double w = 0.4;
+  const double v = 2.0 * p.slip_velocity_floor_m_s;
+  const auto ahead = single(model, {0, 0, v, 0.0, w, 0.03, 0.0});
+  const auto back = single(model, {0, 0, -v, 0.0, w, 0.03, 0.0});
+  ASSERT_GT(ahead.force_lon_N, 0.0);
+  EXPECT_GT(back.slip, 0.99);
+  EXPECT_NEAR(back.force_lon_N, ahead.force_lon_N, 0.05 * ahead.force_lon_N);
+  EXPECT_NEAR(back.force_normal_N, ahead.force_normal_N, 0.05 * ahead.force_normal_N);
+  EXPECT_NEAR(back.resisting_torque_Nm, ahead.resisting_torque_Nm, 0.05 * ahead.resisting_torque_Nm);
+}
+
 TEST(TerrainModel, WheelAtRestFeelsNoHorizontalForceOrTorque) {
   const TerrainModel model(soilB());
   const auto rest = single(model, {0, 0, 0.0, 0.0, 0.0, 0.03, 0.0});
