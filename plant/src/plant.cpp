@@ -466,22 +466,34 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     const WheelContactInput& c = contact[w];
     const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
     tau += ws.B[w] * F;
-    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
-    if (!Jm.isZero(0.0)) {
-      // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
-      const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
-      Eigen::Matrix<double, 4, 8> G8;
-      Eigen::Matrix<double, 8, 4> B8;
-      for (int k = 0; k < 8; ++k) {
-        G8.col(k) = ws.G[w].col(idx[k]);
-        B8.row(k) = ws.B[w].row(idx[k]);
-      }
-      const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
-      for (int j = 0; j < 8; ++j) {
-        for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
+  }
+  // The contact Jacobian is taken implicitly unless that makes the step matrix singular: on
+  // the falling branch of F_D(s) near standstill (|v| below the slip floor) dF/du is a large
+  // negative damping, and with a winch the constrained system can lose definiteness. The step
+  // is then retried with the contact explicit (its forces at u_k), which is what the physics
+  // does there anyway (an unstable branch), rather than aborting the run.
+  bool implicit_contact = true;
+  const auto assembleContactJacobians = [&] {
+    for (int w = 0; w < kNumWheels; ++w) {
+      const WheelContactInput& c = contact[w];
+      const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
+      if (!Jm.isZero(0.0)) {
+        // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
+        const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
+        Eigen::Matrix<double, 4, 8> G8;
+        Eigen::Matrix<double, 8, 4> B8;
+        for (int k = 0; k < 8; ++k) {
+          G8.col(k) = ws.G[w].col(idx[k]);
+          B8.row(k) = ws.B[w].row(idx[k]);
+        }
+        const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
+        for (int j = 0; j < 8; ++j) {
+          for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
+        }
       }
     }
-  }
+  };
+  assembleContactJacobians();
   // Active set: start from the previous step's saturation (usually right), solve, fix any wheel
   // whose servo torque violates the limit or whose limit is no longer needed, repeat. Six
   // wheels, each switch monotone: a handful of passes at most.
@@ -490,6 +502,7 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   double tension = 0.0;
   bool settled = false;
   for (int pass = 0; pass < 2 * kNumWheels + 2 && !settled; ++pass) {
+    if (pass == 0) sat = state.wheel_servo_saturation;
     MatV& A = ws.S;
     A = ws.A;
     ws.rhs = tau;  // everything but the servos
@@ -505,7 +518,18 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     ws.rhs *= dt_s;
     ws.lu.compute(A);
     du = ws.lu.solve(ws.rhs);
-    if (!du.allFinite()) return {StepError::kSingularSystem, -1, "A"};
+    const auto retryExplicit = [&] {
+      implicit_contact = false;
+      ws.A = ws.M;
+      pass = -1;  // restart the active set on the explicit-contact matrix
+    };
+    if (!du.allFinite()) {
+      if (implicit_contact) {
+        retryExplicit();
+        continue;
+      }
+      return {StepError::kSingularSystem, -1, "A"};
+    }
     // Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c Lambda, Lambda >= 0
     // (inside the active-set loop: the rope changes the wheel speeds the servos see).
     tension = 0.0;
@@ -515,7 +539,13 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
       const VecV crow = ws.J.row(0).transpose();
       const VecV y = ws.lu.solve(crow);
       const double schur = crow.dot(y);
-      if (!(schur > 0.0) || !y.allFinite()) return {StepError::kSingularSystem, -1, "winch"};
+      if (!(schur > 0.0) || !y.allFinite()) {
+        if (implicit_contact) {
+          retryExplicit();
+          continue;
+        }
+        return {StepError::kSingularSystem, -1, "winch"};
+      }
       const double impulse = (crow.dot(state.u + du) - p.winch.speed_m_s) / schur;
       if (impulse > 0.0) {  // otherwise the rope is slack
         du -= y * impulse;
@@ -576,7 +606,8 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     const WheelContactInput& c = contact[w];
     const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
     const Eigen::Vector4d Fa =
-        Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) + Jm * (ws.G[w] * du);
+        Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) +
+        (implicit_contact ? Eigen::Vector4d(Jm * (ws.G[w] * du)) : Eigen::Vector4d::Zero());
     state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
     const double error = commands.wheel_speed_rad_s[w] - u_next(kWheelV + w);
     // The torque applied over the step (implicit servo: evaluated at u_{k+1}).
