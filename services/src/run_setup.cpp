@@ -98,6 +98,20 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
     throw SchemaError(label + ".rover.body_mass_kg: not supported yet (set movable_mass_kg)");
   }
   p.rover.payload_initial_x_m = sc.rover().payload_position_m();
+  const auto& g = sc.rover().geometry();
+  const auto set = [](bool has, double value, double& field) {
+    if (has) field = value;
+  };
+  set(g.has_front_wheel_x_m(), g.front_wheel_x_m(), p.rover.front_wheel_x_m);
+  set(g.has_middle_wheel_x_m(), g.middle_wheel_x_m(), p.rover.middle_wheel_x_m);
+  set(g.has_rear_wheel_x_m(), g.rear_wheel_x_m(), p.rover.rear_wheel_x_m);
+  set(g.has_side_pivot_x_m(), g.side_pivot_x_m(), p.rover.side_pivot_x_m);
+  set(g.has_side_pivot_height_m(), g.side_pivot_height_m(), p.rover.side_pivot_height_m);
+  set(g.has_rear_pivot_height_m(), g.rear_pivot_height_m(), p.rover.rear_pivot_height_m);
+  set(g.has_com_x_m(), g.com_x_m(), p.rover.com_x_m);
+  set(g.has_com_height_m(), g.com_height_m(), p.rover.com_height_m);
+  set(g.has_front_attachment_x_m(), g.front_attachment_x_m(), p.rover.front_attachment_x_m);
+  set(g.has_front_attachment_height_m(), g.front_attachment_height_m(), p.rover.front_attachment_height_m);
   p.motor.torque_limit_Nm = sc.rover().wheel_torque_limit_nm();
   p.bogie.torque_limit_Nm = sc.rover().bogie_torque_limit_nm();
   p.bogie.time_constant_s = sc.rover().bogie_actuator_lag_s();
