@@ -187,9 +187,9 @@ TEST(Model, WeightAndCentreOfMassAsSpecified) {
   const PlantState s = initialState(model);
   EXPECT_NEAR(totalMass(model) * 9.81, 1424.7, 1e-9);
   const Vec3 com = centerOfMass(model, ws, s);
-  EXPECT_NEAR(com.x(), 0.012, 1e-12);
+  EXPECT_NEAR(com.x(), model.params.rover.com_x_m, 1e-12);
   EXPECT_NEAR(com.y(), 0.0, 1e-12);
-  EXPECT_NEAR(com.z(), 0.395, 1e-12);
+  EXPECT_NEAR(com.z(), model.params.rover.com_height_m, 1e-12);
   EXPECT_GT(model.inertia[0].mass_kg, 50.0);
   // Wheel inertia is that of a solid cylinder about its axle.
   EXPECT_NEAR(model.inertia[4].inertia_com_kg_m2(1, 1), 0.5 * 2.55 * 0.175 * 0.175, 1e-12);

@@ -28,8 +28,8 @@ struct WheelOptions {
   bool json = false;
   double radius_m = 0.175;
   double width_m = 0.15;
-  double c1 = 0.43;
-  double c2 = 0.32;
+  double c1 = terrain::ContactModelParams{}.c1;  // the calibrated defaults
+  double c2 = terrain::ContactModelParams{}.c2;
 };
 
 std::vector<double> parseSlips(const std::string& text) {

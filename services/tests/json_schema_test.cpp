@@ -3,6 +3,7 @@
 
 #include "rovercosim/services/json_schema.hpp"
 #include "rovercosim/services/soil_loader.hpp"
+#include "rovercosim/terrain/wheel_soil.hpp"
 #include "scenario.pb.h"
 
 namespace rovercosim::services {
@@ -22,7 +23,7 @@ TEST(JsonSchema, DefaultsAreApplied) {
   scenario::Scenario s;
   messageFromJsonText(R"({"soil": {"builtin": "A"}})", s, "scenario");
   EXPECT_DOUBLE_EQ(s.dt_s(), 0.001);
-  EXPECT_DOUBLE_EQ(s.contact().c1(), 0.43);
+  EXPECT_DOUBLE_EQ(s.contact().c1(), terrain::ContactModelParams{}.c1);  // one calibrated default
   EXPECT_EQ(s.rover().mass_config(), "middle");
   EXPECT_EQ(s.controller().mode(), "passive");
   EXPECT_FALSE(s.soil().has_custom());  // has required keys: not created by default

@@ -12,7 +12,7 @@ namespace rovercosim::terrain {
 namespace {
 
 const WheelParams kWheel{};             // r = 0.175 m, b = 0.15 m
-const ContactModelParams kModel{};      // c1 = 0.43, c2 = 0.32, 8 points per region
+const ContactModelParams kModel{};      // calibrated c1, c2; 8 points per region
 
 double relDiff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-12); }
 
@@ -261,7 +261,7 @@ TEST(Validation, BadParametersNameTheField) {
   expectMessage([] { builtinSoil("C"); }, "unknown soil 'C'");
   expectMessage([] { solveQuasiStatic(builtinSoil("A"), kWheel, kModel, 0.0, 0.5); }, "load_N");
   expectMessage([] { solveQuasiStatic(builtinSoil("A"), kWheel, kModel, 100.0, 1.5); }, "slip");
-  expectMessage([] { ContactModelParams m; m.c1 = 0.9; m.validate(); }, "contact.c2");
+  expectMessage([] { ContactModelParams m; m.c1 = 0.9; m.c2 = 0.2; m.validate(); }, "contact.c2");
   for (const auto& name : builtinSoilNames()) EXPECT_NO_THROW(builtinSoil(name).validate()) << name;
 }
 

@@ -16,8 +16,8 @@ struct RoverParams {
   double front_wheel_x_m = 0.379;        ///< layout x of the front wheel centres
   double middle_wheel_x_m = -0.025;      ///< layout x of the middle wheel centres
   double rear_wheel_x_m = -0.590;        ///< layout x of the rear wheel centres (= rear pivot x)
-  double side_pivot_x_m = 0.107;         ///< layout x of the side-bogie pivots
-  double side_pivot_height_m = 0.251;    ///< layout height of the side-bogie pivots
+  double side_pivot_x_m = 0.13;          ///< layout x of the side-bogie pivots (calibrated)
+  double side_pivot_height_m = 0.23;     ///< layout height of the side-bogie pivots (calibrated)
   double side_pivot_y_m = 0.425;         ///< |y| of the side-bogie pivots
   double rear_pivot_height_m = 0.30;     ///< layout height of the rear-bogie roll pivot (at x = rear_wheel_x_m, y = 0)
   double track_half_width_m = 0.425;     ///< |y| of all six wheel centres
@@ -40,7 +40,7 @@ struct RoverParams {
   double body_box_height_m = 0.25;         ///< main body inertia box, z extent
   double total_mass_kg = 1424.7 / 9.81;    ///< whole rover incl. movable masses (study w_t = 1424.7 N at g = 9.81)
   double com_x_m = 0.012;                  ///< whole-rover CoM layout x in Middle config (body CoM is solved for it)
-  double com_height_m = 0.395;             ///< whole-rover CoM layout height in Middle config
+  double com_height_m = 0.35;              ///< whole-rover CoM layout height in Middle config (calibrated)
   double body_origin_height_m = 0.30;      ///< layout height of the main body frame origin (x = 0, y = 0)
   double movable_mass_kg = 11.25;          ///< each of the two movable masses
   double front_attachment_x_m = 0.60;      ///< layout x of the front attachment (front tip of the body)

@@ -57,7 +57,9 @@ struct TerrainParams {
   MultipassParams multipass;
   bool multipass_enabled = true;
   double cell_size_m = 0.05;       ///< soil grid resolution [m], (0, 1]
-  double slip_velocity_floor_m_s = 0.01;  ///< slip denominator floor near standstill [m/s]
+  /// Slip denominator floor near standstill [m/s]; below it the contact fades to symmetric.
+  /// Must sit well below the slowest real travel: at 90 % slip the rover moves at 7 mm/s.
+  double slip_velocity_floor_m_s = 0.001;
   void validate() const;
 };
 

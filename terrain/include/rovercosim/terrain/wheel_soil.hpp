@@ -22,8 +22,12 @@ struct WheelParams {
 
 /// Parameters of the contact model that are not soil properties.
 struct ContactModelParams {
-  double c1 = 0.43;  ///< theta_m = (c1 + c2*s) * theta1 [-], c1 in [0, 1)
-  double c2 = 0.32;  ///< [-], c1 + c2*s must stay in [0, 1) for |s| <= 1
+  /// theta_m = (c1 + c2*s) * theta1 [-], c1 in [0, 1). Calibrated (docs/calibration.md): with
+  /// these the single-wheel curves match the study's eq. 16 (soil A, 60 %) within 0.2 N and
+  /// Table 3 lands; the Wong–Reece literature values 0.43 / 0.32 make F_D fall with slip above
+  /// ~60 % and the rover could not climb the Table 2 slopes at all.
+  double c1 = 0.55;
+  double c2 = 0.05;  ///< [-], c1 + c2*s must stay in [0, 1) for |s| <= 1
   double rebound_ratio = 0.0;   ///< exit angle theta2 = -acos(1 - ratio*z/r), [0, 1]
   double sinkage_damping_Ns_m = 1000.0;  ///< c_z: F_n += c_z * dz/dt [N s/m], >= 0
   int quadrature_points = 8;    ///< Gauss–Legendre points per region (front, rear), [1, 256]
