@@ -122,10 +122,8 @@ TEST(ControllersRun, Case2NfdFeedbackLowersEtaBelowPassive) {
   for (const auto& t : fb.summary.at("bogie_torque_Nm")) EXPECT_LE(std::abs(t.get<double>()), 60.0 + 1e-9);
 }
 
-// Disabled until the plant's high-slip dynamics are fixed (plant/, terrain/): on the plant of
-// 2026-12-13 the mean wheel slip rises from 0.547 (passive) to 0.606 (nfd-feedback) although
-// eta falls from 169 N to 20 N; see docs/controllers.md "In real runs". Drop DISABLED_ then.
-TEST(ControllersRun, DISABLED_Case2NfdFeedbackLowersSteadySlipBelowPassive) {
+// Study section 5 / Table 3: a more even load needs less slip to climb the same slope.
+TEST(ControllersRun, Case2NfdFeedbackLowersSteadySlipBelowPassive) {
   const RunResult& passive = runScenario("controllers-case2-passive");
   const RunResult& fb = runScenario("controllers-case2-nfd-feedback");
   expectCompleted(passive);
@@ -138,11 +136,10 @@ TEST(ControllersRun, DISABLED_Case2NfdFeedbackLowersSteadySlipBelowPassive) {
 
 // --- multipass, soil B, 50 % slip (winch at 0.175 * 0.4 * 0.5 m/s) --------------------------
 
-// Both with 150 N m side-bogie actuators: at 60 N m neither the optimum nor the uniform split
-// is reachable and both runs end identical on the limit (docs/controllers.md "In real runs").
-// "Uniform" is the eta minimum of a constant-torque sweep (70 N m); the optimum's advantage
-// is small (about 0.1 N of 238 N) because the terrain model's pass 1-3 curves put the
-// optimum close to uniform, but the runs are deterministic.
+// Both with the study's 60 N m side-bogie actuators. "Uniform" is the eta minimum of a
+// constant-torque sweep (60 N m, at the limit). The optimum's advantage is small (about 0.1 N
+// of 248 N) because the terrain model's pass 1-3 curves put the optimum close to uniform, but
+// the runs are deterministic.
 TEST(ControllersRun, MultipassOptimalDevelopsMoreDrawbarPullThanUniform) {
   const RunResult& opt = runScenario("controllers-multipass-optimal");
   const RunResult& uni = runScenario("controllers-multipass-uniform");
@@ -157,7 +154,7 @@ TEST(ControllersRun, MultipassOptimalDevelopsMoreDrawbarPullThanUniform) {
   // The optimal controller tracks its target within the actuator limit, and the trailing
   // wheels run on passed soil (multipass is what makes the optimum non-uniform).
   ASSERT_TRUE(opt.summary.contains("bogie_torque_Nm")) << opt.output;
-  for (const auto& t : opt.summary.at("bogie_torque_Nm")) EXPECT_LT(std::abs(t.get<double>()), 150.0);
+  for (const auto& t : opt.summary.at("bogie_torque_Nm")) EXPECT_LE(std::abs(t.get<double>()), 60.0 + 1e-9);
   ASSERT_TRUE(opt.summary.contains("wheel_max_passes")) << opt.output;
   EXPECT_GE(opt.summary.at("wheel_max_passes").at(4).get<int>(), 2) << "rear wheel not on twice-passed soil";
 }
