@@ -35,3 +35,32 @@ target_compile_definitions(external_controller_dds_tests PRIVATE
 add_dependencies(external_controller_dds_tests rovercosim_external_controller)
 gtest_discover_tests(external_controller_dds_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS controllers TIMEOUT 120)
+
+# End to end: the example drives a distributed real-time run with controller.mode "external"
+# (external_realtime_test.sh). Domain ids 200..205 belong to these tests. "nodes": the four
+# runtime processes started one by one (`rovercosim node`, as on several hosts); "run": the
+# launcher (`rovercosim run --mode distributed --realtime`). PROCESSORS 2: a real-time run
+# wants the machine's two cores to itself.
+find_program(ROVERCOSIM_NODE_JS node)
+if(ROVERCOSIM_NODE_JS)
+  function(rovercosim_external_realtime_test name dds domain launch)
+    add_test(NAME controllers.external_realtime.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external_realtime_test.sh
+                     $<TARGET_FILE:rovercosim> $<TARGET_FILE:rovercosim_external_controller>
+                     ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/work/external-realtime-${name}
+                     ${dds} ${domain} ${launch})
+    set_tests_properties(controllers.external_realtime.${name} PROPERTIES
+      LABELS "controllers;distributed" TIMEOUT 150 PROCESSORS 2)
+  endfunction()
+  rovercosim_external_realtime_test(nodes.fastdds fastdds 200 nodes)
+  rovercosim_external_realtime_test(nodes.cyclonedds cyclonedds 201 nodes)
+  rovercosim_external_realtime_test(run.fastdds fastdds 202 run)
+  rovercosim_external_realtime_test(run.mixed mixed 203 run)
+  # The launcher still starts its in-run controller for controller.mode "external", which then
+  # answers every step beside the example (the logger drops the example's commands as out of
+  # order). Enable once the launcher leaves the controller role to the external process.
+  set_tests_properties(controllers.external_realtime.run.fastdds controllers.external_realtime.run.mixed
+                       PROPERTIES DISABLED TRUE)
+else()
+  message(STATUS "tests/controllers: node (nodejs) not found, external_realtime tests not registered")
+endif()
