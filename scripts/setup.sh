@@ -21,6 +21,7 @@ packages=(
   nodejs                             # MCAP conformance test with the official @mcap/core reader
   iproute2 nftables procps psmisc    # network-namespace test bed, packet loss, process tools
   clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
+  openssl                            # DDS Security test credentials (security/make_pki.sh)
 )
 
 missing=()
