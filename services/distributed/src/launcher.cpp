@@ -92,7 +92,9 @@ constexpr const char* kCycloneLoopbackFragment =
     "<CycloneDDS><Domain Id=\"any\"><General>"
     "<Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/></Interfaces>"
     "<AllowMulticast>spdp</AllowMulticast>"
-    "</General></Domain></CycloneDDS>";
+    "</General><Internal><NackDelay>1ms</NackDelay>"
+    "<HeartbeatInterval min=\"1ms\" minsched=\"2ms\" max=\"100ms\">10ms</HeartbeatInterval>"
+    "<AutoReschedNackDelay>50ms</AutoReschedNackDelay></Internal></Domain></CycloneDDS>";
 
 /// Environment of one child: the parent's, plus its own DDS Security credentials when
 /// ROVERCOSIM_SECURITY_DIR names a directory made by security/make_pki.sh (DIR/ROLE/...).
