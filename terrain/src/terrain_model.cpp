@@ -98,7 +98,14 @@ void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput,
     const SlipWithDerivatives slip = longitudinalSlip(dir * w.v_lon_m_s, dir * w.omega_rad_s, r, floor);
     const double beta = w.v_lat_m_s / slip.reference_speed_m_s;
     WheelSoilInput ws_in{w.sinkage_m, slip.slip, beta, w.sinkage_rate_m_s};
-    ws_in.travel_factor = std::min(1.0, std::abs(w.v_lon_m_s) / floor);
+    // The contact is the rolling (asymmetric) one as soon as the wheel travels *or spins*: a
+    // driven wheel at high slip digs its own front even when its centre creeps at a few mm/s
+    // (the climbing rover travels at 7-10 mm/s at 85-90 % slip; fading by |v| alone removed
+    // most of its compaction resistance and doubled its traction, docs/NOTES.md).
+    // The spin counts from one floor up (full at two): the few 0.1 mm/s of servo jitter of a
+    // held wheel must not reshape its contact, or a rover at rest bounces.
+    const double spin = std::clamp((std::abs(rw) - floor) / floor, 0.0, 1.0);
+    ws_in.travel_factor = std::min(1.0, std::max(std::abs(w.v_lon_m_s) / floor, spin));
     ws_in.shear_factor =
         std::min(1.0, std::max({std::abs(rw), std::abs(w.v_lon_m_s), std::abs(w.v_lat_m_s)}) / floor);
     const WheelSoilForces f = evaluateWheelSoil(track.soil_seen, params_.wheel, params_.contact, rule_, ws_in);

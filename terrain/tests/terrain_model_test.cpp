@@ -145,15 +145,15 @@ TEST(TerrainModel, BackwardTravelMirrorsForwardTravel) {
 }
 
 TEST(TerrainModel, DrivenWheelSlidingBackKeepsItsDrivingForce) {
-  // A driven wheel spinning forward while its centre creeps forward (slip just below 1) or slides
-  // back (slip above 1), both faster than the standstill fade: the same digging contact, so
+  // A driven wheel spinning forward (faster than the standstill fade) while its centre creeps
+  // forward (slip just below 1) or slides back (slip above 1): the same digging contact, so
   // nearly the same force. Mirroring the one sliding back by its travel put it on the skid
   // branch (s = -1) instead, with about twice the traction.
   TerrainParams p = soilB();
   p.multipass_enabled = false;
   const TerrainModel model(p);
   const double w = 0.4;
-  const double v = 2.0 * p.slip_velocity_floor_m_s;
+  const double v = 0.5 * p.slip_velocity_floor_m_s;  // slip 0.93 ahead, 1 (clamped) back
   const auto ahead = single(model, {0, 0, v, 0.0, w, 0.03, 0.0});
   const auto back = single(model, {0, 0, -v, 0.0, w, 0.03, 0.0});
   ASSERT_GT(ahead.force_lon_N, 0.0);

@@ -57,9 +57,10 @@ struct TerrainParams {
   MultipassParams multipass;
   bool multipass_enabled = true;
   double cell_size_m = 0.05;       ///< soil grid resolution [m], (0, 1]
-  /// Slip denominator floor near standstill [m/s]; below it the contact fades to symmetric.
-  /// Must sit well below the slowest real travel: at 90 % slip the rover moves at 7 mm/s.
-  double slip_velocity_floor_m_s = 0.001;
+  /// Slip denominator floor near standstill [m/s]: a wheel moving and spinning slower than this
+  /// fades to a symmetric contact without shear (a wheel at rest feels no shear or compaction
+  /// resistance). Lower floors (1-5 mm/s) made a held rover chatter at the 1 ms step.
+  double slip_velocity_floor_m_s = 0.01;
   void validate() const;
 };
 
