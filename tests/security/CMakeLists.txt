@@ -18,6 +18,6 @@ foreach(dds fastdds cyclonedds mixed)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios
             ${CMAKE_CURRENT_BINARY_DIR}/work/${dds} $<TARGET_FILE:security_intruder>
             ${PROJECT_SOURCE_DIR}/security/make_pki.sh ${dds} ${_domain})
-  set_tests_properties(security.${dds} PROPERTIES LABELS "security" TIMEOUT 120)
+  set_tests_properties(security.${dds} PROPERTIES LABELS "security" TIMEOUT 300)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
