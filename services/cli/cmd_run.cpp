@@ -40,7 +40,7 @@ void writeJson(const std::filesystem::path& path, const nlohmann::json& j) {
   out << j.dump(2) << '\n';
 }
 
-int runDistributed(const RunCliOptions& o) {
+int runDistributed(const RunCliOptions& o, bool external_controller) {
   services::LaunchOptions l;
   l.scenario_path = o.scenario;
   l.dds = o.dds;
@@ -50,6 +50,7 @@ int runDistributed(const RunCliOptions& o) {
   l.domain_id = o.domain;
   l.controller_delay = std::chrono::milliseconds(o.controller_delay_ms);
   l.heartbeat_timeout_s = o.heartbeat_timeout_s;
+  l.external_controller = external_controller;
   const int code = services::launchDistributed(l);
   std::ifstream in(std::filesystem::path(o.out) / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
@@ -71,7 +72,7 @@ int runScenario(const RunCliOptions& o) {
   setup.run_id = services::makeRunId();
   if (o.domain < 0 || o.domain > 232) throw UsageError("--domain = " + std::to_string(o.domain) + ", allowed [0, 232]");
   if (o.controller_delay_ms < 0) throw UsageError("--controller-delay-ms must be >= 0");
-  if (o.mode == "distributed") return runDistributed(o);
+  if (o.mode == "distributed") return runDistributed(o, setup.external_controller);
   std::filesystem::create_directories(o.out);
   services::RecorderOptions recording;
   recording.csv = o.csv;

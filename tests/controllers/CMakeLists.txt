@@ -56,11 +56,6 @@ if(ROVERCOSIM_NODE_JS)
   rovercosim_external_realtime_test(nodes.cyclonedds cyclonedds 201 nodes)
   rovercosim_external_realtime_test(run.fastdds fastdds 202 run)
   rovercosim_external_realtime_test(run.mixed mixed 203 run)
-  # The launcher still starts its in-run controller for controller.mode "external", which then
-  # answers every step beside the example (the logger drops the example's commands as out of
-  # order). Enable once the launcher leaves the controller role to the external process.
-  set_tests_properties(controllers.external_realtime.run.fastdds controllers.external_realtime.run.mixed
-                       PROPERTIES DISABLED TRUE)
 else()
   message(STATUS "tests/controllers: node (nodejs) not found, external_realtime tests not registered")
 endif()

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# --realtime with a deliberately slow external controller: late commands are counted and held,
+# --realtime with a deliberately slow controller (the in-run one, delayed 3 ms a step; the
+# example external controller has its own test in tests/controllers): late commands are counted and held,
 # the run still completes. Usage: realtime_test.sh ROVERCOSIM SCENARIOS WORK DDS DOMAIN
 source "$(dirname "$0")/lib.sh" "$1" "$2" "$3"
 dds="$4"; domain="$5"
-short_scenario "$SCENARIOS/slope-climb-case2.json" "$WORK/external.json" 1.0 'j.controller = {mode: "external"};'
+short_scenario "$SCENARIOS/slope-climb-case2.json" "$WORK/external.json" 1.0
 out="$WORK/realtime-$dds"
 rm -rf "$out"
 t0=$(date +%s.%N)

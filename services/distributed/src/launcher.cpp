@@ -158,6 +158,9 @@ int launchDistributed(const LaunchOptions& o) {
   const char* security_dir = std::getenv("ROVERCOSIM_SECURITY_DIR");
   const bool secure = security_dir != nullptr && *security_dir != '\0';
   std::vector<Role> roles = {Role::kLogger, Role::kTerrain, Role::kController, Role::kPlant, Role::kCoordinator};
+  // An external controller is another process (a real rover controller) on the same domain:
+  // an in-run controller beside it would answer every step too and the two would fight.
+  if (o.external_controller) roles.erase(roles.begin() + 2);
   for (Role role : roles) {
     std::vector<std::string> a = {self, "node", "--role", roleName(role), "--domain", std::to_string(domain.id()),
                                   "--dds", vendors[static_cast<int>(role)]};
@@ -259,6 +262,9 @@ int launchDistributed(const LaunchOptions& o) {
   }
   std::cerr << "run: distributed on DDS domain " << domain.id() << " (" << o.dds << "), " << children.size()
             << " processes, output " << o.out_dir << '\n';
+  if (o.external_controller) {
+    std::cerr << "run: controller.mode external: waiting for the controller on DDS domain " << domain.id() << '\n';
+  }
 
   Child& coordinator = children.back();
   int exit_code = 1;

@@ -43,6 +43,7 @@ struct LaunchOptions {
   bool csv = true;
   int domain_id = 0;             ///< 0: pick a free one in [1, 200] (lock file per id under /tmp)
   std::chrono::milliseconds controller_delay{0};  ///< passed to the controller (tests)
+  bool external_controller = false;  ///< controller.mode "external": no controller child, another process plays it
   double heartbeat_timeout_s = 1.0;
 };
 
