@@ -334,6 +334,7 @@ struct TerrainNode::Impl {
   std::unique_ptr<Reader<WheelKinematics>> reader;
   std::unique_ptr<Writer<WheelContacts>> writer;
   std::uint64_t k = 0;
+  bool settled = false;
   RejectionLog rejections;
   std::array<terrain::TerrainWheelInput, terrain::kTerrainWheels> in{};
   std::array<terrain::TerrainWheelOutput, terrain::kTerrainWheels> out{};
@@ -345,6 +346,13 @@ struct TerrainNode::Impl {
       for (int i = 0; i < terrain::kTerrainWheels; ++i) {
         in[i] = {m.position_x_m[i], m.position_y_m[i], m.v_lon_m_s[i], m.v_lat_m_s[i],
                  m.omega_rad_s[i], m.sinkage_m[i], m.sinkage_rate_m_s[i]};
+      }
+      // Soil history starts with the run, not with the placing: the settling (wheels held)
+      // may let the rover creep across a cell border, and that creep is not a pass. Recorded
+      // as one, it made the rear wheels surge when they re-entered those cells seconds later.
+      if (!settled && m.time_s >= setup.settle_s) {
+        state = model.initialState();
+        settled = true;
       }
       model.step(state, in, out);
       msg.run_id = setup.run_id;

@@ -482,14 +482,10 @@ TEST(PlantAcceptance, MultipassRearWheelsReportTwoPreviousPasses) {
 // ---------------------------------------------------------------------------------------------
 // 6. Torque-step run (study section 5): each step lowers η and slip.
 
-// Multipass is switched off here: section 5 is about torque on one soil, and with the grid on,
-// the rover's slide back during settling records a pass on the cells the wheels later re-enter
-// (the rear wheel at ~6.9 s), which makes the rover surge inside the last window and lowers its
-// mean slip for a reason that has nothing to do with the torque.
+// As shipped, multipass on: the soil history starts after the settling (TerrainNode), so the
+// creep while the wheels are held is not a pass; the step times leave each torque ~3 s to settle.
 TEST(PlantAcceptance, TorqueStepLowersEtaAndSlipAfterEachStep) {
-  const services::RunSetup setup =
-      loadSetup(projectScenario("torque-step.json"), [](nlohmann::json& j) { j["multipass"] = {{"enabled", false}}; });
-  ASSERT_FALSE(setup.terrain.multipass_enabled);
+  const services::RunSetup setup = loadSetup(projectScenario("torque-step.json"));
   const auto& schedule = setup.controller.schedule;
   ASSERT_GE(schedule.size(), 2U);
   const std::vector<Sample> samples = runScenario(setup);
