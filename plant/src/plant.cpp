@@ -473,27 +473,24 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   // is then retried with the contact explicit (its forces at u_k), which is what the physics
   // does there anyway (an unstable branch), rather than aborting the run.
   bool implicit_contact = true;
-  const auto assembleContactJacobians = [&] {
-    for (int w = 0; w < kNumWheels; ++w) {
-      const WheelContactInput& c = contact[w];
-      const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
-      if (!Jm.isZero(0.0)) {
-        // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
-        const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
-        Eigen::Matrix<double, 4, 8> G8;
-        Eigen::Matrix<double, 8, 4> B8;
-        for (int k = 0; k < 8; ++k) {
-          G8.col(k) = ws.G[w].col(idx[k]);
-          B8.row(k) = ws.B[w].row(idx[k]);
-        }
-        const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
-        for (int j = 0; j < 8; ++j) {
-          for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
-        }
+  for (int w = 0; w < kNumWheels; ++w) {
+    const WheelContactInput& c = contact[w];
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
+    if (!Jm.isZero(0.0)) {
+      // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
+      const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
+      Eigen::Matrix<double, 4, 8> G8;
+      Eigen::Matrix<double, 8, 4> B8;
+      for (int k = 0; k < 8; ++k) {
+        G8.col(k) = ws.G[w].col(idx[k]);
+        B8.row(k) = ws.B[w].row(idx[k]);
+      }
+      const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
+      for (int j = 0; j < 8; ++j) {
+        for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
       }
     }
-  };
-  assembleContactJacobians();
+  }
   // Active set: start from the previous step's saturation (usually right), solve, fix any wheel
   // whose servo torque violates the limit or whose limit is no longer needed, repeat. Six
   // wheels, each switch monotone: a handful of passes at most.
@@ -501,8 +498,14 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   VecV du = VecV::Zero();
   double tension = 0.0;
   bool settled = false;
+  // Drop the contact Jacobian and restart the active set on the explicit-contact matrix.
+  const auto retryExplicit = [&](int& pass) {
+    implicit_contact = false;
+    ws.A = ws.M;
+    sat = state.wheel_servo_saturation;
+    pass = -1;
+  };
   for (int pass = 0; pass < 2 * kNumWheels + 2 && !settled; ++pass) {
-    if (pass == 0) sat = state.wheel_servo_saturation;
     MatV& A = ws.S;
     A = ws.A;
     ws.rhs = tau;  // everything but the servos
@@ -518,14 +521,9 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     ws.rhs *= dt_s;
     ws.lu.compute(A);
     du = ws.lu.solve(ws.rhs);
-    const auto retryExplicit = [&] {
-      implicit_contact = false;
-      ws.A = ws.M;
-      pass = -1;  // restart the active set on the explicit-contact matrix
-    };
     if (!du.allFinite()) {
       if (implicit_contact) {
-        retryExplicit();
+        retryExplicit(pass);
         continue;
       }
       return {StepError::kSingularSystem, -1, "A"};
@@ -541,7 +539,7 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
       const double schur = crow.dot(y);
       if (!(schur > 0.0) || !y.allFinite()) {
         if (implicit_contact) {
-          retryExplicit();
+          retryExplicit(pass);
           continue;
         }
         return {StepError::kSingularSystem, -1, "winch"};
