@@ -55,17 +55,13 @@ got="$(json_get "$out/summary.json" failed_node)"
 [ "$got" = "$role" ] || fail "summary.json failed_node = $got, expected $role"
 json_get "$out/summary.json" reason | grep -q "$role" || fail "summary.json reason does not name $role"
 if [ "$role" != coordinator ]; then
-  # The coordinator's own verdict, from heartbeats alone (the only record naming the victim
-  # when the logger is the victim). A hung or dead node can stall another's heartbeats within
-  # the same 100 ms, so for other victims the coordinator may name that one; summary.json
-  # (corrected by the launcher, which sees the processes) is then the authority.
+  # The coordinator's own verdict, from heartbeats alone (on several hosts there is no launcher
+  # to correct it). A dead node can silence others for a while (services/distributed/src/
+  # silence.hpp); the coordinator waits such a shared silence out and must still name the victim.
   [ -s "$out/result.json" ] || fail "no result.json from the coordinator"
   [ "$(json_get "$out/result.json" status)" = aborted ] || fail "result.json status is not aborted"
   got="$(json_get "$out/result.json" failed_node)"
-  if [ "$got" != "$role" ]; then
-    [ "$role" != logger ] || fail "result.json failed_node = $got, expected $role"
-    echo "NOTE: the coordinator named $got ($(json_get "$out/result.json" reason)); the launcher corrected it to $role"
-  fi
+  [ "$got" = "$role" ] || fail "result.json failed_node = $got, expected $role ($(json_get "$out/result.json" reason))"
 fi
 # The step named: the failed role's last report (heartbeats every 100 ms, so a little behind
 # the fault), or, for the coordinator, where the nodes last heard of it.

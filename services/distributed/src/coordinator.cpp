@@ -8,9 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "fault.hpp"
 #include "heartbeat.hpp"
+#include "silence.hpp"
 #include "rovercosim/services/distributed.hpp"
 #include "rovercosim/transport/factory.hpp"
 
@@ -101,13 +103,12 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
   // ---- wait until every role is ready and matched ----
   bool started = false, ended = false;
   Clock::time_point started_at{};
+  // Heartbeats come every 100 ms: silences within 3 periods of the longest are shared, and a
+  // shared one is waited out for 6 periods (still well inside the 2 s the faults must take).
+  detail::SilenceJudge judge(o.heartbeat_timeout_s, 0.3, 0.6);
   while (!ended && !stopRequested().load()) {
     status_reader->waitForData(20ms);
     drain();
-    // A lost node can stall its peers' writes (and so their heartbeats) soon after: blame the
-    // one that went silent first.
-    const Seen* lost = nullptr;
-    Role lost_role = Role::kPlant;
     for (Role role : kRequired) {
       const Seen& r = seen[static_cast<int>(role)];
       if (r.any && r.state == NodeState::kFailed) {
@@ -116,16 +117,25 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
         ended = true;
         break;
       }
-      if (started && secondsSince(r.last) > o.heartbeat_timeout_s && (!lost || r.last < lost->last)) {
-        lost = &r;
-        lost_role = role;
-      }
     }
-    if (!ended && lost) {
-      abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(secondsSince(lost->last)) +
-                           " s (last at its step " + std::to_string(lost->step) + "; plant at step " +
-                           std::to_string(plant.step) + ")", lost->step);
-      ended = true;
+    if (!ended && started) {
+      std::vector<double> silence_s;
+      for (Role role : kRequired) silence_s.push_back(secondsSince(seen[static_cast<int>(role)].last));
+      if (const auto lost = judge.judge(silence_s, secondsSince(begin))) {
+        const Role lost_role = kRequired[*lost];
+        const Seen& r = seen[static_cast<int>(lost_role)];
+        std::string others;  // the other roles' silences: shows a stall that came with the loss
+        for (std::size_t i = 0; i < silence_s.size(); ++i) {
+          if (i != *lost) others += (others.empty() ? "" : ", ") + roleName(kRequired[i]) + " " + fmt(silence_s[i]);
+        }
+        const bool shared = judge.sharedBy(silence_s, *lost) > 1;
+        abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(silence_s[*lost]) +
+                             " s (last at its step " + std::to_string(r.step) + "; plant at step " +
+                             std::to_string(plant.step) + "; others silent for " + others + " s" +
+                             (shared ? "; a shared silence, waited out: blamed the longest" : "") + ")",
+              r.step);
+        ended = true;
+      }
     }
     if (ended) break;
     if (!started) {
