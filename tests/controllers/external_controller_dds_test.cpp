@@ -108,14 +108,17 @@ LoopResult runPlant(const std::string& vendor, const std::string& test_name, svc
   if (!child.started()) return r;
   // Discovery both ways before the first step (volatile samples are not replayed).
   const auto match_deadline = Clock::now() + 15s;
-  while ((sensors_w->matchedReaders() == 0 || commands_r->matchedWriters() == 0) && Clock::now() < match_deadline) {
+  while ((sensors_w->matchedReaders() == 0 || commands_r->matchedWriters() == 0 || status_r->matchedWriters() == 0) &&
+         Clock::now() < match_deadline) {
     std::this_thread::sleep_for(10ms);
   }
   EXPECT_GT(sensors_w->matchedReaders(), 0u) << vendor << ": the controller's reader never matched";
+  EXPECT_GT(status_r->matchedWriters(), 0u) << vendor << ": the controller's status writer never matched";
 
   svc::SensorReadings s;
   s.run_id = run_id;
   svc::ActuatorCommands c;
+  svc::NodeStatus st;
   double torque_Nm = 0.0;
   std::uint64_t last_command_step = 0;
   const auto t0 = Clock::now();
@@ -134,9 +137,10 @@ LoopResult runPlant(const std::string& vendor, const std::string& test_name, svc
       for (double w : c.wheel_speed_rad_s) r.wheel_speeds_ok = r.wheel_speeds_ok && w == 0.4;
       torque_Nm = c.bogie_torque_Nm[0];  // applied until the next command, as on hardware
     }
+    // Status is keep-last: read it as it comes, not only at the end.
+    while (status_r->take(st)) r.heartbeat_seen = r.heartbeat_seen || st.role == svc::Role::kController;
     std::this_thread::sleep_until(t0 + std::chrono::microseconds(1000 * (k + 1)));
   }
-  svc::NodeStatus st;
   while (status_r->take(st)) r.heartbeat_seen = r.heartbeat_seen || st.role == svc::Role::kController;
   r.last_torque_Nm = torque_Nm;
 
