@@ -15,11 +15,14 @@
 # for ROLE in coordinator plant terrain controller logger. Everything is valid from one day
 # ago for N days (default 30). Private keys are mode 0600. Re-running replaces OUTDIR's files.
 # Domains 0..230: Cyclone rejects governance/permissions naming a domain id above 230.
-# Domains 0..230 (Cyclone rejects governance or permissions naming a domain id above 230).
 set -euo pipefail
 
-usage() { echo "usage: $0 OUTDIR [--days N] [--ca-name NAME]" >&2; exit 2; }
+usage() { echo "usage: $0 OUTDIR [--days N] [--ca-name NAME]   (--help: what it makes)" >&2; exit 2; }
 [ $# -ge 1 ] || usage
+case "$1" in
+  -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -*) usage ;;
+esac
 OUT="$1"; shift
 DAYS=30
 CA_NAME="rovercosim CA"
@@ -57,6 +60,24 @@ openssl ecparam -name prime256v1 -genkey -noout -out ca.key 2>/dev/null
 openssl req -x509 -new -key ca.key -sha256 -days "$((DAYS + 1))" -subj "/C=NL/O=rovercosim/CN=$CA_NAME" \
   -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" -out ca.pem
 sign() { openssl smime -sign -in "$1" -text -out "$2" -signer "$OUT/ca.pem" -inkey "$OUT/ca.key"; }
+# A Fast DDS profile file: fastdds_profile NAME TRANSPORT_DESCRIPTORS RTPS_TRANSPORTS (XML text,
+# may be empty) around the role's dds.sec.* properties ($props).
+fastdds_profile() {
+  echo '<?xml version="1.0" encoding="UTF-8"?>'
+  echo '<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
+  echo '  <profiles>'
+  [ -z "$2" ] || echo "$2"
+  echo "    <participant profile_name=\"$1\" is_default_profile=\"true\">"
+  echo '      <rtps>'
+  [ -z "$3" ] || echo "$3"
+  echo '        <propertiesPolicy>'
+  echo "$props"
+  echo '        </propertiesPolicy>'
+  echo '      </rtps>'
+  echo '    </participant>'
+  echo '  </profiles>'
+  echo '</dds>'
+}
 
 # ---- governance: no unauthenticated participant joins; discovery, liveliness, metadata and
 # data encrypted; read and write access checked against each participant's permissions.
@@ -133,24 +154,8 @@ XML
           </properties>
 XML
 )"
-  cat > "$role/fastdds.xml" <<XML
-<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <profiles>
-    <participant profile_name="rovercosim_secure_$role" is_default_profile="true">
-      <rtps>
-        <propertiesPolicy>
-$props
-        </propertiesPolicy>
-      </rtps>
-    </participant>
-  </profiles>
-</dds>
-XML
-  cat > "$role/fastdds-loopback.xml" <<XML
-<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <profiles>
+  fastdds_profile "rovercosim_secure_$role" "" "" >"$role/fastdds.xml"
+  fastdds_profile "rovercosim_secure_${role}_loopback" "$(cat <<XML
     <transport_descriptors>
       <transport_descriptor><transport_id>rovercosim_shm</transport_id><type>SHM</type></transport_descriptor>
       <transport_descriptor>
@@ -158,18 +163,12 @@ XML
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
       </transport_descriptor>
     </transport_descriptors>
-    <participant profile_name="rovercosim_secure_${role}_loopback" is_default_profile="true">
-      <rtps>
+XML
+)" "$(cat <<XML
         <userTransports><transport_id>rovercosim_shm</transport_id><transport_id>rovercosim_udp_lo</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
-        <propertiesPolicy>
-$props
-        </propertiesPolicy>
-      </rtps>
-    </participant>
-  </profiles>
-</dds>
 XML
+)" >"$role/fastdds-loopback.xml"
   cat > "$role/cyclonedds.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <CycloneDDS xmlns="https://cdds.io/config">
