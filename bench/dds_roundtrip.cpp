@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace {
@@ -181,13 +182,11 @@ int main(int argc, char** argv) {
     std::printf("# loopback_only=%d fastdds_shared_memory=%d (ROVERCOSIM_DDS_LOOPBACK, ROVERCOSIM_FASTDDS_SHM)\n",
                 options.loopback_only ? 1 : 0, options.fastdds_shared_memory ? 1 : 0);
     std::printf("# case ping echo median_us p99_us max_us above_1ms_fraction round_trips_per_s\n");
-    int offset = 0;
     for (const auto& c : cases) {
-      ++offset;
       if (!only.empty() && only != c.name) continue;
-      // Own domain per case and process, away from the test range's typical ids.
-      const int domain = 201 + static_cast<int>((static_cast<unsigned>(getpid()) * 4u + static_cast<unsigned>(offset)) % 32u);
-      const Result r = runPing(self, c.ping, c.echo, domain, warmup, count);
+      // Own domain per case, held with a lock file so parallel runs and tests pick others.
+      const rovercosim::transport::DomainLock domain;
+      const Result r = runPing(self, c.ping, c.echo, domain.id(), warmup, count);
       std::printf("%s %s %s %.1f %.1f %.1f %.4f %.0f\n", c.name, c.ping, c.echo, r.median_us, r.p99_us, r.max_us,
                   r.above_1ms, r.round_trips_per_s);
       std::fflush(stdout);

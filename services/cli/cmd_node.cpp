@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "rovercosim/services/distributed.hpp"
 #include "rovercosim/services/runner.hpp"
+#include "rovercosim/transport/domain_id.hpp"
 
 namespace rovercosim::cli {
 namespace {
@@ -41,6 +42,8 @@ int runNode(const NodeCliOptions& o) {
       setup = services::setupFromScenarioFile(o.scenario);
     }
     setup.run_id = services::makeRunId();
+    // Once per run: the coordinator is the one node every run has.
+    if (const std::string w = transport::ephemeralPortWarning(o.domain); !w.empty()) std::cerr << "warning: " << w << '\n';
     services::installStopHandlers();
     services::CoordinatorOptions c;
     c.vendor = o.dds;

@@ -166,7 +166,7 @@ void registerRun(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--realtime", o->realtime, "Pace steps to the wall clock (hardware in the loop)");
   cmd->add_flag("--csv,!--no-csv", o->csv, "Write the per-step CSV time series (default on)");
-  cmd->add_option("--domain", o->domain, "Distributed: DDS domain id (0: pick a free one in [1, 200])")
+  cmd->add_option("--domain", o->domain, "Distributed: DDS domain id (0: pick a free one in [1, 40]; ids above 101 put DDS ports in the kernel's ephemeral range)")
       ->capture_default_str();
   cmd->add_option("--controller-delay-ms", o->controller_delay_ms,
                   "Distributed: make the controller answer this late (tests a slow controller)")

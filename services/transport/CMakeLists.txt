@@ -2,6 +2,7 @@
 add_library(rovercosim_transport
   src/memory_transport.cpp
   src/factory.cpp
+  src/domain_id.cpp
   src/fastdds_convert.cpp
   src/fastdds_transport.cpp
   src/cyclonedds_convert.cpp

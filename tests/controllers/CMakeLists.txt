@@ -37,7 +37,7 @@ gtest_discover_tests(external_controller_dds_tests TEST_PREFIX "controllers." DI
                      PROPERTIES LABELS controllers TIMEOUT 120)
 
 # End to end: the example drives a distributed real-time run with controller.mode "external"
-# (external_realtime_test.sh). Domain ids 200..205 belong to these tests. "nodes": the four
+# (external_realtime_test.sh). Domain ids 82..85 belong to these tests. "nodes": the four
 # runtime processes started one by one (`rovercosim node`, as on several hosts); "run": the
 # launcher (`rovercosim run --mode distributed --realtime`). PROCESSORS 2: a real-time run
 # wants the machine's two cores to itself.
@@ -52,10 +52,10 @@ if(ROVERCOSIM_NODE_JS)
     set_tests_properties(controllers.external_realtime.${name} PROPERTIES
       LABELS "controllers;distributed" TIMEOUT 150 PROCESSORS 2)
   endfunction()
-  rovercosim_external_realtime_test(nodes.fastdds fastdds 200 nodes)
-  rovercosim_external_realtime_test(nodes.cyclonedds cyclonedds 201 nodes)
-  rovercosim_external_realtime_test(run.fastdds fastdds 202 run)
-  rovercosim_external_realtime_test(run.mixed mixed 203 run)
+  rovercosim_external_realtime_test(nodes.fastdds fastdds 82 nodes)
+  rovercosim_external_realtime_test(nodes.cyclonedds cyclonedds 83 nodes)
+  rovercosim_external_realtime_test(run.fastdds fastdds 84 run)
+  rovercosim_external_realtime_test(run.mixed mixed 85 run)
 else()
   message(STATUS "tests/controllers: node (nodejs) not found, external_realtime tests not registered")
 endif()

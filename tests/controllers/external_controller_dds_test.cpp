@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace svc = rovercosim::services;
@@ -26,9 +27,11 @@ using namespace std::chrono_literals;
 
 namespace {
 
-/// A domain id of this test process in [1, 200], so parallel tests do not cross-talk.
-int testDomain(const std::string& name) {
-  return 1 + static_cast<int>((std::hash<std::string>{}(name) + static_cast<std::size_t>(::getpid())) % 200);
+/// This test process's domain id, held with a lock file for the process's life (DomainLock),
+/// so parallel tests never share one.
+int testDomain() {
+  static const rovercosim::transport::DomainLock lock;
+  return lock.id();
 }
 
 /// The example controller as a child process (killed on destruction if still running).
@@ -85,9 +88,9 @@ struct LoopResult {
 /// Stand-in plant: a quasi-static side bogie (2.5 N per N m from the middle to the front
 /// wheel, loads 200 / 300 / 240 N at T = 0) published at ~1 kHz for `duration`, then a
 /// RunControl `stop_command`.
-LoopResult runPlant(const std::string& vendor, const std::string& test_name, svc::RunCommand stop_command,
+LoopResult runPlant(const std::string& vendor, svc::RunCommand stop_command,
                     std::optional<int>& exit_code) {
-  const int domain = testDomain(test_name + vendor);
+  const int domain = testDomain();
   const std::uint64_t run_id = 0x5eed0000ULL + static_cast<std::uint64_t>(::getpid());
   auto transport = rovercosim::transport::makeTransport(vendor, domain);
   auto config_w = transport->writer<svc::RunConfig>();
@@ -159,7 +162,7 @@ class ExternalControllerDds : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExternalControllerDds, ClosesTheLoopEchoesRunAndStepAndStopsOnStop) {
   std::optional<int> exit_code;
-  const LoopResult r = runPlant(GetParam(), "stop", svc::RunCommand::kStop, exit_code);
+  const LoopResult r = runPlant(GetParam(), svc::RunCommand::kStop, exit_code);
   // 3 s at 200 Hz is ~600 commands; a loaded 2-core machine may drop the rate a lot.
   EXPECT_GT(r.commands, 60u);
   EXPECT_TRUE(r.run_ids_ok);
@@ -174,7 +177,7 @@ TEST_P(ExternalControllerDds, ClosesTheLoopEchoesRunAndStepAndStopsOnStop) {
 
 TEST_P(ExternalControllerDds, ExitsWithOneOnAbort) {
   std::optional<int> exit_code;
-  const LoopResult r = runPlant(GetParam(), "abort", svc::RunCommand::kAbort, exit_code);
+  const LoopResult r = runPlant(GetParam(), svc::RunCommand::kAbort, exit_code);
   EXPECT_GT(r.commands, 0u);
   ASSERT_TRUE(exit_code.has_value()) << "the controller did not stop on RunControl ABORT";
   EXPECT_EQ(*exit_code, 1);

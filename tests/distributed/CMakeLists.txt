@@ -1,6 +1,6 @@
 # Multi-process tests of the distributed shell (label "distributed"). Every test has its own
-# DDS domain ids (110..139 here; the transport tests hash into [1, 200], the launcher's own
-# pick is random in [1, 200] with lock files).
+# DDS domain ids (41..52 here; the suite's fixed ids are 41..85, below 102 so their ports stay out of
+# the kernel's ephemeral range; automatic picks, with lock files, are 1..40: transport/domain_id.hpp).
 find_program(ROVERCOSIM_NODE_JS node)
 add_executable(distributed_rogue_writer rogue_writer.cpp)
 target_link_libraries(distributed_rogue_writer PRIVATE rovercosim::transport rovercosim_warnings)
@@ -19,7 +19,7 @@ function(rovercosim_distributed_test name)
   set_tests_properties(distributed.${name} PROPERTIES LABELS "distributed" TIMEOUT 120)
 endfunction()
 
-set(_domain 110)
+set(_domain 41)
 foreach(dds fastdds cyclonedds mixed)
   rovercosim_distributed_test(equal.${dds} ${_d}/equal_test.sh ${_exe} ${_scen} ${_work}/equal-${dds} ${dds} ${_domain})
   math(EXPR _domain "${_domain} + 1")
@@ -32,7 +32,7 @@ foreach(role plant terrain controller logger coordinator)
   math(EXPR _domain "${_domain} + 1")
   math(EXPR _i "${_i} + 1")
 endforeach()
-rovercosim_distributed_test(order_and_parallel ${_d}/order_test.sh ${_exe} ${_scen} ${_work}/order 130 131)
+rovercosim_distributed_test(order_and_parallel ${_d}/order_test.sh ${_exe} ${_scen} ${_work}/order 49 50)
 rovercosim_distributed_test(rogue_samples ${_d}/rogue_test.sh ${_exe} ${_scen} ${_work}/rogue
-  $<TARGET_FILE:distributed_rogue_writer> mixed 132)
-rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 133)
+  $<TARGET_FILE:distributed_rogue_writer> mixed 51)
+rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 52)

@@ -1,6 +1,6 @@
 # Process-fault matrix (issue 8, item 3; label "faults"): kill -9, SIGSTOP (hung) and exit with
 # an error, for each role, at a step drawn from a generator seeded with the case's domain id
-# (160..174). Vendors rotate over the cases so each role fails under each vendor set once.
+# (53..67). Vendors rotate over the cases so each role fails under each vendor set once.
 add_executable(fault_params_test fault_params_test.cpp)
 target_include_directories(fault_params_test PRIVATE ${PROJECT_SOURCE_DIR}/services/distributed/src)
 target_link_libraries(fault_params_test PRIVATE rovercosim::distributed GTest::gtest_main rovercosim_warnings)
@@ -13,7 +13,7 @@ if(NOT ROVERCOSIM_NODE_JS)
 endif()
 
 set(_vendors fastdds cyclonedds mixed)
-set(_domain 160)
+set(_domain 53)
 set(_i 0)
 foreach(mode kill stop exit)
   foreach(role plant terrain controller logger coordinator)

@@ -1,6 +1,6 @@
 # Multi-host test bed (label "netns"): every node in its own network namespace, bridged, with
 # the environment of docker/compose*.yaml. Needs root (CI has it); each test exits 77 = SKIP
-# where namespaces are not permitted. DDS domain ids 140..159 belong to these tests; every test
+# where namespaces are not permitted. DDS domain ids 68..78 belong to these tests; every test
 # builds its own isolated network (bridge in a namespace of its own), so tests run in parallel.
 find_program(ROVERCOSIM_NETNS_NODE_JS node)
 if(NOT ROVERCOSIM_NETNS_NODE_JS)
@@ -20,19 +20,19 @@ function(rovercosim_netns_test name domain script)
 endfunction()
 
 # Discovery variants: the run equals the single-namespace loopback run bit for bit.
-rovercosim_netns_test(multicast.fastdds 140 netns_test.sh fastdds multicast)
-rovercosim_netns_test(multicast.cyclonedds 141 netns_test.sh cyclonedds multicast)
-rovercosim_netns_test(multicast.mixed 142 netns_test.sh mixed multicast)
-rovercosim_netns_test(discovery_server.fastdds 143 netns_test.sh fastdds discovery)
-rovercosim_netns_test(unicast_peers.cyclonedds 144 netns_test.sh cyclonedds discovery)
+rovercosim_netns_test(multicast.fastdds 68 netns_test.sh fastdds multicast)
+rovercosim_netns_test(multicast.cyclonedds 69 netns_test.sh cyclonedds multicast)
+rovercosim_netns_test(multicast.mixed 70 netns_test.sh mixed multicast)
+rovercosim_netns_test(discovery_server.fastdds 71 netns_test.sh fastdds discovery)
+rovercosim_netns_test(unicast_peers.cyclonedds 72 netns_test.sh cyclonedds discovery)
 # Packet loss (5 % and 20 %): nftables on every namespace's output, and the vendors' own loss
 # injection; still equal bit for bit, slowdown printed.
-rovercosim_netns_test(loss_nft.fastdds 145 netns_test.sh fastdds multicast nft 5 20)
-rovercosim_netns_test(loss_nft.cyclonedds 146 netns_test.sh cyclonedds multicast nft 5 20)
-rovercosim_netns_test(loss_vendor.fastdds 147 netns_test.sh fastdds multicast vendor 5 20)
-rovercosim_netns_test(loss_vendor.cyclonedds 148 netns_test.sh cyclonedds multicast vendor 5 20)
+rovercosim_netns_test(loss_nft.fastdds 73 netns_test.sh fastdds multicast nft 5 20)
+rovercosim_netns_test(loss_nft.cyclonedds 74 netns_test.sh cyclonedds multicast nft 5 20)
+rovercosim_netns_test(loss_vendor.fastdds 75 netns_test.sh fastdds multicast vendor 5 20)
+rovercosim_netns_test(loss_vendor.cyclonedds 76 netns_test.sh cyclonedds multicast vendor 5 20)
 # The bed removes every namespace and process when it is stopped mid-run.
-rovercosim_netns_test(cleanup_on_sigterm 149 cleanup_test.sh)
+rovercosim_netns_test(cleanup_on_sigterm 77 cleanup_test.sh)
 # The Fast DDS loss-injection variables themselves (no root needed).
-add_test(NAME netns.fastdds_loss_env COMMAND bash ${_d}/loss_env_test.sh ${_exe} ${_scen} ${_work}/loss_env 150)
+add_test(NAME netns.fastdds_loss_env COMMAND bash ${_d}/loss_env_test.sh ${_exe} ${_scen} ${_work}/loss_env 78)
 set_tests_properties(netns.fastdds_loss_env PROPERTIES LABELS "netns" TIMEOUT 60)

@@ -1,4 +1,4 @@
-# DDS Security tests (issue 8, item 6; label "security", domain ids 190..199): secure runs on
+# DDS Security tests (issue 8, item 6; label "security", domain ids 79..81): secure runs on
 # Fast DDS and Cyclone DDS with credentials from security/make_pki.sh; intruders without
 # credentials or with another CA's certificate receive nothing; a plain run is the control.
 # Mixed vendors under security work with these settings (docs/security.md): tested too.
@@ -12,7 +12,7 @@ if(NOT ROVERCOSIM_NODE_JS OR NOT ROVERCOSIM_OPENSSL)
   return()
 endif()
 
-set(_domain 190)
+set(_domain 79)
 foreach(dds fastdds cyclonedds mixed)
   add_test(NAME security.${dds}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios

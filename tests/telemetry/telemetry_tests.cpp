@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rovercosim/logger/telemetry.hpp"
+#include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace fs = std::filesystem;
@@ -308,7 +309,8 @@ TEST(TelemetryPlots, SeveralRecordingsAddDrawbarPullVsEta) {
 TEST(TelemetryReplay, ReaderReceivesEveryRecordedSample) {
   const rl::Recording rec = rl::readRecording(kRunA.string());
   ASSERT_FALSE(rec.steps.empty());
-  const int domain = 40 + static_cast<int>(::getpid() % 150);
+  const rovercosim::transport::DomainLock domain_lock;  // an id no parallel test holds
+  const int domain = domain_lock.id();
   auto transport = rovercosim::transport::makeTransport("fastdds", domain);
   auto sensors = transport->reader<sv::SensorReadings>();
   auto commands = transport->reader<sv::ActuatorCommands>();

@@ -1,7 +1,5 @@
 // `rovercosim run --mode distributed`: the coordinator and the four nodes as children of this
 // process (the same executable, `rovercosim node ...`), on a domain id of their own.
-#include <fcntl.h>
-#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,64 +10,18 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <thread>
 #include <vector>
 
 #include "rovercosim/services/distributed.hpp"
 #include "rovercosim/transport/dds_options.hpp"
+#include "rovercosim/transport/domain_id.hpp"
 
 namespace rovercosim::services {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
-
-/// A domain id held for this run: an flock'ed file per id under /tmp, released when the
-/// process ends however it ends.
-class DomainLock {
- public:
-  explicit DomainLock(int requested) {
-    if (requested != 0) {
-      transport::validateDomainId(requested);
-      id_ = requested;
-      tryLock(requested);  // best effort: an explicit id is used even if another run holds it
-      return;
-    }
-    std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
-    std::uniform_int_distribution<int> pick(1, 200);
-    for (int attempt = 0; attempt < 400; ++attempt) {
-      const int id = pick(rng);
-      if (tryLock(id)) {
-        id_ = id;
-        return;
-      }
-    }
-    throw std::runtime_error("no free DDS domain id in [1, 200] (all locked under /tmp)");
-  }
-  ~DomainLock() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  DomainLock(const DomainLock&) = delete;
-  DomainLock& operator=(const DomainLock&) = delete;
-  int id() const { return id_; }
-
- private:
-  bool tryLock(int id) {
-    const std::string path = "/tmp/rovercosim-domain-" + std::to_string(id) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) return false;
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd);
-      return false;
-    }
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = fd;
-    return true;
-  }
-  int id_ = 0;
-  int fd_ = -1;
-};
 
 /// Pause between the starts of two children of a secure run.
 constexpr auto kSecureStartGap = std::chrono::milliseconds(300);
@@ -148,7 +100,7 @@ std::array<std::string, 5> vendorsForRoles(const std::string& dds) {
 int launchDistributed(const LaunchOptions& o) {
   const auto vendors = vendorsForRoles(o.dds);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  DomainLock domain(o.domain_id);
+  transport::DomainLock domain(o.domain_id);
   std::filesystem::create_directories(o.out_dir);
   const auto out = std::filesystem::path(o.out_dir);
   for (const char* stale : {"summary.json", "result.json"}) std::filesystem::remove(out / stale);

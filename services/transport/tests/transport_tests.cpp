@@ -16,6 +16,7 @@
 #include "cyclonedds_convert.hpp"  // private converters (src/)
 #include "fastdds_convert.hpp"
 #include "rovercosim/transport/cyclonedds_transport.hpp"
+#include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 #include "rovercosim/transport/fastdds_transport.hpp"
 #include "rovercosim/transport/memory_transport.hpp"
@@ -100,13 +101,12 @@ template <class T> void expectSame(T expected, T actual) {
   }(std::make_index_sequence<std::tuple_size_v<decltype(a)>>{});
 }
 
-/// A domain id of its own for this test process in [1, 200] (test name + pid), so parallel
-/// ctest jobs do not cross-talk; ROVERCOSIM_TEST_DOMAIN_ID overrides it.
+/// This test process's domain id, held with a lock file for the process's life (DomainLock),
+/// so parallel ctest jobs never share one; ROVERCOSIM_TEST_DOMAIN_ID overrides it.
 int testDomainId() {
   if (const char* env = std::getenv("ROVERCOSIM_TEST_DOMAIN_ID")) return std::stoi(env);
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name = std::string(info->test_suite_name()) + "." + info->name();
-  return 1 + static_cast<int>((std::hash<std::string>{}(name) ^ static_cast<std::size_t>(::getpid()) * 2654435761u) % 200);
+  static const rovercosim::transport::DomainLock lock;
+  return lock.id();
 }
 
 /// Run id unique to this test process: samples of a foreign run (same domain by bad luck) are skipped.

@@ -41,7 +41,7 @@ struct LaunchOptions {
   std::string out_dir = "out";
   bool realtime = false;
   bool csv = true;
-  int domain_id = 0;             ///< 0: pick a free one in [1, 200] (lock file per id under /tmp)
+  int domain_id = 0;             ///< 0: pick a free one in [1, 40] (transport::DomainLock)
   std::chrono::milliseconds controller_delay{0};  ///< passed to the controller (tests)
   bool external_controller = false;  ///< controller.mode "external": no controller child, another process plays it
   double heartbeat_timeout_s = 1.0;

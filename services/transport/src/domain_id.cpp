@@ -1,0 +1,82 @@
+#include "rovercosim/transport/domain_id.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include "rovercosim/transport/dds_options.hpp"
+
+namespace rovercosim::transport {
+
+namespace {
+
+/// RTPS well-known ports (DDSI-RTPS 2.x §9.6.1.1, PB 7400, DG 250, PG 2, d0 0, d1 10, d2 1,
+/// d3 11): multicast discovery and user traffic, then unicast for participant index p.
+int lowestPort(int domain_id) { return 7400 + 250 * domain_id; }
+int highestPort(int domain_id, int participants) { return 7400 + 250 * domain_id + 11 + 2 * (participants - 1); }
+
+}  // namespace
+
+std::string ephemeralPortWarning(int domain_id) {
+  int first = 32768;
+  int last = 60999;
+  std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
+  int a = 0;
+  int b = 0;
+  if (range >> a >> b && a > 0 && b >= a) {
+    first = a;
+    last = b;
+  }
+  const int lo = lowestPort(domain_id);
+  const int hi = highestPort(domain_id, 50);
+  if (hi < first || lo > last) return {};
+  return "DDS domain " + std::to_string(domain_id) + " uses ports " + std::to_string(lo) + "-" + std::to_string(hi) +
+         ", inside the ephemeral port range " + std::to_string(first) + "-" + std::to_string(last) +
+         ": a bind may fail with \"address in use\" at random; domain ids 0-" + std::to_string(kMaxPortSafeDomainId) +
+         " avoid it";
+}
+
+DomainLock::DomainLock(int requested) {
+  if (requested != 0) {
+    validateDomainId(requested);
+    id_ = requested;
+    tryLock(requested);  // best effort: an explicit id is used even if another run holds it
+    return;
+  }
+  using Clock = std::chrono::steady_clock;
+  std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
+  std::uniform_int_distribution<int> pick(kAutoDomainFirst, kAutoDomainLast);
+  for (int attempt = 0; attempt < 16 * (kAutoDomainLast - kAutoDomainFirst + 1); ++attempt) {
+    const int id = pick(rng);
+    if (tryLock(id)) {
+      id_ = id;
+      return;
+    }
+  }
+  throw std::runtime_error("no free DDS domain id in [" + std::to_string(kAutoDomainFirst) + ", " +
+                           std::to_string(kAutoDomainLast) + "] (all locked under /tmp/rovercosim-domain-*.lock)");
+}
+
+DomainLock::~DomainLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool DomainLock::tryLock(int id) {
+  const std::string path = "/tmp/rovercosim-domain-" + std::to_string(id) + ".lock";
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd < 0) return false;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return false;
+  }
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = fd;
+  return true;
+}
+
+}  // namespace rovercosim::transport
