@@ -11,18 +11,18 @@ require_netns() {
   ip netns del "$probe"
 }
 
-# short_slope SRC DST: the slope-climb scenario cut to 1.5 s (about 1500 steps), as the
-# distributed tests do.
+# short_slope SRC DST [DURATION_S]: the slope-climb scenario cut to 1.5 s (about 1500 steps,
+# as the distributed tests do) or to DURATION_S.
 short_slope() {
   node -e '
     const fs = require("fs");
-    const [src, dst] = process.argv.slice(1);
+    const [src, dst, duration] = process.argv.slice(1);
     const j = JSON.parse(fs.readFileSync(src, "utf8"));
-    j.duration_s = 1.5;
+    j.duration_s = Number(duration);
     j.settle_s = 0.3;
     j.steady_state = {start_s: 0.5, end_s: j.duration_s};
     fs.writeFileSync(dst, JSON.stringify(j, null, 1));
-  ' "$1" "$2"
+  ' "$1" "$2" "${3:-1.5}"
 }
 
 json_get() { node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")); const v = j[process.argv[2]]; console.log(typeof v === "object" ? JSON.stringify(v) : v);' "$1" "$2"; }

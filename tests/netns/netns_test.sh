@@ -15,7 +15,11 @@ source "$here/lib.sh"
 
 require_netns
 mkdir -p "$work"
-short_slope "$scenarios/slope-climb-case2.json" "$work/slope.json"
+# Lossy variants run 0.8 s (about 800 steps, still thousands of packets dropped at 5 %): at
+# 20 % loss every step waits for repairs and a 1.5 s scenario took 30 s of wall time.
+duration=1.5
+[ -z "$loss_kind" ] || duration=0.8
+short_slope "$scenarios/slope-climb-case2.json" "$work/slope.json" "$duration"
 
 # Reference: one namespace, loopback (the default network setting), the launcher.
 rm -rf "$work/ref"
