@@ -112,12 +112,12 @@ def violations(r):
     return v
 
 
-def layout(p, mount, offset):
+def layout(p, mount, offset, bogie_com_frac=0.5):
     xf, wheelbase, pivot_frac, hp, length, xc, hc, xa = p
     xm = xf - wheelbase
     L = dict(x_f=xf, x_m=xm, x_p=xm + pivot_frac * wheelbase, h_p=hp, x_r=xf - length, x_c=xc, h_c=hc,
              x_a=xa, h_a=0.40 if mount == "body" else 0.30, h_rp=0.30, h_rope=0.30, offset=offset,
-             bogie_kg=5.0 + 2 * 2.55, x_s=0.177, h_s=0.2)
+             bogie_kg=5.0 + 2 * 2.55, x_s=xm + bogie_com_frac * wheelbase, h_s=0.2)
     front, rear = (MOVABLE_KG, xa, L["h_a"]), (MOVABLE_KG, L["x_r"], L["h_rp"])
     L["middle_body"] = [front, rear] if mount == "body" else [rear]
     L["middle_bogie"] = [] if mount == "body" else [front]
@@ -129,12 +129,14 @@ def main():
     ap.add_argument("--mount", choices=("body", "bogies"), default="body", help="where the front attachment sits")
     ap.add_argument("--traction-height-offset", type=float, default=0.17, help="added to h_p in traction terms (m)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--bogie-com-frac", type=float, default=0.5,
+                    help="side bogie (with wheels) CoM, as a fraction of the way from middle to front wheel")
     o = ap.parse_args()
     # x_f, side wheelbase, pivot fraction from middle to front wheel, h_p, x_f - x_r, x_c, h_c, x_a
     bounds = [(0.25, 0.6), (0.3, 0.6), (0.1, 0.9), (0.05, 0.4), (0.9, 1.1), (-0.25, 0.25), (0.2, 0.55), (0.0, 0.7)]
-    cost = lambda p: float(np.sum(np.square(violations(results(layout(p, o.mount, o.traction_height_offset), o.mount)))))
+    cost = lambda p: float(np.sum(np.square(violations(results(layout(p, o.mount, o.traction_height_offset, o.bogie_com_frac), o.mount)))))
     best = differential_evolution(cost, bounds, seed=o.seed, maxiter=60, popsize=12, polish=False)
-    L = layout(best.x, o.mount, o.traction_height_offset)
+    L = layout(best.x, o.mount, o.traction_height_offset, o.bogie_com_frac)
     print(f"mount {o.mount}, offset {o.traction_height_offset} m, seed {o.seed}: cost {best.fun:.3g} "
           f"({'all targets met' if best.fun == 0 else 'some target missed'})")
     print("layout:", {k: round(v, 3) for k, v in L.items() if isinstance(v, float)})
