@@ -30,6 +30,16 @@ Vec3 layoutToBody(const RoverParams& r, double x_m, double y_m, double height_m)
   return Vec3(x_m, y_m, height_m - r.body_origin_height_m);
 }
 
+/// `b` with a point mass m at p (same frame) added: combined CoM, parallel-axis inertia.
+BodyInertia withPointMass(const BodyInertia& b, double m, const Vec3& p) {
+  const double total = b.mass_kg + m;
+  const Vec3 com = (b.mass_kg * b.com_m + m * p) / total;
+  const auto shift = [](double mass, const Vec3& d) {
+    return Mat3(mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+  };
+  return {total, com, b.inertia_com_kg_m2 + shift(b.mass_kg, b.com_m - com) + shift(m, p - com)};
+}
+
 // Inverse dynamics over the kinematics already in ws: returns M udot + C + g.
 VecV rnea(const PlantModel& model, PlantWorkspace& ws, const VecV& u, const VecV& udot) {
   ws.v[kBody] = u.head<6>();
@@ -196,6 +206,16 @@ PlantModel::PlantModel(const PlantParams& p) : params(p) {
   const Vec3 body_com = (r.total_mass_kg * target - others_moment) / body_mass;
   inertia[kBody] = {body_mass, body_com,
                     spatial::boxInertia(body_mass, r.body_box_length_m, r.body_box_width_m, r.body_box_height_m)};
+  // A front attachment on the side bogies: its masses of this configuration (the body CoM above
+  // was solved with the Middle configuration's, at the same rest positions) become part of the
+  // two bogies, half each, at the attachment's x and height in the bogie's own plane.
+  const double front_mass = r.mass_config == MassConfig::kFront    ? 2.0 * r.movable_mass_kg
+                            : r.mass_config == MassConfig::kMiddle ? r.movable_mass_kg
+                                                                   : 0.0;
+  if (r.front_attachment_mount == FrontMount::kSideBogies && front_mass > 0.0) {
+    const Vec3 at(r.front_attachment_x_m - r.side_pivot_x_m, 0.0, r.front_attachment_height_m - r.side_pivot_height_m);
+    for (int side : {1, 2}) inertia[side] = withPointMass(inertia[side], 0.5 * front_mass, at);
+  }
   for (int i = 0; i < kNumBodies; ++i) {
     spatial_inertia[i] = spatial::spatialInertia(inertia[i].mass_kg, inertia[i].com_m, inertia[i].inertia_com_kg_m2);
     rigid_inertia[i] =
@@ -222,9 +242,12 @@ std::string StepStatus::describe() const {
 std::array<std::pair<Vec3, double>, 2> movableMasses(const PlantModel& model, double payload_position_m) {
   const RoverParams& r = model.params.rover;
   const double m = r.movable_mass_kg;
+  // On the side bogies a front mass is part of their inertia (PlantModel); listed here with no
+  // mass so that the positions (payload_position_m) stay those of the attachments.
+  const double mf = r.front_attachment_mount == FrontMount::kSideBogies ? 0.0 : m;
   switch (r.mass_config) {
-    case MassConfig::kFront: return {{{model.front_attachment_B_m, m}, {model.front_attachment_B_m, m}}};
-    case MassConfig::kMiddle: return {{{model.front_attachment_B_m, m}, {model.rear_attachment_B_m, m}}};
+    case MassConfig::kFront: return {{{model.front_attachment_B_m, mf}, {model.front_attachment_B_m, mf}}};
+    case MassConfig::kMiddle: return {{{model.front_attachment_B_m, mf}, {model.rear_attachment_B_m, m}}};
     case MassConfig::kRear: return {{{model.rear_attachment_B_m, m}, {model.rear_attachment_B_m, m}}};
     case MassConfig::kSlidingPayload: break;
   }
@@ -281,8 +304,9 @@ void pointJacobian(const PlantModel& model, const PlantWorkspace& ws, int body, 
 }
 
 double totalMass(const PlantModel& model) {
-  double m = 2.0 * model.params.rover.movable_mass_kg;
+  double m = 0.0;
   for (const auto& b : model.inertia) m += b.mass_kg;
+  for (const auto& [pos, mass] : movableMasses(model, model.params.rover.payload_initial_x_m)) m += mass;
   return m;
 }
 
@@ -315,7 +339,10 @@ std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, doubl
   const RoverParams& r = model.params.rover;
   const double g = model.params.gravity_m_s2;
   const double xf = r.front_wheel_x_m, xm = r.middle_wheel_x_m, xp = r.side_pivot_x_m, xr = r.rear_wheel_x_m;
-  const double mw = r.wheel_mass_kg, msb = r.side_bogie_mass_kg;
+  const double mw = r.wheel_mass_kg;
+  // A side bogie as modelled: its own mass plus any front-attachment mass it carries.
+  const double msb = model.inertia[1].mass_kg;
+  const double xsb = xp + model.inertia[1].com_m.x();
   // Rigid-in-pitch remainder: body + movable masses + rear bogie + rear wheels.
   const double mb = model.inertia[kBody].mass_kg;
   double rest_mass = mb + r.rear_bogie_mass_kg + 2.0 * mw;
@@ -330,7 +357,7 @@ std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, doubl
   const double rear_each = 0.5 * (g * rest_mass - 2.0 * P);
   // Side bogie about its pivot: N_f (xf - xp) + N_m (xm - xp) = T + weights' moments.
   const double S = P + g * (msb + 2.0 * mw);
-  const double A = T + g * (mw * ((xf - xp) + (xm - xp)) + msb * (r.side_bogie_com_x_m - xp));
+  const double A = T + g * (mw * ((xf - xp) + (xm - xp)) + msb * (xsb - xp));
   const double Nf = (A + S * (xp - xm)) / (xf - xm);
   const double Nm = S - Nf;
   return {Nf, Nf, Nm, Nm, rear_each, rear_each};

@@ -140,6 +140,27 @@ TEST(Statics, PositiveBogieTorqueMovesLoadFromMiddleToFront) {
   }
 }
 
+TEST(Statics, FrontMassesOnTheSideBogiesLoadTheFrontWheelsThroughTheBogieLever) {
+  PlantParams params;
+  params.rover.mass_config = MassConfig::kFront;
+  params.rover.front_attachment_mount = FrontMount::kBody;
+  const std::array<double, 6> on_body = settledNormalForces(params, 0.0);
+  params.rover.front_attachment_mount = FrontMount::kSideBogies;
+  const std::array<double, 6> on_bogies = settledNormalForces(params, 0.0);
+  const PlantModel model{params};
+  const std::array<double, 6> hand = staticNormalForces(model, 0.0);
+  for (int w = 0; w < kNumWheels; ++w) EXPECT_NEAR(on_bogies[w], hand[w], 0.02 * hand[w] + 1.0) << "wheel " << w;
+  // Same weight. On the body, masses ahead of the side pivots tip it forward about them and
+  // unload the rear wheels; on the bogies they load only the bogies' own wheels, the front one
+  // more than through the pivot.
+  EXPECT_NEAR(sum(on_bogies), sum(on_body), 0.005 * 1424.7);
+  const RoverParams& r = params.rover;
+  ASSERT_GT(r.front_attachment_x_m, r.side_pivot_x_m);
+  EXPECT_GT(on_bogies[4], on_body[4] + 5.0);
+  EXPECT_GT(on_bogies[0], on_body[0] + 5.0);
+  EXPECT_LT(on_bogies[2], on_body[2] - 5.0);
+}
+
 TEST(Statics, PayloadForwardShiftsLoadFromRearToSides) {
   PlantParams params;
   params.rover.mass_config = MassConfig::kSlidingPayload;

@@ -195,6 +195,31 @@ TEST(Model, WeightAndCentreOfMassAsSpecified) {
   EXPECT_NEAR(model.inertia[4].inertia_com_kg_m2(1, 1), 0.5 * 2.55 * 0.175 * 0.175, 1e-12);
 }
 
+TEST(Model, FrontMountMovesNoMassAndKeepsTheCentreOfMass) {
+  for (MassConfig config : {MassConfig::kFront, MassConfig::kMiddle, MassConfig::kRear}) {
+    PlantParams body_params;
+    body_params.rover.mass_config = config;
+    body_params.rover.front_attachment_mount = FrontMount::kBody;
+    PlantParams bogie_params = body_params;
+    bogie_params.rover.front_attachment_mount = FrontMount::kSideBogies;
+    const PlantModel on_body{body_params};
+    const PlantModel on_bogies{bogie_params};
+    PlantWorkspace ws;
+    EXPECT_NEAR(totalMass(on_bogies), totalMass(on_body), 1e-12);
+    // At rest the attachment is the same point whichever part carries it.
+    const Vec3 c_body = centerOfMass(on_body, ws, initialState(on_body));
+    const Vec3 c_bogies = centerOfMass(on_bogies, ws, initialState(on_bogies));
+    EXPECT_LT((c_bogies - c_body).norm(), 1e-12);
+    // Each side bogie carries half of the front attachment's masses.
+    const double front = config == MassConfig::kFront ? 2.0 : config == MassConfig::kMiddle ? 1.0 : 0.0;
+    for (int side : {1, 2}) {
+      EXPECT_NEAR(on_bogies.inertia[side].mass_kg - on_body.inertia[side].mass_kg,
+                  0.5 * front * body_params.rover.movable_mass_kg, 1e-12);
+    }
+    EXPECT_NEAR(on_bogies.inertia[0].mass_kg, on_body.inertia[0].mass_kg, 1e-12);
+  }
+}
+
 TEST(Model, InitialStateHasWheelsAtGivenSinkage) {
   PlantParams params;
   params.initial_sinkage_m = 0.01;
@@ -203,7 +228,9 @@ TEST(Model, InitialStateHasWheelsAtGivenSinkage) {
   PlantWorkspace ws;
   WheelKinematicsOutput k;
   computeWheelKinematics(model, ws, initialState(model), k);
-  const std::array<double, 6> expected_x = {0.379, 0.379, -0.025, -0.025, -0.59, -0.59};
+  const RoverParams& r = params.rover;
+  const std::array<double, 6> expected_x = {r.front_wheel_x_m,  r.front_wheel_x_m, r.middle_wheel_x_m,
+                                            r.middle_wheel_x_m, r.rear_wheel_x_m,  r.rear_wheel_x_m};
   for (int w = 0; w < kNumWheels; ++w) {
     EXPECT_NEAR(k.sinkage_m[w], 0.01, 1e-12);
     EXPECT_NEAR(k.position_x_m[w], 2.0 + expected_x[w], 1e-12);
@@ -228,7 +255,7 @@ TEST(Params, InvalidValuesThrowNamingTheField) {
   m.rover.total_mass_kg = 40.0;
   EXPECT_THROW(m.validate(), std::invalid_argument);
   PlantParams o;
-  o.rover.side_pivot_x_m = 0.5;  // beyond the front wheel
+  o.rover.side_pivot_x_m = o.rover.front_wheel_x_m + 0.05;  // beyond the front wheel
   EXPECT_THROW(o.validate(), std::invalid_argument);
   EXPECT_NO_THROW(PlantParams{}.validate());
 }

@@ -112,6 +112,11 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
   set(g.has_com_height_m(), g.com_height_m(), p.rover.com_height_m);
   set(g.has_front_attachment_x_m(), g.front_attachment_x_m(), p.rover.front_attachment_x_m);
   set(g.has_front_attachment_height_m(), g.front_attachment_height_m(), p.rover.front_attachment_height_m);
+  set(g.has_side_bogie_com_x_m(), g.side_bogie_com_x_m(), p.rover.side_bogie_com_x_m);
+  if (g.has_front_attachment_mount()) {
+    p.rover.front_attachment_mount =
+        g.front_attachment_mount() == "side-bogies" ? plant::FrontMount::kSideBogies : plant::FrontMount::kBody;
+  }
   p.motor.torque_limit_Nm = sc.rover().wheel_torque_limit_nm();
   p.bogie.torque_limit_Nm = sc.rover().bogie_torque_limit_nm();
   p.bogie.time_constant_s = sc.rover().bogie_actuator_lag_s();

@@ -137,20 +137,21 @@ TEST(ControllersRun, Case2NfdFeedbackLowersSteadySlipBelowPassive) {
 // --- multipass, soil B, 50 % slip (winch at 0.175 * 0.4 * 0.5 m/s) --------------------------
 
 // Both with the study's 60 N m side-bogie actuators. "Uniform" is the eta minimum of a
-// constant-torque sweep (60 N m, at the limit). The optimum's advantage is small (about 0.1 N
-// of 248 N) because the terrain model's pass 1-3 curves put the optimum close to uniform, but
-// the runs are deterministic.
-TEST(ControllersRun, MultipassOptimalDevelopsMoreDrawbarPullThanUniform) {
+// constant-torque sweep (43 N m). With the terrain model's pass 1-3 curves the optimum lies at
+// uniform: in the calibrated layout the two tie within 0.03 N of 246 N (docs/controllers.md),
+// so the study's multipass gain is not claimed here, only that the optimal controller finds
+// the most uniform distribution's pull (0.1 %, about 0.25 N; a torque 10 N m off it costs
+// 1.5 N or more) and a distribution about as even.
+TEST(ControllersRun, MultipassOptimalReachesTheMostUniformDrawbarPull) {
   const RunResult& opt = runScenario("controllers-multipass-optimal");
   const RunResult& uni = runScenario("controllers-multipass-uniform");
   expectCompleted(opt);
   expectCompleted(uni);
   const double pull_opt = number(opt, "winch_tension_N");
   const double pull_uni = number(uni, "winch_tension_N");
-  EXPECT_GT(pull_opt, pull_uni) << "optimal " << pull_opt << " N, uniform " << pull_uni << " N";
   EXPECT_GT(pull_uni, 0.0);
-  // The uniform run really is more uniform: otherwise the comparison says nothing.
-  EXPECT_LT(number(uni, "nfd_N"), number(opt, "nfd_N"));
+  EXPECT_NEAR(pull_opt, pull_uni, 1e-3 * pull_uni) << "optimal " << pull_opt << " N, uniform " << pull_uni << " N";
+  EXPECT_NEAR(number(opt, "nfd_N"), number(uni, "nfd_N"), 2.0);
   // The optimal controller tracks its target within the actuator limit, and the trailing
   // wheels run on passed soil (multipass is what makes the optimum non-uniform).
   ASSERT_TRUE(opt.summary.contains("bogie_torque_Nm")) << opt.output;

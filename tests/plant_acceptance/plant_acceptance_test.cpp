@@ -173,6 +173,17 @@ double comX(const plant::RoverParams& r, double payload_x_m) {
   return r.com_x_m + (moment - middle_moment) / r.total_mass_kg;
 }
 
+/// Front-attachment mass one side bogie carries (kg): half of what sits at the front
+/// attachment when the side bogies carry it, none when the body does.
+double bogieFrontMass(const plant::RoverParams& r) {
+  if (r.front_attachment_mount != plant::FrontMount::kSideBogies) return 0.0;
+  switch (r.mass_config) {
+    case plant::MassConfig::kFront: return r.movable_mass_kg;
+    case plant::MassConfig::kMiddle: return 0.5 * r.movable_mass_kg;
+    default: return 0.0;
+  }
+}
+
 /// Hand statics on flat ground, written independently of plant::staticNormalForces: planar
 /// (the rover is symmetric, the rear bogie rolls freely so its wheels share its load), three
 /// unknowns per side (N_f, N_m, N_r) from three balances:
@@ -181,7 +192,9 @@ double comX(const plant::RoverParams& r, double payload_x_m) {
 ///      2 N_f (x_f − x_r) + 2 N_m (x_m − x_r) = W (x_c − x_r)
 ///  (3) moments, one side bogie with its two wheels, about its pivot (+T = nose-down presses
 ///      the front wheel, study notes: ∂N_f/∂T = 1/L_b at constant pivot load):
-///      N_f (x_f − x_p) + N_m (x_m − x_p) = T + g [m_w (x_f − x_p) + m_w (x_m − x_p) + m_sb (x_sb − x_p)]
+///      N_f (x_f − x_p) + N_m (x_m − x_p) = T + g [m_w (x_f − x_p) + m_w (x_m − x_p) + m_sb (x_sb − x_p)
+///                                               + m_a (x_a − x_p)]
+///      with m_a the front-attachment mass the bogie carries (bogieFrontMass) at x_a.
 /// Normal forces act at the wheel centres' layout x; the small pitch of body and bogies under
 /// sinkage is neglected (it moves the lever arms by < 1 mm).
 AxleLoads handStatics(const plant::PlantParams& p, double side_torque_Nm, double payload_x_m) {
@@ -195,7 +208,8 @@ AxleLoads handStatics(const plant::PlantParams& p, double side_torque_Nm, double
        2.0 * (xf - xr), 2.0 * (xm - xr), 0.0,
        xf - xp, xm - xp, 0.0;
   b << W, W * (comX(r, payload_x_m) - xr),
-      side_torque_Nm + g * (r.wheel_mass_kg * ((xf - xp) + (xm - xp)) + r.side_bogie_mass_kg * (r.side_bogie_com_x_m - xp));
+      side_torque_Nm + g * (r.wheel_mass_kg * ((xf - xp) + (xm - xp)) + r.side_bogie_mass_kg * (r.side_bogie_com_x_m - xp) +
+                            bogieFrontMass(r) * (r.front_attachment_x_m - xp));
   const Eigen::Vector3d n = A.fullPivLu().solve(b);
   return {n(0), n(1), n(2)};
 }
@@ -341,26 +355,56 @@ void expectShiftMatchesHand(const char* label, const services::RunSetup& a, doub
   const AxleLoads dh{hb.front_N - ha.front_N, hb.middle_N - ha.middle_N, hb.rear_N - ha.rear_N};
   std::printf("%s: dN measured front %+.2f middle %+.2f rear %+.2f; hand %+.2f %+.2f %+.2f N\n", label, dm.front_N,
               dm.middle_N, dm.rear_N, dh.front_N, dh.middle_N, dh.rear_N);
-  // Moving mass forward loads the side bogies (both of their wheels) and unloads the rear.
+  // Moving mass forward loads the side bogies and unloads the rear. Both bogie wheels gain,
+  // except for mass set onto the bogies ahead of their front wheel, which lifts the middle one.
   ASSERT_GT(moved_forward_m, 0.0);
+  const plant::RoverParams& r = b.plant.rover;
+  const bool lifts_middle = bogieFrontMass(r) > 0.0 && r.front_attachment_x_m > r.front_wheel_x_m;
   EXPECT_GT(dm.front_N, 0.0) << label;
-  EXPECT_GT(dm.middle_N, 0.0) << label;
+  if (lifts_middle) {
+    EXPECT_LT(dm.middle_N, 0.0) << label;
+  } else {
+    EXPECT_GT(dm.middle_N, 0.0) << label;
+  }
   EXPECT_LT(dm.rear_N, 0.0) << label;
-  expectWithin(dm.front_N, dh.front_N, 0.05, std::string(label) + " dN front");
-  expectWithin(dm.middle_N, dh.middle_N, 0.05, std::string(label) + " dN middle");
-  expectWithin(dm.rear_N, dh.rear_N, 0.05, std::string(label) + " dN rear");
+  // Within 5 % of the largest change: the hand statics' error (lever arms at zero sinkage and
+  // pitch) scales with the weight moved, not with the share a wheel gets.
+  const double scale = std::max({std::abs(dh.front_N), std::abs(dh.middle_N), std::abs(dh.rear_N)});
+  EXPECT_NEAR(dm.front_N, dh.front_N, 0.05 * scale) << label << " dN front";
+  EXPECT_NEAR(dm.middle_N, dh.middle_N, 0.05 * scale) << label << " dN middle";
+  EXPECT_NEAR(dm.rear_N, dh.rear_N, 0.05 * scale) << label << " dN rear";
   // Side bogies together gain what the rear loses (weight unchanged).
   EXPECT_NEAR(2.0 * (dm.front_N + dm.middle_N), -2.0 * dm.rear_N, 0.01 * std::abs(dh.rear_N)) << label;
 }
 
-// Rear -> Middle moves one movable mass from the rear to the front attachment. (Front_Config is
-// not used here: with the current geometry its rear wheels carry ~13 N by hand statics and the
-// rover tips forward while it drops into the soil from zero sinkage; see the issue-3 report.)
+// Rear -> Middle moves one movable mass from the rear to the front attachment.
+// Both mounts of the front attachment: on the body the moved weight reaches the bogies through
+// their pivots, on the side bogies it presses them directly at the attachment.
 TEST(PlantAcceptance, MassConfigRearToMiddleShiftsLoadFromRearToSideBogies) {
+  for (const char* mount : {"body", "side-bogies"}) {
+    const auto config = [mount](const char* mass_config) {
+      return heldConfig([=](nlohmann::json& r) {
+        r["mass_config"] = mass_config;
+        r["geometry"]["front_attachment_mount"] = mount;
+      });
+    };
+    const auto rear = config("rear");
+    const auto middle = config("middle");
+    const double moved = middle.plant.rover.front_attachment_x_m - rear.plant.rover.rear_wheel_x_m;
+    const std::string label = std::string("Rear_Config -> Middle_Config, front attachment on ") + mount;
+    expectShiftMatchesHand(label.c_str(), rear, 0.0, middle, 0.0, moved);
+  }
+}
+
+// Rear -> Front moves both (the section 6 pair). With the front attachment on the body, the old
+// layout's Front_Config left ~13 N on each rear wheel and the rover tipped forward while it
+// dropped into the soil; on the side bogies the rear keeps its share.
+TEST(PlantAcceptance, MassConfigRearToFrontShiftsLoadFromRearToSideBogies) {
   const auto rear = heldConfig([](nlohmann::json& r) { r["mass_config"] = "rear"; });
-  const auto middle = heldConfig([](nlohmann::json& r) { r["mass_config"] = "middle"; });
-  const double moved = middle.plant.rover.front_attachment_x_m - rear.plant.rover.rear_wheel_x_m;
-  expectShiftMatchesHand("Rear_Config -> Middle_Config", rear, 0.0, middle, 0.0, moved);
+  const auto front = heldConfig([](nlohmann::json& r) { r["mass_config"] = "front"; });
+  ASSERT_EQ(front.plant.rover.front_attachment_mount, plant::FrontMount::kSideBogies);
+  const double moved = front.plant.rover.front_attachment_x_m - rear.plant.rover.rear_wheel_x_m;
+  expectShiftMatchesHand("Rear_Config -> Front_Config, front attachment on side-bogies", rear, 0.0, front, 0.0, moved);
 }
 
 TEST(PlantAcceptance, SlidingPayloadForwardShiftsLoadFromRearToSideBogies) {

@@ -11,13 +11,20 @@ namespace rovercosim::plant {
 /// Where the two movable masses sit (or one sliding payload of their combined mass).
 enum class MassConfig { kFront, kMiddle, kRear, kSlidingPayload };
 
+/// What carries the front attachment: the main body (SPEC.md §2.3's "front tip of the body"),
+/// or the two side bogies, half of the attached mass each, so it loads the front and middle
+/// wheels through the bogie lever instead of through the side pivots (docs/calibration.md,
+/// "Mass mounting"). The rear attachment and the sliding payload are always on the body.
+enum class FrontMount { kBody, kSideBogies };
+
 /// Rover geometry, masses and inertias (see docs/plant.md for the table and figure).
 struct RoverParams {
-  double front_wheel_x_m = 0.379;        ///< layout x of the front wheel centres
-  double middle_wheel_x_m = -0.025;      ///< layout x of the middle wheel centres
-  double rear_wheel_x_m = -0.590;        ///< layout x of the rear wheel centres (= rear pivot x)
-  double side_pivot_x_m = 0.13;          ///< layout x of the side-bogie pivots (calibrated)
-  double side_pivot_height_m = 0.23;     ///< layout height of the side-bogie pivots (calibrated)
+  // Layout calibrated against the study (docs/calibration.md, "Third pass").
+  double front_wheel_x_m = 0.696;        ///< layout x of the front wheel centres (calibrated)
+  double middle_wheel_x_m = 0.377;       ///< layout x of the middle wheel centres (calibrated)
+  double rear_wheel_x_m = -0.448;        ///< layout x of the rear wheel centres (= rear pivot x, calibrated)
+  double side_pivot_x_m = 0.443;         ///< layout x of the side-bogie pivots (calibrated)
+  double side_pivot_height_m = 0.054;    ///< layout height of the side-bogie pivots (calibrated)
   double side_pivot_y_m = 0.425;         ///< |y| of the side-bogie pivots
   double rear_pivot_height_m = 0.30;     ///< layout height of the rear-bogie roll pivot (at x = rear_wheel_x_m, y = 0)
   double track_half_width_m = 0.425;     ///< |y| of all six wheel centres
@@ -26,7 +33,7 @@ struct RoverParams {
   double wheel_mass_kg = 2.55;           ///< mass of one wheel (solid cylinder)
   double side_bogie_mass_kg = 5.0;       ///< mass of one side bogie (without its wheels)
   double rear_bogie_mass_kg = 5.0;       ///< mass of the rear bogie (without its wheels)
-  double side_bogie_com_x_m = 0.177;     ///< layout x of a side bogie's CoM
+  double side_bogie_com_x_m = 0.5365;    ///< layout x of a side bogie's CoM (midway between its wheels)
   double side_bogie_com_height_m = 0.213;  ///< layout height of a side bogie's CoM
   double rear_bogie_com_height_m = 0.2375; ///< layout height of the rear bogie's CoM (x = rear_wheel_x_m, y = 0)
   double side_bogie_box_length_m = 0.55;   ///< side bogie inertia box, x extent
@@ -39,12 +46,13 @@ struct RoverParams {
   double body_box_width_m = 0.6;           ///< main body inertia box, y extent
   double body_box_height_m = 0.25;         ///< main body inertia box, z extent
   double total_mass_kg = 1424.7 / 9.81;    ///< whole rover incl. movable masses (study w_t = 1424.7 N at g = 9.81)
-  double com_x_m = 0.012;                  ///< whole-rover CoM layout x in Middle config (body CoM is solved for it)
-  double com_height_m = 0.35;              ///< whole-rover CoM layout height in Middle config (calibrated)
+  double com_x_m = 0.241;                  ///< whole-rover CoM layout x in Middle config (body CoM is solved for it; calibrated)
+  double com_height_m = 0.201;             ///< whole-rover CoM layout height in Middle config (calibrated)
   double body_origin_height_m = 0.30;      ///< layout height of the main body frame origin (x = 0, y = 0)
   double movable_mass_kg = 11.25;          ///< each of the two movable masses
-  double front_attachment_x_m = 0.60;      ///< layout x of the front attachment (front tip of the body)
-  double front_attachment_height_m = 0.40; ///< layout height of the front attachment
+  double front_attachment_x_m = 0.646;     ///< layout x of the front attachment (calibrated)
+  double front_attachment_height_m = 0.30; ///< layout height of the front attachment
+  FrontMount front_attachment_mount = FrontMount::kSideBogies;  ///< what carries the front attachment
   MassConfig mass_config = MassConfig::kMiddle;  ///< placement of the movable masses
   double payload_height_m = 0.35;          ///< layout height of the sliding payload (2 x movable_mass_kg)
   double payload_min_x_m = -0.59;          ///< lowest allowed payload layout x
