@@ -23,16 +23,17 @@ openssl verify -CAfile "$WORK/pki/ca.pem" "$WORK/foreign/plant/cert.pem" >/dev/n
 # transport's built-in loopback domain would replace it), as the launcher does for nodes.
 cyclone_loop='<CycloneDDS><Domain Id="any"><General><Interfaces><NetworkInterface address="127.0.0.1" multicast="true"/></Interfaces><AllowMulticast>spdp</AllowMulticast></General></Domain></CycloneDDS>'
 
-# listen OUT CREDENTIALS(none|foreign) VENDOR: runs the intruder for 4 s in the background.
+# listen OUT CREDENTIALS(none|foreign) VENDOR [INTRUDER FLAGS...]: runs the intruder for 4 s
+# in the background.
 listen() {
-  local out="$1" creds="$2" idds="$3"
+  local out="$1" creds="$2" idds="$3"; shift 3
   if [ "$creds" = foreign ]; then
     FASTRTPS_DEFAULT_PROFILES_FILE="$WORK/foreign/plant/fastdds.xml" ROVERCOSIM_DDS_LOOPBACK=$([ "$idds" = cyclonedds ] && echo 0 || echo 1) \
       CYCLONEDDS_URI="$cyclone_loop,file://$WORK/foreign/plant/cyclonedds.xml" \
-      "$intruder" --domain "$domain" --dds "$idds" --seconds 4 >"$out" 2>"$out.err" &
+      "$intruder" --domain "$domain" --dds "$idds" --seconds 4 "$@" >"$out" 2>"$out.err" &
   else
     env -u FASTRTPS_DEFAULT_PROFILES_FILE -u CYCLONEDDS_URI \
-      "$intruder" --domain "$domain" --dds "$idds" --seconds 4 >"$out" 2>"$out.err" &
+      "$intruder" --domain "$domain" --dds "$idds" --seconds 4 "$@" >"$out" 2>"$out.err" &
   fi
 }
 samples_of() { sed -nE 's/^intruder: samples ([0-9]+) matched_writers ([0-9]+).*/\1 \2/p' "$1"; }
@@ -69,11 +70,13 @@ for v in $intruder_vendors; do
   done
 done
 
-# 3. Control: the same eavesdropper on a plain run hears it.
+# 3. Control: the same eavesdropper on a plain run hears it. It taps NodeStatus only: tapping
+# the keep-all step topics too, it could not keep up on a loaded machine and throttled the
+# real-time run to ~10 steps/s, beyond the test's timeout (docs/NOTES.md).
 run_dist "$WORK/rt.json" "$WORK/plain-rt" "$dds" "$domain" --realtime &
 run=$!
 sleep 0.5
-listen "$WORK/control.txt" none "${intruder_vendors%% *}"
+listen "$WORK/control.txt" none "${intruder_vendors%% *}" --status-only
 p1=$!
 wait "$p1" || { cat "$WORK/control.txt.err"; fail "intruder (control) failed"; }
 set +e; wait "$run"; code=$?; set -e

@@ -119,6 +119,9 @@ int launchDistributed(const LaunchOptions& o) {
     if (role == Role::kCoordinator) {
       if (!o.scenario_path.empty()) a.insert(a.end(), {"--scenario", o.scenario_path});
       a.insert(a.end(), {"--out", o.out_dir, "--progress", "--heartbeat-timeout", std::to_string(o.heartbeat_timeout_s)});
+      // Secure Fast DDS discovery (authentication handshakes) took most of a minute now and
+      // then on the loaded 2-core machine, past the default 60 s (docs/NOTES.md).
+      if (secure) a.insert(a.end(), {"--ready-timeout", "150"});
     }
     if (role == Role::kLogger) {
       a.insert(a.end(), {"--out", o.out_dir});
