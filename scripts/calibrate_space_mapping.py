@@ -109,14 +109,8 @@ def planar_model(p):
 
 
 def cost(r):
-    """Squared tolerance violations with MARGIN, section 6 order with a 6 N margin."""
-    v = [max(0.0, abs(r[f"table3 case {c} T={t}"] - s) - MARGIN * max(0.2 * s, 10)) / max(0.2 * s, 10)
-         for (c, _, t), s in planar.TABLE3.items()]
-    for hi, lo in (("s6 Rear", "s6 Front+0"), ("s6 Front+0", "s6 Front+9"), ("s6 Front+9", "s6 Front+25")):
-        v.append(max(0.0, (r[lo] - r[hi] + 6.0) / 10.0))
-    v.append(max(0.0, abs(r["fig9 default"] - 158.1) - MARGIN * 0.2 * 158.1) / (0.2 * 158.1))
-    v.append(max(0.0, abs(r["fig9 forward+60"] - 24.2) - MARGIN * 0.2 * 24.2) / (0.2 * 24.2))
-    return float(np.sum(np.square(v)))
+    """Squared tolerance violations, aiming inside MARGIN of each, section 6 order with a 6 N gap."""
+    return float(np.sum(np.square(planar.violations(r, within=MARGIN, order_margin=6.0))))
 
 
 def main():

@@ -102,13 +102,15 @@ def results(L, mount):
     return r
 
 
-def violations(r):
-    v = [max(0.0, abs(r[f"table3 case {c} T={t}"] - st) - max(0.2 * st, 10)) / max(0.2 * st, 10)
+def violations(r, within=1.0, order_margin=5.0):
+    """Tolerance violations, each scaled by its tolerance; `within` < 1 aims inside that share
+    of each tolerance, `order_margin` (N) is the section 6 order's required gap."""
+    v = [max(0.0, abs(r[f"table3 case {c} T={t}"] - st) - within * max(0.2 * st, 10)) / max(0.2 * st, 10)
          for (c, _, t), st in TABLE3.items()]
     for hi, lo in (("s6 Rear", "s6 Front+0"), ("s6 Front+0", "s6 Front+9"), ("s6 Front+9", "s6 Front+25")):
-        v.append(max(0.0, (r[lo] - r[hi] + 5.0) / 10.0))  # order with a 5 N margin
-    v.append(max(0.0, abs(r["fig9 default"] - 158.1) - 0.2 * 158.1) / (0.2 * 158.1))
-    v.append(max(0.0, abs(r["fig9 forward+60"] - 24.2) - 0.2 * 24.2) / (0.2 * 24.2))
+        v.append(max(0.0, (r[lo] - r[hi] + order_margin) / 10.0))
+    v.append(max(0.0, abs(r["fig9 default"] - 158.1) - within * 0.2 * 158.1) / (0.2 * 158.1))
+    v.append(max(0.0, abs(r["fig9 forward+60"] - 24.2) - within * 0.2 * 24.2) / (0.2 * 24.2))
     return v
 
 

@@ -340,9 +340,10 @@ std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, doubl
   const double g = model.params.gravity_m_s2;
   const double xf = r.front_wheel_x_m, xm = r.middle_wheel_x_m, xp = r.side_pivot_x_m, xr = r.rear_wheel_x_m;
   const double mw = r.wheel_mass_kg;
-  // A side bogie as modelled: its own mass plus any front-attachment mass it carries.
+  // A side bogie as modelled (its own mass plus any front-attachment mass it carries), with its
+  // CoM's x ahead of its pivot.
   const double msb = model.inertia[1].mass_kg;
-  const double xsb = xp + model.inertia[1].com_m.x();
+  const double dx_sb = model.inertia[1].com_m.x();
   // Rigid-in-pitch remainder: body + movable masses + rear bogie + rear wheels.
   const double mb = model.inertia[kBody].mass_kg;
   double rest_mass = mb + r.rear_bogie_mass_kg + 2.0 * mw;
@@ -357,7 +358,7 @@ std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, doubl
   const double rear_each = 0.5 * (g * rest_mass - 2.0 * P);
   // Side bogie about its pivot: N_f (xf - xp) + N_m (xm - xp) = T + weights' moments.
   const double S = P + g * (msb + 2.0 * mw);
-  const double A = T + g * (mw * ((xf - xp) + (xm - xp)) + msb * (xsb - xp));
+  const double A = T + g * (mw * ((xf - xp) + (xm - xp)) + msb * dx_sb);
   const double Nf = (A + S * (xp - xm)) / (xf - xm);
   const double Nm = S - Nf;
   return {Nf, Nf, Nm, Nm, rear_each, rear_each};
