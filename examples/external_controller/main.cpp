@@ -106,8 +106,22 @@ Options parse(int argc, char** argv) {
 // --- QoS: must be compatible with the co-simulation's (services/transport/README.md) --------
 enum class Qos { kConfiguration, kStepData, kStatus };
 
+// Repair timing as the nodes' (services/transport/src/fastdds_transport.cpp): Fast DDS's
+// default 3 s heartbeat period leaves a lost sample unrepaired for seconds. It is also our
+// best reading of the rare ExternalControllerDds/cyclonedds failure (no controller status
+// within 3 s while its commands arrived): a reliable reader that matched late may wait for the
+// writer's next heartbeat, and the 10 Hz status writer sends too little to piggyback one.
+void applyRepairTimes(dds::DataWriterQos& q) {
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t{0, 10'000'000};
+  q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t{0, 1'000'000};
+}
+void applyRepairTimes(dds::DataReaderQos& q) {
+  q.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t{0, 1'000'000};
+}
+
 template <class Q> void applyQos(Q& q, dds::DataRepresentationQosPolicy& representation, Qos kind) {
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  applyRepairTimes(q);
   representation.m_value.clear();
   representation.m_value.push_back(dds::XCDR_DATA_REPRESENTATION);  // plain XCDR1, like the nodes
   q.data_sharing().off();
