@@ -21,6 +21,8 @@ if(ROVERCOSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(cmake/RovercosimLibrary.cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -33,15 +35,14 @@ if(ROVERCOSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# The shared/ folder (study numbers, notes) sits beside the project root.
-set(ROVERCOSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path of the shared/ folder")
-
-# Pure numerical cores: STL + Eigen only.
+# Layers, bottom up (docs/architecture.md; tests/layout checks that dependencies only point down):
+# the message schema, the numerical cores (STL + Eigen only), telemetry, then the co-simulation
+# runtime in services/ (transport, runtime, distributed, study, cli).
+add_subdirectory(idl)
+add_subdirectory(messages)
 add_subdirectory(terrain)
 add_subdirectory(plant)
 add_subdirectory(controller)
-# Message schemas, runtime, logger, CLI.
-add_subdirectory(idl)
 add_subdirectory(logger)
 add_subdirectory(services)
 if(ROVERCOSIM_BUILD_TESTS)

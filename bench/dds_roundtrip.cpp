@@ -19,14 +19,15 @@
 #include <thread>
 #include <vector>
 
+#include "rovercosim/runtime/process.hpp"
 #include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
-using rovercosim::services::WheelContacts;
-using rovercosim::services::WheelKinematics;
+using rovercosim::messages::WheelContacts;
+using rovercosim::messages::WheelKinematics;
 using Clock = std::chrono::steady_clock;
 
 /// Step value that tells the echo side to exit.
@@ -80,14 +81,10 @@ Result pingAgainst(pid_t child, const std::string& ping_vendor, int domain, int 
 /// a failure.
 Result runPing(const std::string& self, const std::string& ping_vendor, const std::string& echo_vendor, int domain,
                int warmup, int count) {
-  // Everything the child needs is prepared before fork: only exec runs in the child.
-  const std::string domain_text = std::to_string(domain);
-  const pid_t child = fork();
-  if (child < 0) throw std::runtime_error("fork failed");
-  if (child == 0) {
-    execl(self.c_str(), self.c_str(), "--echo", echo_vendor.c_str(), domain_text.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  rovercosim::runtime::ChildSpec spec;
+  spec.argv = {self, "--echo", echo_vendor, std::to_string(domain)};
+  spec.die_with_parent = true;
+  const pid_t child = rovercosim::runtime::spawnProcess(spec);
   try {
     return pingAgainst(child, ping_vendor, domain, warmup, count);
   } catch (...) {
@@ -166,7 +163,7 @@ int main(int argc, char** argv) {
     }
     if (count < 1 || warmup < 0) throw std::invalid_argument("--count must be >= 1 and --warmup >= 0");
     // The echo side is this very binary (real path, so `ps` shows its name).
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string self = rovercosim::runtime::selfExecutable();
     struct Case {
       const char* name;
       const char* ping;

@@ -1,4 +1,4 @@
-// Distributed vs monolithic throughput, in one run on one machine (SPEC.md §8): monolithic
+// Distributed vs monolithic throughput, in one run on one machine (docs/product.md §8): monolithic
 // steps/s in this process; distributed steps/s for fastdds, cyclonedds and mixed (the real
 // launcher, `rovercosim run --mode distributed`, five processes; steps/s from START to the
 // plant's last step as the coordinator measures it); the DDS round trip between two processes
@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "rovercosim/services/runner.hpp"
+#include "rovercosim/runtime/runner.hpp"
 
 namespace {
 
@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
 
     std::printf("# distributed co-simulation benchmark: %s, %.1f s simulated at dt from the scenario\n", scenario.c_str(),
                 duration_s);
-    auto setup = rovercosim::services::setupFromScenarioFile(scen);
+    auto setup = rovercosim::runtime::setupFromScenarioFile(scen);
     setup.run_id = 1;
-    const auto mono = rovercosim::services::runMonolithic(setup, {});
+    const auto mono = rovercosim::runtime::runMonolithic(setup, {});
     const double mono_sps = static_cast<double>(mono.steps) / mono.wall_time_s;
     std::printf("monolithic steps=%llu wall_s=%.3f steps_per_s=%.0f\n", static_cast<unsigned long long>(mono.steps),
                 mono.wall_time_s, mono_sps);

@@ -3,16 +3,16 @@
 #include <cstdio>
 #include <string>
 
-#include "rovercosim/services/run_setup.hpp"
-#include "rovercosim/services/runner.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/runtime/runner.hpp"
 
 int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : ROVERCOSIM_SCENARIO_DIR "/slope-climb-case2.json";
-  rovercosim::services::RunSetup setup = rovercosim::services::setupFromScenarioFile(path);
+  rovercosim::runtime::RunSetup setup = rovercosim::runtime::setupFromScenarioFile(path);
   setup.run_id = 1;
   double best = 0.0;
   for (int rep = 0; rep < 3; ++rep) {
-    const rovercosim::services::RunOutcome out = rovercosim::services::runMonolithic(setup, {});
+    const rovercosim::runtime::RunOutcome out = rovercosim::runtime::runMonolithic(setup, {});
     if (!out.completed) {
       std::fprintf(stderr, "run aborted: %s\n", out.reason.c_str());
       return 1;

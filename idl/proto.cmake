@@ -1,20 +1,20 @@
-# Protobuf schemas: scenario files and (later) telemetry. Generated into the build tree.
+# Protobuf schemas: scenario files (with the validation options) and telemetry. Generated into
+# the build tree, one static library each.
 find_package(Protobuf REQUIRED)
 set(_rovercosim_proto_out ${CMAKE_CURRENT_BINARY_DIR}/proto)
 file(MAKE_DIRECTORY ${_rovercosim_proto_out})
-add_library(rovercosim_scenario_proto STATIC options.proto scenario.proto)
-add_library(rovercosim::scenario_proto ALIAS rovercosim_scenario_proto)
-protobuf_generate(TARGET rovercosim_scenario_proto LANGUAGE cpp
-  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${_rovercosim_proto_out})
-target_include_directories(rovercosim_scenario_proto PUBLIC ${_rovercosim_proto_out})
-target_link_libraries(rovercosim_scenario_proto PUBLIC protobuf::libprotobuf)
-set_target_properties(rovercosim_scenario_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# rovercosim_proto_library(NAME file.proto...): target rovercosim_NAME, alias rovercosim::NAME.
+function(rovercosim_proto_library name)
+  add_library(rovercosim_${name} STATIC ${ARGN})
+  add_library(rovercosim::${name} ALIAS rovercosim_${name})
+  protobuf_generate(TARGET rovercosim_${name} LANGUAGE cpp
+    IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${_rovercosim_proto_out})
+  target_include_directories(rovercosim_${name} PUBLIC ${_rovercosim_proto_out})
+  target_link_libraries(rovercosim_${name} PUBLIC protobuf::libprotobuf)
+  set_target_properties(rovercosim_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+rovercosim_proto_library(scenario_proto options.proto scenario.proto)
 # Telemetry schemas of the MCAP recordings (logger/, `rovercosim telemetry`, replay).
-add_library(rovercosim_telemetry_proto STATIC telemetry.proto)
-add_library(rovercosim::telemetry_proto ALIAS rovercosim_telemetry_proto)
-protobuf_generate(TARGET rovercosim_telemetry_proto LANGUAGE cpp
-  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${_rovercosim_proto_out})
-target_include_directories(rovercosim_telemetry_proto PUBLIC ${_rovercosim_proto_out})
-target_link_libraries(rovercosim_telemetry_proto PUBLIC protobuf::libprotobuf)
-set_target_properties(rovercosim_telemetry_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rovercosim_proto_library(telemetry_proto telemetry.proto)

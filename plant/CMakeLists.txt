@@ -1,11 +1,5 @@
 # plant: 3D rigid multibody model of the RCP rover (STL + Eigen only).
-add_library(rovercosim_plant STATIC
-  src/params.cpp
-  src/plant.cpp
-)
-add_library(rovercosim::plant ALIAS rovercosim_plant)
-target_include_directories(rovercosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rovercosim_plant PUBLIC Eigen3::Eigen PRIVATE rovercosim_warnings)
+rovercosim_library(plant SOURCES src/params.cpp src/plant.cpp PUBLIC Eigen3::Eigen rovercosim::messages)
 set_target_properties(rovercosim_plant PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(ROVERCOSIM_BUILD_TESTS)

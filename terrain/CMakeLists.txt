@@ -1,14 +1,7 @@
 # Wheel–soil contact models, soil parameter sets, multipass soil state. STL + Eigen only.
-add_library(rovercosim_terrain STATIC
-  src/quadrature.cpp
-  src/root_find.cpp
-  src/soil.cpp
-  src/wheel_soil.cpp
-  src/terrain_model.cpp
-)
-add_library(rovercosim::terrain ALIAS rovercosim_terrain)
-target_include_directories(rovercosim_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rovercosim_terrain PUBLIC Eigen3::Eigen PRIVATE rovercosim_warnings)
+rovercosim_library(terrain
+  SOURCES src/quadrature.cpp src/root_find.cpp src/soil.cpp src/wheel_soil.cpp src/terrain_model.cpp
+  PUBLIC Eigen3::Eigen rovercosim::messages)
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_executable(terrain_tests tests/wheel_soil_test.cpp tests/terrain_model_test.cpp)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/messages/rover.hpp"
 
 namespace rovercosim::controller {
 namespace {
@@ -306,17 +307,6 @@ void validateLoadOptimizerParams(const LoadOptimizerParams& params) {
     throw std::invalid_argument("wheels_per_curve = " + std::to_string(params.wheels_per_curve) +
                                 ": allowed range is >= 1");
   }
-}
-
-double normalForceDispersion(const std::vector<double>& forces_N, bool sample) {
-  const std::size_t p = forces_N.size();
-  if (p < 2) return 0.0;
-  double mean = 0.0;
-  for (double f : forces_N) mean += f;
-  mean /= static_cast<double>(p);
-  double ss = 0.0;
-  for (double f : forces_N) ss += (f - mean) * (f - mean);
-  return std::sqrt(ss / static_cast<double>(sample ? p - 1 : p));
 }
 
 LoadOptimum optimizeLoad(const LoadOptimizerParams& params) {

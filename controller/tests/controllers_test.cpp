@@ -2,27 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
 
 namespace rc = rovercosim::controller;
+using rovercosim::controller::testing::contains;
+using rovercosim::controller::testing::invalidMessage;
 
 namespace {
-
-std::string invalidMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument thrown)";
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 rc::ControllerInput loads(double time_s, double front, double middle, double rear) {
   rc::ControllerInput in;

@@ -1,10 +1,10 @@
 #include "rovercosim/controller/load_optimizer.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+
+#include "test_helpers.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
@@ -12,29 +12,13 @@
 #include <vector>
 
 #include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/messages/rover.hpp"
 
 namespace rc = rovercosim::controller;
+using rovercosim::controller::testing::contains;
+using rovercosim::controller::testing::invalidMessage;
 
 namespace {
-
-nlohmann::json paper() {
-  std::ifstream in(ROVERCOSIM_PAPER_JSON);
-  if (!in) throw std::runtime_error("cannot open " ROVERCOSIM_PAPER_JSON);
-  return nlohmann::json::parse(in);
-}
-
-std::string invalidMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument thrown)";
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 /// Optimum of concave quadratics a x² + b x + c with every group free (x_i > 0): the KKT
 /// conditions 2 a_i x_i + b_i = λ for all i and Σ K x_i = W give x_i = (λ − b_i)/(2 a_i) and
@@ -53,36 +37,7 @@ std::vector<double> analyticOptimum(const std::vector<std::vector<double>>& q, d
   return x;
 }
 
-void checkTable(const std::string& curves_key, const std::string& table_key) {
-  const auto j = paper();
-  const auto& curves = j.at(curves_key);
-  rc::LoadOptimizerParams p;
-  for (const char* group : {"front_pass1", "middle_pass2", "rear_pass3"}) {
-    p.drawbar_pull_curves.push_back(curves.at(group).get<std::vector<double>>());
-  }
-  p.total_load_N = j.at("rover_rcp").at("total_load_N_eq15").get<double>();
-  p.wheels_per_curve = 2;
-  const auto r = rc::optimizeLoad(p);
-  const auto& table = j.at(table_key);
-  ASSERT_EQ(r.normal_forces_N.size(), 3u);
-  // The published coefficients are rounded to three digits: SPEC §7 allows 2 N.
-  EXPECT_NEAR(r.normal_forces_N[0], table.at("front_N").get<double>(), 2.0);
-  EXPECT_NEAR(r.normal_forces_N[1], table.at("middle_N").get<double>(), 2.0);
-  EXPECT_NEAR(r.normal_forces_N[2], table.at("rear_N").get<double>(), 2.0);
-  EXPECT_NEAR(r.nfd_sample_N, table.at("nfd_N").get<double>(), 1.5);
-  // The rounded curves are concave quadratics: the analytic optimum must match to 0.01 N too.
-  const auto x = analyticOptimum(p.drawbar_pull_curves, p.total_load_N, 2.0);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(r.normal_forces_N[i], x[i], 0.01);
-  EXPECT_NEAR(2.0 * std::accumulate(r.normal_forces_N.begin(), r.normal_forces_N.end(), 0.0),
-              p.total_load_N, 1e-6);
-  EXPECT_LT(r.kkt_residual, 1e-8);
-}
-
 }  // namespace
-
-TEST(LoadOptimizer, ReproducesTable9FromEq14) { checkTable("eq14_soilB_slip50_polynomials", "table9_optimum_soilB_slip50"); }
-
-TEST(LoadOptimizer, ReproducesTable10FromEq16) { checkTable("eq16_soilA_slip60_polynomials", "table10_optimum_soilA_slip60"); }
 
 TEST(LoadOptimizer, MatchesTheAnalyticOptimumOfUnroundedConcaveQuadratics) {
   const std::vector<std::vector<double>> q{{-3.1415926e-4, 0.2236068, 1.4142136},
@@ -198,7 +153,7 @@ TEST(LoadOptimizer, CurvePositiveOnlyAboveAThresholdIsHonoured) {
 
 TEST(NormalForceDispersion, BothForms) {
   const std::vector<double> f{1.0, 2.0, 3.0, 4.0};
-  EXPECT_NEAR(rc::normalForceDispersion(f, false), std::sqrt(1.25), 1e-12);
-  EXPECT_NEAR(rc::normalForceDispersion(f, true), std::sqrt(5.0 / 3.0), 1e-12);
-  EXPECT_EQ(rc::normalForceDispersion({5.0}, true), 0.0);
+  EXPECT_NEAR(rovercosim::normalForceDispersion(f, false), std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(rovercosim::normalForceDispersion(f, true), std::sqrt(5.0 / 3.0), 1e-12);
+  EXPECT_EQ(rovercosim::normalForceDispersion(std::vector<double>{5.0}, true), 0.0);
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -9,19 +11,9 @@
 #include <vector>
 
 namespace rc = rovercosim::controller;
+using rovercosim::controller::testing::contains;
+using rovercosim::controller::testing::invalidMessage;
 
-namespace {
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument thrown)";
-}
-
-}  // namespace
 
 TEST(Polynomial, EvaluatesHighestPowerFirst) {
   const std::vector<double> p{2.0, -3.0, 0.5, 7.0};  // 2x³ − 3x² + 0.5x + 7
@@ -62,12 +54,12 @@ TEST(Polynomial, FitIsTheLeastSquaresSolution) {
 }
 
 TEST(Polynomial, FitRejectsBadInput) {
-  EXPECT_NE(messageOf([] { rc::fitPolynomial({1, 2}, {1}, 1); }).find("samples"), std::string::npos);
-  EXPECT_NE(messageOf([] { rc::fitPolynomial({1, 2}, {1, 2}, -1); }).find("degree"), std::string::npos);
-  EXPECT_NE(messageOf([] { rc::fitPolynomial({1, 2}, {1, 2}, 2); }).find("degree + 1"), std::string::npos);
-  EXPECT_NE(messageOf([] { rc::fitPolynomial({1, 1, 1}, {1, 2, 3}, 1); }).find("equal"), std::string::npos);
-  EXPECT_NE(messageOf([] { rc::fitPolynomial({1, NAN, 3}, {1, 2, 3}, 1); }).find("sample 1"), std::string::npos);
-  EXPECT_NE(messageOf([] { rc::validatePolynomial({1.0, INFINITY}, "curve"); }).find("curve[1]"),
+  EXPECT_NE(invalidMessage([] { rc::fitPolynomial({1, 2}, {1}, 1); }).find("samples"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::fitPolynomial({1, 2}, {1, 2}, -1); }).find("degree"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::fitPolynomial({1, 2}, {1, 2}, 2); }).find("degree + 1"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::fitPolynomial({1, 1, 1}, {1, 2, 3}, 1); }).find("equal"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::fitPolynomial({1, NAN, 3}, {1, 2, 3}, 1); }).find("sample 1"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::validatePolynomial({1.0, INFINITY}, "curve"); }).find("curve[1]"),
             std::string::npos);
-  EXPECT_NE(messageOf([] { rc::validatePolynomial({}, "curve"); }).find("curve"), std::string::npos);
+  EXPECT_NE(invalidMessage([] { rc::validatePolynomial({}, "curve"); }).find("curve"), std::string::npos);
 }

@@ -1,15 +1,16 @@
-// gnuplot driver for the standard plots: data go to temporary files next to the plots, one
-// script draws every figure, the temporaries are removed afterwards.
+// The standard plots: one data file per recording (the columns the figures ask for, by name),
+// one gnuplot script for every figure, the temporaries removed afterwards.
 #include "rovercosim/logger/plots.hpp"
 
 #include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "rovercosim/logger/columns.hpp"
+#include "rovercosim/logger/gnuplot.hpp"
 
 namespace rovercosim::logger {
 namespace fs = std::filesystem;
@@ -27,59 +28,64 @@ void PlotParams::validate() const {
   if (!png && !svg) throw std::invalid_argument("PlotParams: neither png nor svg chosen");
 }
 
-std::string findGnuplot() {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return {};
-  std::istringstream dirs(path);
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "gnuplot";
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return {};
-}
-
 namespace {
 
-// gnuplot single-quoted string: '' escapes a quote.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out + "'";
+/// A time-history figure: one line per column (per recording).
+struct Figure {
+  const char* name;
+  const char* title;
+  const char* ylabel;
+  std::vector<std::pair<std::string, std::string>> lines;  ///< {column, legend}
+};
+
+std::vector<std::pair<std::string, std::string>> perWheel(const char* suffix) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  for (auto w : kWheelNames) lines.push_back({std::string(w) + "_" + suffix, std::string(w)});
+  return lines;
 }
 
-const char* const kWheel[6] = {"FL", "FR", "ML", "MR", "RL", "RR"};
+const std::vector<Figure>& figures() {
+  static const std::vector<Figure> f = {
+      {"normal_forces", "Wheel normal forces", "Normal force F_N [N]", perWheel("normal_N")},
+      {"nfd", "Normal force dispersion η (population form)", "η [N]", {{"nfd_N", "η"}}},
+      {"slip", "Wheel longitudinal slip", "Slip s [1]", perWheel("slip")},
+      {"drawbar_pull", "Drawbar pull (sum over the six wheels)", "Drawbar pull F_DP [N]", {{"total_drawbar_N", "total"}}},
+  };
+  return f;
+}
 
-// Columns: 1 t, 2-7 normal N, 8 eta N, 9-14 slip, 15 total drawbar pull N.
+// Columns of a data file: time, then every figure's columns in figure order.
+std::vector<std::size_t> dataColumns() {
+  std::vector<std::size_t> cols = {requireColumn("time_s", "standard plots")};
+  for (const Figure& f : figures()) {
+    for (const auto& line : f.lines) cols.push_back(requireColumn(line.first, "standard plots"));
+  }
+  return cols;
+}
+
 void writeData(const fs::path& path, const std::vector<StepRecord>& steps, std::size_t max_points) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path.string() + ": cannot write plot data");
   out.precision(10);
+  const auto& columns = stepColumns();
+  const std::vector<std::size_t> cols = dataColumns();
   const std::size_t stride = steps.size() > max_points ? (steps.size() + max_points - 1) / max_points : 1;
   for (std::size_t i = 0; i < steps.size(); i += stride) {
-    const StepRecord& r = steps[i];
-    out << r.kinematics.time_s;
-    for (double v : r.contacts.force_normal_N) out << ' ' << v;
-    out << ' ' << normalForceDispersion(r.contacts.force_normal_N, false);
-    double total = 0.0;
-    for (double v : r.contacts.slip) out << ' ' << v;
-    for (double v : r.contacts.force_lon_N) total += v;
-    out << ' ' << total << '\n';
+    for (std::size_t k = 0; k < cols.size(); ++k) out << (k ? " " : "") << columns[cols[k]].value(steps[i]);
+    out << '\n';
   }
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
-// POSIX shell single-quoted word.
-std::string shellQuoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'' ? std::string("'\\''") : std::string(1, c));
-  return out + "'";
-}
-
 }  // namespace
+
+std::vector<std::string> standardPlotColumns() {
+  std::vector<std::string> names = {"time_s"};
+  for (const Figure& f : figures()) {
+    for (const auto& line : f.lines) names.push_back(line.first);
+  }
+  return names;
+}
 
 std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs, const std::string& out_dir,
                                             const PlotParams& params) {
@@ -90,8 +96,7 @@ std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs
       throw std::invalid_argument("writeStandardPlots: recording '" + in.label + "' has no steps");
     }
   }
-  const std::string gnuplot = findGnuplot();
-  if (gnuplot.empty()) throw std::runtime_error("gnuplot not found on PATH (apt-get install gnuplot-nox)");
+  if (findGnuplot().empty()) throw std::runtime_error("gnuplot not found on PATH (apt-get install gnuplot-nox)");
   fs::create_directories(out_dir);
   const fs::path dir(out_dir);
   const std::string tag = ".plot_" + std::to_string(::getpid());
@@ -101,108 +106,71 @@ std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs
     const fs::path p = dir / (tag + "_" + std::to_string(i) + ".dat");
     temporaries.push_back(p);
     writeData(p, *inputs[i].steps, params.max_points);
-    data.push_back(quoted(p.string()));
+    data.push_back(gnuplotQuoted(p.string()));
   }
   const bool many = inputs.size() > 1;
-  const auto label = [&](std::size_t i, const std::string& what) {
-    return quoted(many ? inputs[i].label + " " + what : what);
-  };
   std::ostringstream s;
   s << "set encoding utf8\nset grid\nset key outside right top\n"
     << "set xlabel 'Simulation time t [s]'\n";
-  struct Figure {
-    std::string name, title, ylabel;
-    std::string body;  // plot command arguments
-  };
-  std::vector<Figure> figures;
-  {
-    std::ostringstream b;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      for (int w = 0; w < 6; ++w) {
-        if (i + w > 0) b << ", ";
-        b << data[i] << " using 1:" << (2 + w) << " with lines title " << label(i, kWheel[w]);
-      }
-    }
-    figures.push_back({"normal_forces", "Wheel normal forces", "Normal force F_N [N]", b.str()});
-  }
-  {
-    std::ostringstream b;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      if (i > 0) b << ", ";
-      b << data[i] << " using 1:8 with lines title " << label(i, "η");
-    }
-    figures.push_back({"nfd", "Normal force dispersion η (population form)", "η [N]", b.str()});
-  }
-  {
-    std::ostringstream b;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      for (int w = 0; w < 6; ++w) {
-        if (i + w > 0) b << ", ";
-        b << data[i] << " using 1:" << (9 + w) << " with lines title " << label(i, kWheel[w]);
-      }
-    }
-    figures.push_back({"slip", "Wheel longitudinal slip", "Slip s [1]", b.str()});
-  }
-  {
-    std::ostringstream b;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      if (i > 0) b << ", ";
-      b << data[i] << " using 1:15 with lines title " << label(i, "total");
-    }
-    figures.push_back({"drawbar_pull", "Drawbar pull (sum over the six wheels)", "Drawbar pull F_DP [N]", b.str()});
-  }
   std::vector<std::string> written;
-  const auto emit = [&](const Figure& f, const std::string& prelude) {
-    for (int fmt = 0; fmt < 2; ++fmt) {
-      if ((fmt == 0 && !params.png) || (fmt == 1 && !params.svg)) continue;
-      const fs::path file = dir / (f.name + (fmt == 0 ? ".png" : ".svg"));
-      s << (fmt == 0 ? "set terminal pngcairo noenhanced size " : "set terminal svg noenhanced size ")
-        << params.width_px << ',' << params.height_px << "\n"
-        << "set output " << quoted(file.string()) << "\n"
-        << prelude << "set title " << quoted(f.title) << "\nset ylabel " << quoted(f.ylabel) << "\n"
-        << "plot " << f.body << "\nset output\n";
+  const auto emit = [&](const std::string& name, const std::string& title, const std::string& ylabel,
+                        const std::string& prelude, const std::string& body) {
+    for (const bool png : {true, false}) {
+      if ((png && !params.png) || (!png && !params.svg)) continue;
+      const fs::path file = dir / (name + (png ? ".png" : ".svg"));
+      s << (png ? "set terminal pngcairo noenhanced size " : "set terminal svg noenhanced size ") << params.width_px
+        << ',' << params.height_px << "\nset output " << gnuplotQuoted(file.string()) << "\n"
+        << prelude << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n"
+        << "plot " << body << "\nset output\n";
       written.push_back(file.string());
     }
   };
-  for (const auto& f : figures) emit(f, "");
+  int column = 2;  // column 1 of every data file is the time
+  for (const Figure& f : figures()) {
+    std::ostringstream body;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      for (std::size_t l = 0; l < f.lines.size(); ++l) {
+        if (i + l > 0) body << ", ";
+        const std::string& legend = f.lines[l].second;
+        body << data[i] << " using 1:" << (column + static_cast<int>(l)) << " with lines title "
+             << gnuplotQuoted(many ? inputs[i].label + " " + legend : legend);
+      }
+    }
+    column += static_cast<int>(f.lines.size());
+    emit(f.name, f.title, f.ylabel, "", body.str());
+  }
   if (many) {
     const fs::path p = dir / (tag + "_steady.dat");
     temporaries.push_back(p);
     std::ofstream out(p);
     out.precision(10);
     for (const auto& in : inputs) {
-      out << in.summary.nfd_N << ' ' << in.summary.drawbar_pull_N << ' ' << quoted(in.label) << '\n';
+      out << in.summary.nfd_N << ' ' << in.summary.drawbar_pull_N << ' ' << gnuplotQuoted(in.label) << '\n';
     }
     out.close();
-    Figure f{"drawbar_vs_nfd", "Steady-state drawbar pull vs normal force dispersion", "Drawbar pull F_DP [N]",
-             quoted(p.string()) + " using 1:2 with linespoints pointtype 7 title 'recordings', " + quoted(p.string()) +
-                 " using 1:2:3 with labels offset 1,1 notitle"};
-    emit(f, "set xlabel 'Normal force dispersion η [N]'\n");
+    const std::string q = gnuplotQuoted(p.string());
+    emit("drawbar_vs_nfd", "Steady-state drawbar pull vs normal force dispersion", "Drawbar pull F_DP [N]",
+         "set xlabel 'Normal force dispersion η [N]'\n",
+         q + " using 1:2 with linespoints pointtype 7 title 'recordings', " + q + " using 1:2:3 with labels offset 1,1 notitle");
   }
   const fs::path script = dir / (tag + ".gp");
-  const fs::path errors = dir / (tag + ".err");
   temporaries.push_back(script);
-  temporaries.push_back(errors);
   {
     std::ofstream out(script);
     out << s.str();
     if (!out) throw std::runtime_error(script.string() + ": cannot write gnuplot script");
   }
-  const std::string command =
-      shellQuoted(gnuplot) + " " + shellQuoted(script.string()) + " 2> " + shellQuoted(errors.string());
-  const int rc = std::system(command.c_str());
-  std::string message;
-  {
-    std::ifstream err(errors);
-    std::ostringstream e;
-    e << err.rdbuf();
-    message = e.str();
+  std::string failure;
+  try {
+    runGnuplot(script.string());
+  } catch (const std::runtime_error& e) {
+    failure = e.what();
   }
   std::error_code ec;
   for (const auto& t : temporaries) fs::remove(t, ec);
-  if (rc != 0) throw std::runtime_error("gnuplot failed (status " + std::to_string(rc) + "): " + message);
+  if (!failure.empty()) throw std::runtime_error(failure);
   for (const auto& f : written) {
-    if (!fs::exists(f) || fs::file_size(f) == 0) throw std::runtime_error("gnuplot wrote no " + f + ": " + message);
+    if (!fs::exists(f) || fs::file_size(f) == 0) throw std::runtime_error("gnuplot wrote no " + f);
   }
   return written;
 }

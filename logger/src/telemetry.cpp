@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "proto_codec.hpp"
+#include "rovercosim/logger/columns.hpp"
 #include "rovercosim/logger/mcap_protobuf.hpp"
 #include "telemetry.pb.h"
 
@@ -20,24 +22,7 @@ namespace rovercosim::logger {
 namespace {
 
 namespace pb = rovercosim::telemetry;
-namespace sv = rovercosim::services;
-
-template <class Array>
-void put(google::protobuf::RepeatedField<double>* field, const Array& a) {
-  field->Clear();
-  field->Reserve(static_cast<int>(a.size()));
-  for (double v : a) field->AddAlreadyReserved(v);
-}
-
-// Copies a repeated field into a fixed array; a size mismatch is a damaged/foreign message.
-template <class T, std::size_t N, class Field>
-void get(std::array<T, N>& out, const Field& field, const char* name) {
-  if (static_cast<std::size_t>(field.size()) != N) {
-    throw std::invalid_argument(std::string(name) + " has " + std::to_string(field.size()) +
-                                " values, expected " + std::to_string(N));
-  }
-  std::copy(field.begin(), field.end(), out.begin());
-}
+namespace msg = rovercosim::messages;
 
 std::uint64_t wallNowNs() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -51,113 +36,10 @@ std::uint64_t toNs(double time_s) {
   return static_cast<std::uint64_t>(std::llround(time_s * 1e9));
 }
 
-void toProto(const sv::WheelKinematics& s, pb::WheelKinematics& m) {
-  m.set_run_id(s.run_id);
-  m.set_step(s.step);
-  m.set_time_s(s.time_s);
-  put(m.mutable_position_x_m(), s.position_x_m);
-  put(m.mutable_position_y_m(), s.position_y_m);
-  put(m.mutable_heading_rad(), s.heading_rad);
-  put(m.mutable_v_lon_m_s(), s.v_lon_m_s);
-  put(m.mutable_v_lat_m_s(), s.v_lat_m_s);
-  put(m.mutable_omega_rad_s(), s.omega_rad_s);
-  put(m.mutable_sinkage_m(), s.sinkage_m);
-  put(m.mutable_sinkage_rate_m_s(), s.sinkage_rate_m_s);
-}
-
-void fromProto(const pb::WheelKinematics& m, sv::WheelKinematics& s) {
-  s.run_id = m.run_id();
-  s.step = m.step();
-  s.time_s = m.time_s();
-  get(s.position_x_m, m.position_x_m(), "position_x_m");
-  get(s.position_y_m, m.position_y_m(), "position_y_m");
-  get(s.heading_rad, m.heading_rad(), "heading_rad");
-  get(s.v_lon_m_s, m.v_lon_m_s(), "v_lon_m_s");
-  get(s.v_lat_m_s, m.v_lat_m_s(), "v_lat_m_s");
-  get(s.omega_rad_s, m.omega_rad_s(), "omega_rad_s");
-  get(s.sinkage_m, m.sinkage_m(), "sinkage_m");
-  get(s.sinkage_rate_m_s, m.sinkage_rate_m_s(), "sinkage_rate_m_s");
-}
-
-void toProto(const sv::WheelContacts& s, pb::WheelContacts& m) {
-  m.set_run_id(s.run_id);
-  m.set_step(s.step);
-  m.set_time_s(s.time_s);
-  put(m.mutable_force_lon_n(), s.force_lon_N);
-  put(m.mutable_force_lat_n(), s.force_lat_N);
-  put(m.mutable_force_normal_n(), s.force_normal_N);
-  put(m.mutable_resisting_torque_nm(), s.resisting_torque_Nm);
-  put(m.mutable_slip(), s.slip);
-  put(m.mutable_sinkage_m(), s.sinkage_m);
-  m.mutable_passes()->Clear();
-  for (std::int32_t p : s.passes) m.add_passes(p);
-  put(m.mutable_jacobian(), s.jacobian);
-}
-
-void fromProto(const pb::WheelContacts& m, sv::WheelContacts& s) {
-  s.run_id = m.run_id();
-  s.step = m.step();
-  s.time_s = m.time_s();
-  get(s.force_lon_N, m.force_lon_n(), "force_lon_N");
-  get(s.force_lat_N, m.force_lat_n(), "force_lat_N");
-  get(s.force_normal_N, m.force_normal_n(), "force_normal_N");
-  get(s.resisting_torque_Nm, m.resisting_torque_nm(), "resisting_torque_Nm");
-  get(s.slip, m.slip(), "slip");
-  get(s.sinkage_m, m.sinkage_m(), "sinkage_m");
-  get(s.passes, m.passes(), "passes");
-  get(s.jacobian, m.jacobian(), "jacobian");
-}
-
-void toProto(const sv::SensorReadings& s, pb::SensorReadings& m) {
-  m.set_run_id(s.run_id);
-  m.set_step(s.step);
-  m.set_time_s(s.time_s);
-  put(m.mutable_leg_normal_n(), s.leg_normal_N);
-  put(m.mutable_leg_tangential_n(), s.leg_tangential_N);
-  put(m.mutable_leg_lateral_n(), s.leg_lateral_N);
-  put(m.mutable_wheel_speed_rad_s(), s.wheel_speed_rad_s);
-  put(m.mutable_bogie_angle_rad(), s.bogie_angle_rad);
-  put(m.mutable_bogie_torque_nm(), s.bogie_torque_Nm);
-  put(m.mutable_body_position_m(), s.body_position_m);
-  put(m.mutable_body_orientation_wxyz(), s.body_orientation_wxyz);
-  put(m.mutable_body_velocity_m_s(), s.body_velocity_m_s);
-  put(m.mutable_body_angular_velocity_rad_s(), s.body_angular_velocity_rad_s);
-  m.set_winch_tension_n(s.winch_tension_N);
-  m.set_payload_position_m(s.payload_position_m);
-}
-
-void fromProto(const pb::SensorReadings& m, sv::SensorReadings& s) {
-  s.run_id = m.run_id();
-  s.step = m.step();
-  s.time_s = m.time_s();
-  get(s.leg_normal_N, m.leg_normal_n(), "leg_normal_N");
-  get(s.leg_tangential_N, m.leg_tangential_n(), "leg_tangential_N");
-  get(s.leg_lateral_N, m.leg_lateral_n(), "leg_lateral_N");
-  get(s.wheel_speed_rad_s, m.wheel_speed_rad_s(), "wheel_speed_rad_s");
-  get(s.bogie_angle_rad, m.bogie_angle_rad(), "bogie_angle_rad");
-  get(s.bogie_torque_Nm, m.bogie_torque_nm(), "bogie_torque_Nm");
-  get(s.body_position_m, m.body_position_m(), "body_position_m");
-  get(s.body_orientation_wxyz, m.body_orientation_wxyz(), "body_orientation_wxyz");
-  get(s.body_velocity_m_s, m.body_velocity_m_s(), "body_velocity_m_s");
-  get(s.body_angular_velocity_rad_s, m.body_angular_velocity_rad_s(), "body_angular_velocity_rad_s");
-  s.winch_tension_N = m.winch_tension_n();
-  s.payload_position_m = m.payload_position_m();
-}
-
-void toProto(const sv::ActuatorCommands& s, pb::ActuatorCommands& m) {
-  m.set_run_id(s.run_id);
-  m.set_step(s.step);
-  put(m.mutable_wheel_speed_rad_s(), s.wheel_speed_rad_s);
-  put(m.mutable_bogie_torque_nm(), s.bogie_torque_Nm);
-  m.set_payload_position_m(s.payload_position_m);
-}
-
-void fromProto(const pb::ActuatorCommands& m, sv::ActuatorCommands& s) {
-  s.run_id = m.run_id();
-  s.step = m.step();
-  get(s.wheel_speed_rad_s, m.wheel_speed_rad_s(), "wheel_speed_rad_s");
-  get(s.bogie_torque_Nm, m.bogie_torque_nm(), "bogie_torque_Nm");
-  s.payload_position_m = m.payload_position_m();
+// One codec per recorded topic, resolved once (the descriptors live as long as the program).
+template <class Topic, class Proto> const detail::ProtoCodec<Topic>& codec() {
+  static const detail::ProtoCodec<Topic> c(Proto::descriptor());
+  return c;
 }
 
 pb::RunHeader toProto(const RunHeaderInfo& h) {
@@ -227,21 +109,17 @@ void McapRecorder::onStep(const StepRecord& r) {
   thread_local pb::SensorReadings sen;
   thread_local pb::ActuatorCommands cmd;
   const std::uint64_t wall = wallNowNs();
-  const auto seq = static_cast<std::uint32_t>(r.kinematics.step);
-  const std::uint64_t t = toNs(r.kinematics.time_s);
-  toProto(r.kinematics, kin);
-  kin.SerializeToString(&scratch_);
-  writer_.write(ch_kinematics_, seq, t, wall, scratch_);
-  toProto(r.contacts, con);
-  con.SerializeToString(&scratch_);
-  writer_.write(ch_contacts_, static_cast<std::uint32_t>(r.contacts.step), toNs(r.contacts.time_s), wall, scratch_);
-  toProto(r.sensors, sen);
-  sen.SerializeToString(&scratch_);
-  writer_.write(ch_sensors_, static_cast<std::uint32_t>(r.sensors.step), toNs(r.sensors.time_s), wall, scratch_);
-  toProto(r.commands, cmd);
-  cmd.SerializeToString(&scratch_);
+  const auto put = [&]<class Topic, class Proto>(std::uint16_t channel, const Topic& sample, Proto& scratch,
+                                                 double time_s) {
+    codec<Topic, Proto>().toProto(sample, scratch);
+    scratch.SerializeToString(&scratch_);
+    writer_.write(channel, static_cast<std::uint32_t>(sample.step), toNs(time_s), wall, scratch_);
+  };
+  put(ch_kinematics_, r.kinematics, kin, r.kinematics.time_s);
+  put(ch_contacts_, r.contacts, con, r.contacts.time_s);
+  put(ch_sensors_, r.sensors, sen, r.sensors.time_s);
   // Commands carry no time: they belong to the step they are applied from, t_k.
-  writer_.write(ch_commands_, static_cast<std::uint32_t>(r.commands.step), t, wall, scratch_);
+  put(ch_commands_, r.commands, cmd, r.kinematics.time_s);
 }
 
 void McapRecorder::close() { writer_.close(); }
@@ -302,38 +180,19 @@ Recording readRecording(const std::string& path) {
       first_time = false;
       rec.first_log_time_ns = std::min(rec.first_log_time_ns, m.log_time_ns);
       rec.last_log_time_ns = std::max(rec.last_log_time_ns, m.log_time_ns);
-      std::uint64_t step = 0;
-      unsigned bit = 0;
-      StepRecord tmp;
-      switch (it->second) {
-        case kKin:
-          if (!kin.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
-          fromProto(kin, tmp.kinematics);
-          step = tmp.kinematics.step, bit = 1;
-          by_step[step].r.kinematics = tmp.kinematics;
-          break;
-        case kCon:
-          if (!con.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
-          fromProto(con, tmp.contacts);
-          step = tmp.contacts.step, bit = 2;
-          by_step[step].r.contacts = tmp.contacts;
-          break;
-        case kSen:
-          if (!sen.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
-          fromProto(sen, tmp.sensors);
-          step = tmp.sensors.step, bit = 4;
-          by_step[step].r.sensors = tmp.sensors;
-          break;
-        case kCmd:
-          if (!cmd.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
-          fromProto(cmd, tmp.commands);
-          step = tmp.commands.step, bit = 8;
-          by_step[step].r.commands = tmp.commands;
-          break;
-        default:
-          break;
-      }
-      by_step[step].have |= bit;
+      // One bit per step topic: a step is complete when all four arrived.
+      const auto decode = [&]<class Topic, class Proto>(Proto& scratch, Topic StepRecord::*slot, unsigned bit) {
+        if (!scratch.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
+        Topic sample;
+        codec<Topic, Proto>().fromProto(scratch, sample);
+        Partial& partial = by_step[sample.step];
+        partial.r.*slot = sample;
+        partial.have |= bit;
+      };
+      if (it->second == kKin) decode(kin, &StepRecord::kinematics, 1u);
+      if (it->second == kCon) decode(con, &StepRecord::contacts, 2u);
+      if (it->second == kSen) decode(sen, &StepRecord::sensors, 4u);
+      if (it->second == kCmd) decode(cmd, &StepRecord::commands, 8u);
     } catch (const std::invalid_argument& e) {
       fail(e.what());
     }
@@ -367,57 +226,11 @@ SummaryConfig summaryConfigOf(const Recording& recording) {
 
 RunSummary summarizeRecording(const Recording& recording, const SummaryConfig& config) {
   SummaryAccumulator acc(config);
-  for (const StepRecord& r : recording.steps) acc.add(r);
+  for (const StepRecord& r : recording.steps) acc.onStep(r);
   RunSummary s = acc.finish();
   // The runner reports the time reached after the last step, steps * dt.
   s.sim_time_s = static_cast<double>(s.steps) * config.dt_s;
   return s;
-}
-
-const std::vector<std::string>& signalNames() {
-  static const std::vector<std::string> names = [] {
-    std::ostringstream header;
-    writeCsvHeader(header);
-    std::vector<std::string> out;
-    std::string line = header.str();
-    if (!line.empty() && line.back() == '\n') line.pop_back();
-    std::istringstream in(line);
-    for (std::string name; std::getline(in, name, ',');) out.push_back(name);
-    return out;
-  }();
-  return names;
-}
-
-void signalValues(const StepRecord& r, std::vector<double>& v) {
-  // Same order as writeCsvRow (a test checks both agree value by value).
-  v.clear();
-  v.push_back(static_cast<double>(r.kinematics.step));
-  v.push_back(r.kinematics.time_s);
-  const services::WheelArray* arrays[] = {&r.kinematics.position_x_m, &r.kinematics.position_y_m,
-                                          &r.kinematics.v_lon_m_s,    &r.kinematics.v_lat_m_s,
-                                          &r.kinematics.omega_rad_s,  &r.kinematics.sinkage_m,
-                                          &r.contacts.force_normal_N, &r.contacts.force_lon_N,
-                                          &r.contacts.force_lat_N,    &r.contacts.resisting_torque_Nm,
-                                          &r.contacts.slip};
-  for (const auto* a : arrays) v.insert(v.end(), a->begin(), a->end());
-  for (int p : r.contacts.passes) v.push_back(static_cast<double>(p));
-  v.insert(v.end(), r.sensors.leg_normal_N.begin(), r.sensors.leg_normal_N.end());
-  v.insert(v.end(), r.commands.wheel_speed_rad_s.begin(), r.commands.wheel_speed_rad_s.end());
-  for (int b = 0; b < 3; ++b) {
-    v.push_back(r.sensors.bogie_angle_rad[b]);
-    v.push_back(r.sensors.bogie_torque_Nm[b]);
-    v.push_back(r.commands.bogie_torque_Nm[b]);
-  }
-  v.insert(v.end(), r.sensors.body_position_m.begin(), r.sensors.body_position_m.end());
-  v.insert(v.end(), r.sensors.body_orientation_wxyz.begin(), r.sensors.body_orientation_wxyz.end());
-  v.insert(v.end(), r.sensors.body_velocity_m_s.begin(), r.sensors.body_velocity_m_s.end());
-  v.push_back(r.sensors.winch_tension_N);
-  v.push_back(r.sensors.payload_position_m);
-  v.push_back(normalForceDispersion(r.contacts.force_normal_N, false));
-  v.push_back(normalForceDispersion(r.contacts.force_normal_N, true));
-  double total = 0.0;
-  for (double x : r.contacts.force_lon_N) total += x;
-  v.push_back(total);
 }
 
 }  // namespace rovercosim::logger

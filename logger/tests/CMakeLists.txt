@@ -22,3 +22,7 @@ add_executable(mcap_tests mcap_tests.cpp)
 target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_proto GTest::gtest_main
   rovercosim_warnings)
 gtest_discover_tests(mcap_tests PROPERTIES LABELS logger)
+
+add_executable(telemetry_unit_tests columns_test.cpp)
+target_link_libraries(telemetry_unit_tests PRIVATE rovercosim::telemetry GTest::gtest_main rovercosim_warnings)
+gtest_discover_tests(telemetry_unit_tests TEST_PREFIX "logger." PROPERTIES LABELS "unit;logger")

@@ -179,7 +179,7 @@ PlantModel::PlantModel(const PlantParams& p) : params(p) {
   inertia[3] = {r.rear_bogie_mass_kg, Vec3(0.0, 0.0, r.rear_bogie_com_height_m - r.rear_pivot_height_m),
                 spatial::boxInertia(r.rear_bogie_mass_kg, r.rear_bogie_box_length_m, r.rear_bogie_box_width_m,
                                     r.rear_bogie_box_height_m)};
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     inertia[kFirstWheelBody + w] = {r.wheel_mass_kg, Vec3::Zero(),
                                     spatial::cylinderInertiaY(r.wheel_mass_kg, r.wheel_radius_m, r.wheel_width_m)};
   }
@@ -334,7 +334,7 @@ double potentialEnergy(const PlantModel& model, PlantWorkspace& ws, const PlantS
   return -totalMass(model) * model.gravity_G_m_s2.dot(centerOfMass(model, ws, state));
 }
 
-std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, double bogie_torque_Nm,
+std::array<double, kWheelCount> staticNormalForces(const PlantModel& model, double bogie_torque_Nm,
                                                   std::optional<double> payload_position_m) {
   const RoverParams& r = model.params.rover;
   const double g = model.params.gravity_m_s2;
@@ -386,7 +386,7 @@ void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const P
                             WheelKinematicsOutput& out) {
   updateKinematics(model, ws, state);
   const double r = model.params.rover.wheel_radius_m;
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     wheelMaps(model, ws, w);
     const ContactFrame cf = contactFrame(ws, w);
     const Eigen::Vector4d kin = ws.G[w] * state.u;
@@ -404,13 +404,13 @@ void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const P
 void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& state, SensorOutput& out) {
   updateKinematics(model, ws, state);
   const Mat3& R0 = ws.R_G[kBody];
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     out.leg_normal_N[w] = state.last_contact[w].force_normal_N;
     out.leg_tangential_N[w] = state.last_contact[w].force_lon_N;
     out.leg_lateral_N[w] = state.last_contact[w].force_lat_N;
     out.wheel_speed_rad_s[w] = state.u(kWheelV + w);
   }
-  for (int b = 0; b < kNumBogies; ++b) {
+  for (int b = 0; b < kBogieCount; ++b) {
     out.bogie_angle_rad[b] = state.q(kBogieQ + b);
     out.bogie_torque_Nm[b] = state.bogie_torque_Nm[b];
   }
@@ -432,26 +432,30 @@ void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& sta
   const SensorNoiseParams& n = model.params.noise;
   if (n.enabled) {
     std::normal_distribution<double> normal(0.0, 1.0);
-    for (int w = 0; w < kNumWheels; ++w) {
+    for (int w = 0; w < kWheelCount; ++w) {
       out.leg_normal_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
       out.leg_tangential_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
       out.leg_lateral_N[w] += n.force_bias_N + n.force_std_N * normal(state.rng);
       out.wheel_speed_rad_s[w] += n.wheel_speed_std_rad_s * normal(state.rng);
     }
-    for (int b = 0; b < kNumBogies; ++b) {
+    for (int b = 0; b < kBogieCount; ++b) {
       out.bogie_angle_rad[b] += n.angle_bias_rad + n.angle_std_rad * normal(state.rng);
     }
     out.winch_tension_N += n.tension_std_N * normal(state.rng);
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
-                const std::array<WheelContactInput, kNumWheels>& contact, const PlantCommands& commands,
-                double dt_s) {
-  // Validate every input before touching anything: a rejected step leaves the state unchanged.
+// ---- step(), in stages (as MuJoCo splits mj_step into mj_fwdPosition/Velocity/Actuation/...):
+// validate, assemble, contact Jacobian, solve (servo active set and winch), integrate,
+// actuators, commit. Each stage reads the state and writes the workspace or its outputs; only
+// commitStep writes the state.
+namespace {
+
+/// Every input checked before anything is touched: a rejected step leaves the state unchanged.
+StepStatus validateStepInputs(const PlantState& state, const std::array<WheelContactInput, kWheelCount>& contact,
+                              const PlantCommands& commands, double dt_s) {
   if (!finite(dt_s) || dt_s <= 0.0 || dt_s > 0.1) return {StepError::kBadTimeStep, -1, "dt_s"};
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     const WheelContactInput& c = contact[w];
     if (!finite(c.force_lon_N)) return {StepError::kNonFiniteContact, w, "force_lon_N"};
     if (!finite(c.force_lat_N)) return {StepError::kNonFiniteContact, w, "force_lat_N"};
@@ -462,137 +466,147 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
     }
     if (!finite(commands.wheel_speed_rad_s[w])) return {StepError::kNonFiniteCommand, w, "wheel_speed_rad_s"};
   }
-  for (int b = 0; b < kNumBogies; ++b) {
+  for (int b = 0; b < kBogieCount; ++b) {
     if (!finite(commands.bogie_torque_Nm[b])) return {StepError::kNonFiniteCommand, b, "bogie_torque_Nm"};
   }
   if (!finite(commands.payload_position_m)) return {StepError::kNonFiniteCommand, 0, "payload_position_m"};
   if (!stateFinite(state)) return {StepError::kNonFiniteState, -1, "state before step"};
+  return {};
+}
 
-  const PlantParams& p = model.params;
+/// Mass matrix, ws.A = M, and ws.tau: every generalised force but the wheel servos (bias,
+/// bogie actuators, contact wrenches at u_k).
+void assembleDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
+                      const std::array<WheelContactInput, kWheelCount>& contact) {
   computeMassMatrix(model, ws, state);
   const VecV zero = VecV::Zero();
-  VecV tau = -rnea(model, ws, state.u, zero);
+  ws.tau = -rnea(model, ws, state.u, zero);
   ws.A = ws.M;
-
-  // Wheel servos: tau_w = clamp(K_v (w_cmd - w_{k+1}) + I_w, +/- tau_max), solved with the step
-  // (an active set over the six wheels). A servo inside its limit is a stiff implicit damper
-  // (A += dt K_v, as MuJoCo does for joint damping); a saturated one is the constant limit.
-  // Deciding the saturation on w_k instead (explicitly) lets the implicit torque overshoot the
-  // limit and the set toggle every few steps: on the Table 2 slopes, where the loaded middle
-  // wheels need close to the limit, the wheel speeds chattered by +/- 4 rad/s.
-  const double kv = p.motor.velocity_gain_Nm_s_per_rad;
-  const double tmax = p.motor.torque_limit_Nm;
-  for (int b = 0; b < kNumBogies; ++b) tau(kBogieV + b) += state.bogie_torque_Nm[b];
-  // Servo torque of wheel w at the free (unsaturated) value of u.
-  const auto servoTorque = [&](int w, double u_w) {
-    return kv * (commands.wheel_speed_rad_s[w] - u_w) + state.wheel_servo_integral_Nm[w];
-  };
-
-  // Contact: F(u_{k+1}) ~ F_k + J G du  =>  A -= dt B J G.
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int b = 0; b < kBogieCount; ++b) ws.tau(kBogieV + b) += state.bogie_torque_Nm[b];
+  for (int w = 0; w < kWheelCount; ++w) {
     wheelMaps(model, ws, w);
     const WheelContactInput& c = contact[w];
     const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
-    tau += ws.B[w] * F;
+    ws.tau += ws.B[w] * F;
   }
-  // The contact Jacobian is taken implicitly unless that makes the step matrix singular: on
-  // the falling branch of F_D(s) near standstill (|v| below the slip floor) dF/du is a large
-  // negative damping, and with a winch the constrained system can lose definiteness. The step
-  // is then retried with the contact explicit (its forces at u_k), which is what the physics
-  // does there anyway (an unstable branch), rather than aborting the run.
-  bool implicit_contact = true;
-  for (int w = 0; w < kNumWheels; ++w) {
-    const WheelContactInput& c = contact[w];
-    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
-    if (!Jm.isZero(0.0)) {
-      // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
-      const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
-      Eigen::Matrix<double, 4, 8> G8;
-      Eigen::Matrix<double, 8, 4> B8;
-      for (int k = 0; k < 8; ++k) {
-        G8.col(k) = ws.G[w].col(idx[k]);
-        B8.row(k) = ws.B[w].row(idx[k]);
-      }
-      const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
-      for (int j = 0; j < 8; ++j) {
-        for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
-      }
+}
+
+/// Contact linearly implicit: F(u_{k+1}) ~ F_k + J G du  =>  A -= dt B J G.
+void addContactJacobian(const PlantModel& model, PlantWorkspace& ws,
+                        const std::array<WheelContactInput, kWheelCount>& contact, double dt_s) {
+  for (int w = 0; w < kWheelCount; ++w) {
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(contact[w].jacobian.data());
+    if (Jm.isZero(0.0)) continue;
+    // G and B are non-zero only on the base, bogie and wheel columns: work on those 8.
+    const std::array<int, 8> idx = {0, 1, 2, 3, 4, 5, vIndex(model.wheel_bogie[w]), kWheelV + w};
+    Eigen::Matrix<double, 4, 8> G8;
+    Eigen::Matrix<double, 8, 4> B8;
+    for (int k = 0; k < 8; ++k) {
+      G8.col(k) = ws.G[w].col(idx[k]);
+      B8.row(k) = ws.B[w].row(idx[k]);
+    }
+    const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
+    for (int j = 0; j < 8; ++j) {
+      for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
     }
   }
-  // Active set: start from the previous step's saturation (usually right), solve, fix any wheel
-  // whose servo torque violates the limit or whose limit is no longer needed, repeat. Six
-  // wheels, each switch monotone: a handful of passes at most.
-  std::array<int, kNumWheels> sat = state.wheel_servo_saturation;  // -1, 0, +1
+}
+
+/// What the solve stage found: the velocity change and the forces it implies.
+struct StepSolution {
   VecV du = VecV::Zero();
-  double tension = 0.0;
-  bool settled = false;
-  // Drop the contact Jacobian and restart the active set on the explicit-contact matrix.
-  const auto retryExplicit = [&](int& pass) {
-    implicit_contact = false;
-    ws.A = ws.M;
-    sat = state.wheel_servo_saturation;
-    pass = -1;
+  double tension_N = 0.0;                  ///< winch rope tension over the step
+  std::array<int, kWheelCount> sat{};      ///< servo saturation: -1, 0, +1
+  bool implicit_contact = true;            ///< the contact Jacobian was used
+};
+
+/// Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c Lambda, Lambda >= 0,
+/// applied to `sol` (inside the active-set loop: the rope changes the wheel speeds the servos
+/// see). False when the constrained system is singular.
+bool applyWinch(const PlantModel& model, PlantWorkspace& ws, const PlantState& state, double dt_s, StepSolution& sol) {
+  sol.tension_N = 0.0;
+  if (!model.params.winch.enabled) return true;
+  const Vec3 attach = ws.p_G_m[kBody] + ws.R_G[kBody] * model.winch_attachment_B_m;
+  pointJacobian(model, ws, kBody, attach, ws.J);
+  const VecV crow = ws.J.row(0).transpose();
+  const VecV y = ws.lu.solve(crow);
+  const double schur = crow.dot(y);
+  if (!(schur > 0.0) || !y.allFinite()) return false;
+  const double impulse = (crow.dot(state.u + sol.du) - model.params.winch.speed_m_s) / schur;
+  if (impulse > 0.0) {  // otherwise the rope is slack
+    sol.du -= y * impulse;
+    sol.tension_N = impulse / dt_s;
+  }
+  return true;
+}
+
+/// Wheel servos, solved with the step as an active set over the six wheels:
+/// tau_w = clamp(K_v (w_cmd - w_{k+1}) + I_w, +/- tau_max). A servo inside its limit is a stiff
+/// implicit damper (A += dt K_v, as MuJoCo does for joint damping); a saturated one is the
+/// constant limit. Deciding the saturation on w_k instead (explicitly) lets the implicit torque
+/// overshoot the limit and the set toggle every few steps: on the Table 2 slopes, where the
+/// loaded middle wheels need close to the limit, the wheel speeds chattered by +/- 4 rad/s.
+/// The active set starts from the previous step's saturation (usually right) and fixes any wheel
+/// whose servo torque violates the limit or whose limit is no longer needed; six wheels, each
+/// switch monotone: a handful of passes at most.
+///
+/// The contact Jacobian is taken implicitly unless that makes the step matrix singular: on the
+/// falling branch of F_D(s) near standstill (|v| below the slip floor) dF/du is a large negative
+/// damping, and with a winch the constrained system can lose definiteness. The step is then
+/// retried with the contact explicit (its forces at u_k), which is what the physics does there
+/// anyway (an unstable branch), rather than aborting the run.
+StepStatus solveStep(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
+                     const PlantCommands& commands, double dt_s, StepSolution& sol) {
+  const double kv = model.params.motor.velocity_gain_Nm_s_per_rad;
+  const double tmax = model.params.motor.torque_limit_Nm;
+  const auto servoTorque = [&](int w, double u_w) {
+    return kv * (commands.wheel_speed_rad_s[w] - u_w) + state.wheel_servo_integral_Nm[w];
   };
-  for (int pass = 0; pass < 2 * kNumWheels + 2 && !settled; ++pass) {
+  sol.sat = state.wheel_servo_saturation;
+  bool settled = false;
+  for (int pass = 0; pass < 2 * kWheelCount + 2 && !settled; ++pass) {
     MatV& A = ws.S;
     A = ws.A;
-    ws.rhs = tau;  // everything but the servos
-    for (int w = 0; w < kNumWheels; ++w) {
+    ws.rhs = ws.tau;  // everything but the servos
+    for (int w = 0; w < kWheelCount; ++w) {
       const int vi = kWheelV + w;
-      if (sat[w] == 0) {
+      if (sol.sat[w] == 0) {
         A(vi, vi) += dt_s * kv;
         ws.rhs(vi) += servoTorque(w, state.u(vi));
       } else {
-        ws.rhs(vi) += sat[w] * tmax;
+        ws.rhs(vi) += sol.sat[w] * tmax;
       }
     }
     ws.rhs *= dt_s;
     ws.lu.compute(A);
-    du = ws.lu.solve(ws.rhs);
-    if (!du.allFinite()) {
-      if (implicit_contact) {
-        retryExplicit(pass);
-        continue;
-      }
-      return {StepError::kSingularSystem, -1, "A"};
-    }
-    // Winch: unilateral velocity constraint c^T u_{k+1} = v_t with impulse -c Lambda, Lambda >= 0
-    // (inside the active-set loop: the rope changes the wheel speeds the servos see).
-    tension = 0.0;
-    if (p.winch.enabled) {
-      const Vec3 attach = ws.p_G_m[kBody] + ws.R_G[kBody] * model.winch_attachment_B_m;
-      pointJacobian(model, ws, kBody, attach, ws.J);
-      const VecV crow = ws.J.row(0).transpose();
-      const VecV y = ws.lu.solve(crow);
-      const double schur = crow.dot(y);
-      if (!(schur > 0.0) || !y.allFinite()) {
-        if (implicit_contact) {
-          retryExplicit(pass);
-          continue;
-        }
-        return {StepError::kSingularSystem, -1, "winch"};
-      }
-      const double impulse = (crow.dot(state.u + du) - p.winch.speed_m_s) / schur;
-      if (impulse > 0.0) {  // otherwise the rope is slack
-        du -= y * impulse;
-        tension = impulse / dt_s;
-      }
+    sol.du = ws.lu.solve(ws.rhs);
+    const bool solved = sol.du.allFinite();
+    if (!solved || !applyWinch(model, ws, state, dt_s, sol)) {
+      if (!sol.implicit_contact) return {StepError::kSingularSystem, -1, solved ? "winch" : "A"};
+      // Drop the contact Jacobian and restart the active set on the explicit-contact matrix.
+      sol.implicit_contact = false;
+      ws.A = ws.M;
+      sol.sat = state.wheel_servo_saturation;
+      pass = -1;
+      continue;
     }
     settled = true;
-    for (int w = 0; w < kNumWheels; ++w) {
-      const double t = servoTorque(w, state.u(kWheelV + w) + du(kWheelV + w));
-      if (sat[w] == 0 && std::abs(t) > tmax) {
-        sat[w] = t > 0.0 ? 1 : -1;
+    for (int w = 0; w < kWheelCount; ++w) {
+      const double t = servoTorque(w, state.u(kWheelV + w) + sol.du(kWheelV + w));
+      if (sol.sat[w] == 0 && std::abs(t) > tmax) {
+        sol.sat[w] = t > 0.0 ? 1 : -1;
         settled = false;
-      } else if (sat[w] != 0 && t * sat[w] < tmax) {
-        sat[w] = 0;  // the servo can hold the speed within its limit
+      } else if (sol.sat[w] != 0 && t * sol.sat[w] < tmax) {
+        sol.sat[w] = 0;  // the servo can hold the speed within its limit
         settled = false;
       }
     }
   }
+  return {};
+}
 
-  // New state, built aside and committed only if finite (the rng is not copied: hot path).
-  const VecV u_next = state.u + du;
+/// Positions at t_{k+1} from u_{k+1}: semi-implicit Euler, the body's rotation on the quaternion.
+VecQ integratePositions(const PlantWorkspace& ws, const PlantState& state, const VecV& u_next, double dt_s) {
   VecQ q_next;
   const Eigen::Quaterniond quat(state.q(3), state.q(4), state.q(5), state.q(6));
   q_next.head<3>() = state.q.head<3>() + dt_s * (ws.R_G[kBody] * u_next.segment<3>(3));
@@ -606,45 +620,82 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
   q_next(5) = qn.y();
   q_next(6) = qn.z();
   q_next.tail<9>() = state.q.tail<9>() + dt_s * u_next.tail<9>();
+  return q_next;
+}
 
-  // Bogie actuators: exact first-order lag towards the clamped command.
+/// Actuator states at t_{k+1}: bogie torques (exact first-order lag towards the clamped
+/// command) and the sliding payload (rate-limited towards its clamped target).
+struct ActuatorsNext {
+  std::array<double, kBogieCount> bogie_torque_Nm{};
+  double payload_position_m = 0.0;
+};
+ActuatorsNext advanceActuators(const PlantParams& p, const PlantState& state, const PlantCommands& commands,
+                               double dt_s) {
+  ActuatorsNext next;
   const double tlim = p.bogie.torque_limit_Nm;
   const double decay = p.bogie.time_constant_s > 0.0 ? std::exp(-dt_s / p.bogie.time_constant_s) : 0.0;
-  std::array<double, kNumBogies> bogie_next{};
-  for (int b = 0; b < kNumBogies; ++b) {
+  for (int b = 0; b < kBogieCount; ++b) {
     const double cmd = std::clamp(commands.bogie_torque_Nm[b], -tlim, tlim);
-    bogie_next[b] = cmd + (state.bogie_torque_Nm[b] - cmd) * decay;
+    next.bogie_torque_Nm[b] = cmd + (state.bogie_torque_Nm[b] - cmd) * decay;
   }
-  double payload_next = state.payload_position_m;
+  next.payload_position_m = state.payload_position_m;
   if (p.rover.mass_config == MassConfig::kSlidingPayload) {
     const RoverParams& r = p.rover;
     const double target = std::clamp(commands.payload_position_m, r.payload_min_x_m, r.payload_max_x_m);
     const double max_move = r.payload_rate_limit_m_s * dt_s;
-    payload_next += std::clamp(target - state.payload_position_m, -max_move, max_move);
+    next.payload_position_m += std::clamp(target - state.payload_position_m, -max_move, max_move);
   }
-  if (!q_next.allFinite() || !u_next.allFinite()) return {StepError::kNonFiniteState, -1, "state after step"};
+  return next;
+}
 
+/// Writes the new state: positions, velocities, actuators, the contact forces applied over the
+/// step (sensors read them), the servo torques and integrals, the winch tension, the time.
+void commitStep(const PlantModel& model, const PlantWorkspace& ws, PlantState& state,
+                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
+                double dt_s, const StepSolution& sol, const VecQ& q_next, const VecV& u_next,
+                const ActuatorsNext& act) {
+  const PlantParams& p = model.params;
+  const double kv = p.motor.velocity_gain_Nm_s_per_rad;
+  const double tmax = p.motor.torque_limit_Nm;
   state.q = q_next;
   state.u = u_next;
-  state.bogie_torque_Nm = bogie_next;
-  state.payload_position_m = payload_next;
-  for (int w = 0; w < kNumWheels; ++w) {
+  state.bogie_torque_Nm = act.bogie_torque_Nm;
+  state.payload_position_m = act.payload_position_m;
+  for (int w = 0; w < kWheelCount; ++w) {
     const WheelContactInput& c = contact[w];
     const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
     const Eigen::Vector4d Fa =
         Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) +
-        (implicit_contact ? Eigen::Vector4d(Jm * (ws.G[w] * du)) : Eigen::Vector4d::Zero());
+        (sol.implicit_contact ? Eigen::Vector4d(Jm * (ws.G[w] * sol.du)) : Eigen::Vector4d::Zero());
     state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
     const double error = commands.wheel_speed_rad_s[w] - u_next(kWheelV + w);
     // The torque applied over the step (implicit servo: evaluated at u_{k+1}).
     state.wheel_torque_Nm[w] = std::clamp(kv * error + state.wheel_servo_integral_Nm[w], -tmax, tmax);
-    state.wheel_servo_saturation[w] = sat[w];
+    state.wheel_servo_saturation[w] = sol.sat[w];
     // Integral with anti-windup: it never exceeds what the motor can deliver.
     state.wheel_servo_integral_Nm[w] = std::clamp(
         state.wheel_servo_integral_Nm[w] + p.motor.integral_gain_Nm_per_rad * dt_s * error, -tmax, tmax);
   }
-  state.winch_tension_N = tension;
+  state.winch_tension_N = sol.tension_N;
   state.time_s += dt_s;
+}
+
+}  // namespace
+
+StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
+                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
+                double dt_s) {
+  if (const StepStatus bad = validateStepInputs(state, contact, commands, dt_s); !bad.ok()) return bad;
+  assembleDynamics(model, ws, state, contact);
+  addContactJacobian(model, ws, contact, dt_s);
+  StepSolution sol;
+  if (const StepStatus bad = solveStep(model, ws, state, commands, dt_s, sol); !bad.ok()) return bad;
+  // New state, built aside and committed only if finite (the rng is not copied: hot path).
+  const VecV u_next = state.u + sol.du;
+  const VecQ q_next = integratePositions(ws, state, u_next, dt_s);
+  const ActuatorsNext act = advanceActuators(model.params, state, commands, dt_s);
+  if (!q_next.allFinite() || !u_next.allFinite()) return {StepError::kNonFiniteState, -1, "state after step"};
+  commitStep(model, ws, state, contact, commands, dt_s, sol, q_next, u_next, act);
   return {};
 }
 

@@ -23,8 +23,8 @@ struct StandInContact {
   bool provide_jacobian = true;        ///< false: explicit coupling (J = 0)
 
   /// Contact inputs for all six wheels from the wheel kinematics.
-  void evaluate(const WheelKinematicsOutput& k, std::array<WheelContactInput, kNumWheels>& out) const {
-    for (int w = 0; w < kNumWheels; ++w) {
+  void evaluate(const WheelKinematicsOutput& k, std::array<WheelContactInput, kWheelCount>& out) const {
+    for (int w = 0; w < kWheelCount; ++w) {
       WheelContactInput c{};
       const double z = k.sinkage_m[w];
       const double zd = k.sinkage_rate_m_s[w];
@@ -103,7 +103,7 @@ struct StandInSim {
   StandInContact contact;
   PlantCommands commands;
   WheelKinematicsOutput kin;
-  std::array<WheelContactInput, kNumWheels> inputs{};
+  std::array<WheelContactInput, kWheelCount> inputs{};
 };
 
 }  // namespace rovercosim::plant::testing

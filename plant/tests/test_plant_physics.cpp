@@ -23,7 +23,7 @@ double sum(const std::array<double, 6>& a) { return std::accumulate(a.begin(), a
 bool bitwiseEqual(const PlantState& a, const PlantState& b) {
   return std::memcmp(a.q.data(), b.q.data(), sizeof(double) * kNq) == 0 &&
          std::memcmp(a.u.data(), b.u.data(), sizeof(double) * kNv) == 0 &&
-         std::memcmp(a.bogie_torque_Nm.data(), b.bogie_torque_Nm.data(), sizeof(double) * kNumBogies) == 0 &&
+         std::memcmp(a.bogie_torque_Nm.data(), b.bogie_torque_Nm.data(), sizeof(double) * kBogieCount) == 0 &&
          a.payload_position_m == b.payload_position_m && a.time_s == b.time_s && a.rng == b.rng;
 }
 
@@ -38,7 +38,7 @@ TEST(FreeFall, ExactDiscreteParabolaWithoutSpinDrift) {
   s.u.segment<3>(3) = v0;
   const Vec3 p0 = s.q.head<3>();
   const VecQ q_start = s.q;
-  std::array<WheelContactInput, kNumWheels> none{};
+  std::array<WheelContactInput, kWheelCount> none{};
   const PlantCommands cmd{};
   const int n = 1000;
   for (int k = 0; k < n; ++k) ASSERT_TRUE(step(model, ws, s, none, cmd, kDt).ok());
@@ -69,10 +69,10 @@ double maxEnergyDrift(double dt, double duration) {
   s.u(kBogieV + 0) = -0.5;
   s.u(kBogieV + 1) = 1.0;
   s.u(kBogieV + 2) = 0.8;
-  for (int w = 0; w < kNumWheels; ++w) s.u(kWheelV + w) = 2.0 - 0.5 * w;
+  for (int w = 0; w < kWheelCount; ++w) s.u(kWheelV + w) = 2.0 - 0.5 * w;
   s.u(2) = 0.1;
   const double e0 = kineticEnergy(model, ws, s);
-  std::array<WheelContactInput, kNumWheels> none{};
+  std::array<WheelContactInput, kWheelCount> none{};
   const PlantCommands cmd{};
   double drift = 0.0;
   const int n = static_cast<int>(std::lround(duration / dt));
@@ -110,7 +110,7 @@ TEST(Statics, SettledNormalForcesMatchHandStatics) {
   const std::array<double, 6> hand = staticNormalForces(model);
   EXPECT_NEAR(sum(n), 1424.7, 0.005 * 1424.7);
   EXPECT_NEAR(sum(hand), 1424.7, 1e-9);
-  for (int w = 0; w < kNumWheels; ++w) EXPECT_NEAR(n[w], hand[w], 0.02 * hand[w]) << "wheel " << w;
+  for (int w = 0; w < kWheelCount; ++w) EXPECT_NEAR(n[w], hand[w], 0.02 * hand[w]) << "wheel " << w;
   // Middle wheels carry more than front ones with the pivot near the middle wheel.
   EXPECT_GT(n[2], n[0]);
 }
@@ -135,7 +135,7 @@ TEST(Statics, PositiveBogieTorqueMovesLoadFromMiddleToFront) {
   // Against the hand statics' sensitivities.
   const std::array<double, 6> h0 = staticNormalForces(model, 0.0);
   const std::array<double, 6> h1 = staticNormalForces(model, T);
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     EXPECT_NEAR(n1[w] - n0[w], h1[w] - h0[w], 0.05 * std::abs(h1[w] - h0[w]) + 0.5) << "wheel " << w;
   }
 }
@@ -149,7 +149,7 @@ TEST(Statics, FrontMassesOnTheSideBogiesLoadTheFrontWheelsThroughTheBogieLever) 
   const std::array<double, 6> on_bogies = settledNormalForces(params, 0.0);
   const PlantModel model{params};
   const std::array<double, 6> hand = staticNormalForces(model, 0.0);
-  for (int w = 0; w < kNumWheels; ++w) EXPECT_NEAR(on_bogies[w], hand[w], 0.02 * hand[w] + 1.0) << "wheel " << w;
+  for (int w = 0; w < kWheelCount; ++w) EXPECT_NEAR(on_bogies[w], hand[w], 0.02 * hand[w] + 1.0) << "wheel " << w;
   // Same weight. On the body, masses ahead of the side pivots tip it forward about them and
   // unload the rear wheels; on the bogies they load only the bogies' own wheels, the front one
   // more than through the pivot.
@@ -174,7 +174,7 @@ TEST(Statics, PayloadForwardShiftsLoadFromRearToSides) {
   const std::array<double, 6> hand = staticNormalForces(model, 0.0, 0.5);
   // The nearly unloaded rear wheels get an absolute allowance: the hand statics ignore the
   // settled nose-down pitch (front springs compress more), which moves the CoM by ~1 mm.
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     EXPECT_NEAR(fwd[w], hand[w], 0.02 * hand[w] + 0.003 * 1424.7) << "wheel " << w;
   }
 }
@@ -273,8 +273,8 @@ TEST(Implicit, ZeroJacobianIsPlainSemiImplicitEuler) {
   PlantWorkspace ws;
   PlantState s = initialState(model);
   s.u(kBogieV + 1) = 0.3;
-  std::array<WheelContactInput, kNumWheels> in{};
-  for (int w = 0; w < kNumWheels; ++w) in[w].force_normal_N = 200.0 + 10.0 * w;
+  std::array<WheelContactInput, kWheelCount> in{};
+  for (int w = 0; w < kWheelCount; ++w) in[w].force_normal_N = 200.0 + 10.0 * w;
   const PlantCommands cmd{};
   // Hand-made: tau = B F - bias.
   computeMassMatrix(model, ws, s);
@@ -282,7 +282,7 @@ TEST(Implicit, ZeroJacobianIsPlainSemiImplicitEuler) {
   const VecV bias = inverseDynamics(model, ws, s, VecV::Zero());
   VecV tau = -bias;
   PointJacobian J;
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     pointJacobian(model, ws, 4 + w, ws.p_G_m[4 + w], J);
     tau += J.topRows<3>().transpose() * Vec3(0.0, 0.0, in[w].force_normal_N);
   }
@@ -386,7 +386,7 @@ TEST(Sensors, NoiseIsSeededAndOffByDefault) {
   const SensorOutput n = noisy.sensors();
   EXPECT_EQ(c.leg_normal_N, clean.sensors().leg_normal_N);  // clean: repeatable, no rng
   EXPECT_NE(n.leg_normal_N, noisy.sensors().leg_normal_N);  // noisy: rng advances
-  for (int w = 0; w < kNumWheels; ++w) EXPECT_NEAR(n.leg_normal_N[w], c.leg_normal_N[w], 40.0);
+  for (int w = 0; w < kWheelCount; ++w) EXPECT_NEAR(n.leg_normal_N[w], c.leg_normal_N[w], 40.0);
 }
 
 TEST(Actuators, BogieTorqueFollowsFirstOrderLagAndLimit) {
@@ -409,7 +409,7 @@ TEST(Actuators, WheelServoSaturatesAtTorqueLimit) {
   StandInSim sim(params);
   sim.commands.wheel_speed_rad_s.fill(5.0);  // K_v * 5 = 1000 N m > 40 N m
   ASSERT_TRUE(sim.run(1, kDt).ok());
-  for (int w = 0; w < kNumWheels; ++w) EXPECT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 40.0 + 1e-12);
+  for (int w = 0; w < kWheelCount; ++w) EXPECT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 40.0 + 1e-12);
   EXPECT_NEAR(std::abs(sim.state.wheel_torque_Nm[0]), 40.0, 1e-12);
 }
 
@@ -423,9 +423,9 @@ TEST(Actuators, ImplicitServoNeverExceedsItsLimitAndLeavesItWhenNotNeeded) {
   sim.commands.wheel_speed_rad_s.fill(0.4);
   for (int k = 0; k < 2000; ++k) {
     ASSERT_TRUE(sim.run(1, kDt).ok());
-    for (int w = 0; w < kNumWheels; ++w) ASSERT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 5.0 + 1e-12);
+    for (int w = 0; w < kWheelCount; ++w) ASSERT_LE(std::abs(sim.state.wheel_torque_Nm[w]), 5.0 + 1e-12);
   }
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     EXPECT_NEAR(sim.state.u(kWheelV + w), 0.4, 0.05) << "wheel " << w;
     EXPECT_EQ(sim.state.wheel_servo_saturation[w], 0) << "wheel " << w;
   }

@@ -154,22 +154,22 @@ TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
   s1.q.tail<9>() += h * s.u.tail<9>();
   // v_lat is the lateral velocity of the material point at the contact patch (where the
   // lateral force acts): follow that point of the wheel body from s to s1.
-  std::array<Vec3, kNumWheels> patch1{};
-  std::array<Vec3, kNumWheels> patch0{};
+  std::array<Vec3, kWheelCount> patch1{};
+  std::array<Vec3, kWheelCount> patch0{};
   updateKinematics(model, ws, s);
-  std::array<Mat3, kNumWheels> R0{};
-  std::array<Vec3, kNumWheels> c0{};
-  for (int w = 0; w < kNumWheels; ++w) {
+  std::array<Mat3, kWheelCount> R0{};
+  std::array<Vec3, kWheelCount> c0{};
+  for (int w = 0; w < kWheelCount; ++w) {
     R0[w] = ws.R_G[4 + w];
     c0[w] = ws.p_G_m[4 + w];
     patch0[w] = Vec3(c0[w].x(), c0[w].y(), 0.0);
   }
   updateKinematics(model, ws, s1);
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     patch1[w] = ws.p_G_m[4 + w] + ws.R_G[4 + w] * R0[w].transpose() * (patch0[w] - c0[w]);
   }
   computeWheelKinematics(model, ws, s1, k1);
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     const double vx = (k1.position_x_m[w] - k0.position_x_m[w]) / h;
     const double vy = (k1.position_y_m[w] - k0.position_y_m[w]) / h;
     const double c = std::cos(k0.heading_rad[w]);
@@ -231,7 +231,7 @@ TEST(Model, InitialStateHasWheelsAtGivenSinkage) {
   const RoverParams& r = params.rover;
   const std::array<double, 6> expected_x = {r.front_wheel_x_m,  r.front_wheel_x_m, r.middle_wheel_x_m,
                                             r.middle_wheel_x_m, r.rear_wheel_x_m,  r.rear_wheel_x_m};
-  for (int w = 0; w < kNumWheels; ++w) {
+  for (int w = 0; w < kWheelCount; ++w) {
     EXPECT_NEAR(k.sinkage_m[w], 0.01, 1e-12);
     EXPECT_NEAR(k.position_x_m[w], 2.0 + expected_x[w], 1e-12);
     EXPECT_NEAR(k.position_y_m[w], (w % 2 == 0 ? 1.0 : -1.0) * 0.425, 1e-12) << "FL ML RL are port (y > 0)";

@@ -3,7 +3,7 @@
 
 The JSON files are the source of truth and are committed; this script documents how they were
 made and regenerates them after a schema change: python3 scenarios/study/make_suite.py
-Study numbers: /work/shared/reference/paper.json. Wheel order and summary keys: SPEC.md section 5.
+Study numbers: paper.json in this folder. Wheel order and summary keys: docs/telemetry.md.
 """
 import json
 import os

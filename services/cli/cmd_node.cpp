@@ -7,69 +7,59 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "rovercosim/services/distributed.hpp"
-#include "rovercosim/services/runner.hpp"
+#include "rovercosim/distributed/coordinator.hpp"
+#include "rovercosim/distributed/node_process.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/transport/dds_options.hpp"
 #include "rovercosim/transport/domain_id.hpp"
 
 namespace rovercosim::cli {
 namespace {
 
+/// `node`'s options: the node process's, the coordinator's own, and what both share.
 struct NodeCliOptions {
   std::string role;
-  int domain = -1;
-  std::string dds = "fastdds";
-  std::string out = "out";
   std::string scenario;
-  bool csv = true;
-  bool realtime = false;
   int delay_ms = 0;
-  bool progress = false;
-  double heartbeat_timeout_s = 1.0;
-  double ready_timeout_s = 60.0;
-  double coordinator_timeout_s = 5.0;
+  distributed::NodeProcessOptions node{.domain_id = -1};
+  distributed::CoordinatorOptions coordinator;
 };
 
+runtime::RunSetup coordinatorSetup(const std::string& scenario) {
+  if (scenario.empty()) return runtime::setupFromScenarioJson("{}", "scenario");
+  if (!std::filesystem::is_regular_file(scenario)) throw UsageError("--scenario: no such file: " + scenario);
+  return runtime::setupFromScenarioFile(scenario);
+}
+
+int runCoordinator(const NodeCliOptions& o) {
+  runtime::RunSetup setup = coordinatorSetup(o.scenario);
+  setup.run_id = runtime::makeRunId();
+  // Once per run: the coordinator is the one node every run has.
+  const int domain = o.node.domain_id;
+  if (const std::string w = transport::ephemeralPortWarning(domain); !w.empty()) std::cerr << "warning: " << w << '\n';
+  distributed::installStopHandlers();
+  distributed::CoordinatorOptions c = o.coordinator;
+  c.vendor = o.node.vendor;
+  c.domain_id = domain;
+  c.out_dir = o.node.out_dir;
+  const runtime::RunOutcome out = distributed::runCoordinator(setup, c);
+  std::cerr << "coordinator: run " << setup.run_id << " " << (out.completed ? "completed" : "aborted") << ", "
+            << out.steps << " steps in " << out.wall_time_s << " s";
+  if (!out.completed) std::cerr << "; " << out.failed_node << ": " << out.reason;
+  if (out.rejected_samples > 0) std::cerr << "; " << out.rejected_samples << " samples rejected";
+  std::cerr << '\n';
+  return out.completed ? kExitOk : kExitFailure;
+}
+
 int runNode(const NodeCliOptions& o) {
-  const services::Role role = services::roleFromName(o.role, "--role");
-  if (o.domain < 0 || o.domain > 232) throw UsageError("--domain = " + std::to_string(o.domain) + ", allowed [0, 232]");
+  const messages::Role role = messages::roleFromName(o.role, "--role");
+  transport::validateDomainId(o.node.domain_id, "--domain");
   if (o.delay_ms < 0) throw UsageError("--delay-ms must be >= 0");
-  if (role == services::Role::kCoordinator) {
-    services::RunSetup setup;
-    if (o.scenario.empty()) {
-      setup = services::setupFromScenarioJson("{}", "scenario");
-    } else {
-      if (!std::filesystem::is_regular_file(o.scenario)) throw UsageError("--scenario: no such file: " + o.scenario);
-      setup = services::setupFromScenarioFile(o.scenario);
-    }
-    setup.run_id = services::makeRunId();
-    // Once per run: the coordinator is the one node every run has.
-    if (const std::string w = transport::ephemeralPortWarning(o.domain); !w.empty()) std::cerr << "warning: " << w << '\n';
-    services::installStopHandlers();
-    services::CoordinatorOptions c;
-    c.vendor = o.dds;
-    c.domain_id = o.domain;
-    c.out_dir = o.out;
-    c.progress = o.progress;
-    c.heartbeat_timeout_s = o.heartbeat_timeout_s;
-    c.ready_timeout_s = o.ready_timeout_s;
-    const services::RunOutcome out = services::runCoordinator(setup, c);
-    std::cerr << "coordinator: run " << setup.run_id << " " << (out.completed ? "completed" : "aborted") << ", "
-              << out.steps << " steps in " << out.wall_time_s << " s";
-    if (!out.completed) std::cerr << "; " << out.failed_node << ": " << out.reason;
-    if (out.rejected_samples > 0) std::cerr << "; " << out.rejected_samples << " samples rejected";
-    std::cerr << '\n';
-    return out.completed ? kExitOk : kExitFailure;
-  }
-  services::NodeProcessOptions n;
+  if (role == messages::Role::kCoordinator) return runCoordinator(o);
+  distributed::NodeProcessOptions n = o.node;
   n.role = role;
-  n.vendor = o.dds;
-  n.domain_id = o.domain;
-  n.out_dir = o.out;
-  n.csv = o.csv;
-  n.realtime = o.realtime;
   n.answer_delay = std::chrono::milliseconds(o.delay_ms);
-  n.coordinator_timeout_s = o.coordinator_timeout_s;
-  return services::runNodeProcess(n);
+  return distributed::runNodeProcess(n);
 }
 
 }  // namespace
@@ -80,22 +70,24 @@ void registerNode(CLI::App& app, Action& action) {
   cmd->add_option("--role", o->role, "plant, terrain, controller, logger or coordinator")
       ->required()
       ->check(CLI::IsMember({"plant", "terrain", "controller", "logger", "coordinator"}));
-  cmd->add_option("--domain", o->domain, "DDS domain id of the run, [0, 232]; the same for every node")->required();
-  cmd->add_option("--dds", o->dds, "DDS vendor of this process")
+  distributed::NodeProcessOptions& n = o->node;
+  distributed::CoordinatorOptions& c = o->coordinator;
+  cmd->add_option("--domain", n.domain_id, "DDS domain id of the run, [0, 232]; the same for every node")->required();
+  cmd->add_option("--dds", n.vendor, "DDS vendor of this process")
       ->check(CLI::IsMember({"fastdds", "cyclonedds"}))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "logger: output directory; coordinator: where result.json goes")->capture_default_str();
+  cmd->add_option("--out", n.out_dir, "logger: output directory; coordinator: where result.json goes")->capture_default_str();
   cmd->add_option("--scenario", o->scenario, "coordinator: scenario JSON file (default: built-in defaults)");
-  cmd->add_flag("--csv,!--no-csv", o->csv, "logger: write the per-step CSV time series (default on)");
-  cmd->add_flag("--realtime", o->realtime, "plant: pace steps to the wall clock, hold late commands");
+  cmd->add_flag("--csv,!--no-csv", n.csv, "logger: write the per-step CSV time series (default on)");
+  cmd->add_flag("--realtime", n.realtime, "plant: pace steps to the wall clock, hold late commands");
   cmd->add_option("--delay-ms", o->delay_ms, "controller: answer each step this late (tests a slow controller)")
       ->capture_default_str();
-  cmd->add_flag("--progress", o->progress, "coordinator: progress on stderr (terminals only)");
-  cmd->add_option("--heartbeat-timeout", o->heartbeat_timeout_s, "coordinator: a node silent this long aborts the run (s)")
+  cmd->add_flag("--progress", c.progress, "coordinator: progress on stderr (terminals only)");
+  cmd->add_option("--heartbeat-timeout", c.heartbeat_timeout_s, "coordinator: a node silent this long aborts the run (s)")
       ->capture_default_str();
-  cmd->add_option("--ready-timeout", o->ready_timeout_s, "coordinator: all roles ready within this (s)")
+  cmd->add_option("--ready-timeout", c.ready_timeout_s, "coordinator: all roles ready within this (s)")
       ->capture_default_str();
-  cmd->add_option("--coordinator-timeout", o->coordinator_timeout_s,
+  cmd->add_option("--coordinator-timeout", n.coordinator_timeout_s,
                   "nodes: give up when the coordinator is silent this long (s)")
       ->capture_default_str();
   cmd->callback([o, &action] { action = [o] { return runNode(*o); }; });

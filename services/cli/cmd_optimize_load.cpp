@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "rovercosim/controller/load_optimizer.hpp"
+#include "rovercosim/study/sweep.hpp"
 
 namespace rovercosim::cli {
 namespace {
@@ -25,31 +26,16 @@ struct OptimizeLoadOptions {
   bool json = false;
 };
 
-/// "a,b,c" → {a, b, c}; every token must be a whole finite number.
+/// "a,b,c" → {a, b, c}: the coefficients of one curve.
 std::vector<double> parseCurve(const std::string& text, std::size_t index) {
   const std::string option = "--curve #" + std::to_string(index + 1);
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string token;
-  while (std::getline(ss, token, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < token.size() && std::isspace(static_cast<unsigned char>(token[used]))) ++used;
-    if (token.empty() || used != token.size() || !std::isfinite(value)) {
-      throw UsageError(option + " \"" + text + "\": \"" + token +
-                       "\" is not a finite number (expected coefficients a,b,c,... of F_D(F_n) "
-                       "in N, highest power first)");
-    }
-    out.push_back(value);
+  try {
+    out = study::parseNumberList(text, option, "coefficients a,b,c,... of F_D(F_n) in N, highest power first");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  if (out.empty() || text.empty() || text.back() == ',') {
-    throw UsageError(option + " \"" + text + "\": expected comma-separated coefficients a,b,c");
-  }
+  if (out.empty()) throw UsageError(option + " \"" + text + "\": expected comma-separated coefficients a,b,c");
   return out;
 }
 

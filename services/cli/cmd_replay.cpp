@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "rovercosim/logger/telemetry.hpp"
+#include "rovercosim/messages/topics.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace rovercosim::cli {
@@ -44,24 +45,27 @@ bool waitMatched(W& writer, Clock::time_point deadline) {
   return true;
 }
 
-int runReplay(const ReplayCliOptions& o) {
-  if (!fs::is_regular_file(o.file)) throw UsageError("FILE: no such file: " + o.file);
-  double rate = 0.0;  // 0 = max
-  if (o.rate != "max") {
-    try {
-      std::size_t used = 0;
-      rate = std::stod(o.rate, &used);
-      if (used != o.rate.size()) throw std::invalid_argument("trailing characters");
-    } catch (const std::exception&) {
-      throw UsageError("--rate " + o.rate + ": expected a factor > 0 (1.0 = recorded pace) or max");
-    }
-    if (!(rate > 0.0) || !std::isfinite(rate)) {
-      throw UsageError("--rate " + o.rate + ": expected a factor > 0 (1.0 = recorded pace) or max");
-    }
+/// --rate: a factor of the recorded pace, or 0 for "max".
+double parseRate(const std::string& text) {
+  if (text == "max") return 0.0;
+  double rate = 0.0;
+  try {
+    std::size_t used = 0;
+    rate = std::stod(text, &used);
+    if (used != text.size()) rate = NAN;
+  } catch (const std::exception&) {
+    rate = NAN;
   }
-  if (!(o.wait_readers_s >= 0.0) || !(o.linger_s >= 0.0)) throw UsageError("--wait-readers/--linger must be >= 0 s");
+  if (!(rate > 0.0) || !std::isfinite(rate)) {
+    throw UsageError("--rate " + text + ": expected a factor > 0 (1.0 = recorded pace) or max");
+  }
+  return rate;
+}
+
+/// --topics: the short topic names chosen ("all": every one).
+std::set<std::string> parseTopics(const std::vector<std::string>& topics) {
   std::set<std::string> chosen;
-  for (const auto& t : o.topics) {
+  for (const auto& t : topics) {
     if (t == "all") {
       for (const char* n : kShortNames) chosen.insert(n);
       continue;
@@ -71,6 +75,14 @@ int runReplay(const ReplayCliOptions& o) {
     if (!known) throw UsageError("--topics " + t + ": allowed kinematics, contacts, sensors, commands, all");
     chosen.insert(t);
   }
+  return chosen;
+}
+
+int runReplay(const ReplayCliOptions& o) {
+  if (!fs::is_regular_file(o.file)) throw UsageError("FILE: no such file: " + o.file);
+  const double rate = parseRate(o.rate);  // 0 = max
+  if (!(o.wait_readers_s >= 0.0) || !(o.linger_s >= 0.0)) throw UsageError("--wait-readers/--linger must be >= 0 s");
+  const std::set<std::string> chosen = parseTopics(o.topics);
   rl::Recording rec;
   try {
     rec = rl::readRecording(o.file);
@@ -79,20 +91,20 @@ int runReplay(const ReplayCliOptions& o) {
   }
   if (rec.file.truncated) std::cerr << "replay: " << o.file << " was cut; replaying its " << rec.steps.size()
                                     << " complete steps\n";
-  std::unique_ptr<services::Transport> transport;
+  std::unique_ptr<transport::Transport> transport;
   try {
     transport = transport::makeTransport(o.dds, o.domain);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--dds/--domain: ") + e.what());
   }
-  std::unique_ptr<services::Writer<services::WheelKinematics>> w_kin;
-  std::unique_ptr<services::Writer<services::WheelContacts>> w_con;
-  std::unique_ptr<services::Writer<services::SensorReadings>> w_sen;
-  std::unique_ptr<services::Writer<services::ActuatorCommands>> w_cmd;
-  if (chosen.count("kinematics")) w_kin = transport->writer<services::WheelKinematics>();
-  if (chosen.count("contacts")) w_con = transport->writer<services::WheelContacts>();
-  if (chosen.count("sensors")) w_sen = transport->writer<services::SensorReadings>();
-  if (chosen.count("commands")) w_cmd = transport->writer<services::ActuatorCommands>();
+  std::unique_ptr<transport::Writer<messages::WheelKinematics>> w_kin;
+  std::unique_ptr<transport::Writer<messages::WheelContacts>> w_con;
+  std::unique_ptr<transport::Writer<messages::SensorReadings>> w_sen;
+  std::unique_ptr<transport::Writer<messages::ActuatorCommands>> w_cmd;
+  if (chosen.count("kinematics")) w_kin = transport->writer<messages::WheelKinematics>();
+  if (chosen.count("contacts")) w_con = transport->writer<messages::WheelContacts>();
+  if (chosen.count("sensors")) w_sen = transport->writer<messages::SensorReadings>();
+  if (chosen.count("commands")) w_cmd = transport->writer<messages::ActuatorCommands>();
   // Step data are volatile: samples written before a reader matched are never delivered.
   if (o.wait_readers_s > 0.0) {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(

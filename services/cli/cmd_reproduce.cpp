@@ -10,7 +10,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "rovercosim/services/reproduce.hpp"
+#include "rovercosim/runtime/process.hpp"
+#include "rovercosim/study/paper.hpp"
+#include "rovercosim/study/reproduce.hpp"
 
 namespace rovercosim::cli {
 namespace {
@@ -47,28 +49,20 @@ std::string commitStamp(const fs::path& suite) {
 }
 
 int runReproduce(const ReproduceCliOptions& o) {
-  services::ReproduceOptions r;
+  study::ReproduceOptions r;
   r.out_dir = o.out;
-  r.suite_dir = o.suite;
-  if (r.suite_dir.empty()) {
-    for (const char* c : {"scenarios/study", "../scenarios/study"}) {
-      if (fs::is_directory(c)) {
-        r.suite_dir = c;
-        break;
-      }
-    }
-  }
-  if (r.suite_dir.empty() || !fs::is_regular_file(fs::path(r.suite_dir) / "paper.json")) {
-    throw UsageError("--suite '" + r.suite_dir + "': not the study suite folder (scenarios/study with paper.json); "
-                     "run from the project root or pass --suite");
+  try {
+    r.suite_dir = study::findSuite(o.suite);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
   if (o.jobs < 1 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + ": must be in [1, 64]");
   r.quick = o.quick;
   r.jobs = o.jobs;
   r.plots = o.plots;
-  r.executable = services::selfExecutable();
+  r.executable = runtime::selfExecutable();
   r.commit = commitStamp(r.suite_dir);
-  const auto checks = services::reproduceStudy(r);
+  const auto checks = study::reproduceStudy(r);
   for (const auto& c : checks) {
     if (!c.pass) return kExitFailure;
   }
@@ -81,7 +75,7 @@ void registerReproduce(CLI::App& app, Action& action) {
   auto o = std::make_shared<ReproduceCliOptions>();
   auto* cmd = app.add_subcommand("reproduce", "Run the study suite and write DIR/validation.md (study vs ours, tolerances, plots)");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("--suite", o->suite, "Study scenario folder (default: scenarios/study under the current folder)");
+  cmd->add_option("--suite", o->suite, "Study scenario folder (default: scenarios/study in this folder or the nearest one above it)");
   cmd->add_flag("--quick", o->quick, "Reduced set: Tables 9-10, single wheel, Table 3 case 2, section 6 order, Fig. 9 eta");
   cmd->add_option("--jobs", o->jobs, "Worker processes at a time")->capture_default_str();
   cmd->add_flag("--plots,!--no-plots", o->plots, "Render the gnuplot PNGs (default on)");

@@ -1,4 +1,4 @@
-// `rovercosim telemetry info|summary|export|plot|compare` (SPEC.md §4, §5): analysis of MCAP
+// `rovercosim telemetry info|summary|export|plot|compare` (docs/product.md §4, §5): analysis of MCAP
 // recordings written by `run`. Bad input (missing file, not a recording, bad option) exits 2
 // naming it; `compare` exits 1 when a signal differs by more than the tolerance.
 #include <CLI/CLI.hpp>
@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "rovercosim/logger/columns.hpp"
+#include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/logger/plots.hpp"
 #include "rovercosim/logger/telemetry.hpp"
 
@@ -166,7 +168,7 @@ int runExport(const std::string& file, const std::string& csv) {
   for (const auto& r : rec.steps) rl::writeCsvRow(out, r);
   out.close();
   if (!out) throw std::runtime_error(csv + ": write failed");
-  std::cerr << "export: " << rec.steps.size() << " steps, " << rl::signalNames().size() << " columns -> " << csv
+  std::cerr << "export: " << rec.steps.size() << " steps, " << rl::columnNames().size() << " columns -> " << csv
             << '\n';
   if (rec.file.truncated) std::cerr << "export: " << cutNote(rec) << '\n';
   return kExitOk;
@@ -221,14 +223,14 @@ int runCompare(const CompareCliOptions& o) {
   }
   const rl::Recording a = load(o.a, "A");
   const rl::Recording b = load(o.b, "B");
-  const auto& names = rl::signalNames();
+  const auto& names = rl::columnNames();
   std::vector<double> max_diff(names.size(), 0.0);
   std::vector<std::uint64_t> at_step(names.size(), 0);
   std::vector<double> va, vb;
   const std::size_t n = std::min(a.steps.size(), b.steps.size());
   for (std::size_t k = 0; k < n; ++k) {
-    rl::signalValues(a.steps[k], va);
-    rl::signalValues(b.steps[k], vb);
+    rl::columnValues(a.steps[k], va);
+    rl::columnValues(b.steps[k], vb);
     for (std::size_t i = 0; i < names.size(); ++i) {
       // NaN on one side only counts as an infinite difference; NaN on both as equal.
       double d = std::abs(va[i] - vb[i]);

@@ -1,4 +1,4 @@
-// `rovercosim wheel`: quasi-static single-wheel study (SPEC.md §2.1, §5). For each pass, slip
+// `rovercosim wheel`: quasi-static single-wheel study (docs/product.md §2.1, §5). For each pass, slip
 // and load it solves F_n(z) = load and reports sinkage, entry angle, drawbar pull and resisting
 // torque; with --fit, a least-squares polynomial F_D(F_n) per pass and slip.
 #include <CLI/CLI.hpp>
@@ -13,7 +13,8 @@
 
 #include "commands.hpp"
 #include "rovercosim/controller/polynomial.hpp"
-#include "rovercosim/services/soil_loader.hpp"
+#include "rovercosim/runtime/soil_loader.hpp"
+#include "rovercosim/study/sweep.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 
 namespace rovercosim::cli {
@@ -32,55 +33,58 @@ struct WheelOptions {
   double c2 = terrain::ContactModelParams{}.c2;
 };
 
-std::vector<double> parseSlips(const std::string& text) {
-  std::vector<double> out;
-  std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ',');) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size()) throw UsageError("--slip: '" + item + "' is not a number");
-    if (!(v >= -1.0 && v <= 1.0)) {
-      throw UsageError("--slip: " + item + " is outside the allowed range [-1, 1]");
-    }
-    out.push_back(v);
+/// Values of a list or range option (study/sweep.hpp's syntax), each checked with `valid`.
+template <class Valid>
+std::vector<double> parseValues(const std::string& text, const std::string& option, Valid&& valid) {
+  std::vector<double> values;
+  try {
+    values = study::parseSweepValues(text, option);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  if (out.empty()) throw UsageError("--slip: give at least one value");
-  return out;
+  for (double v : values) {
+    if (const std::string why = valid(v); !why.empty()) throw UsageError(option + ": " + why);
+  }
+  return values;
 }
 
-std::vector<double> parseLoads(const std::string& text) {
-  std::vector<double> parts;
-  std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ':');) {
-    std::size_t used = 0;
-    try {
-      parts.push_back(std::stod(item, &used));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size()) {
-      throw UsageError("--load: '" + text + "' is not START:STOP:STEP or a single load in N");
-    }
+struct Row {
+  int pass;
+  terrain::QuasiStaticResult q;
+};
+
+void printJson(const std::string& soil, const std::vector<Row>& rows, const nlohmann::json& fits) {
+  nlohmann::json out;
+  out["soil"] = soil;
+  out["rows"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    out["rows"].push_back({{"pass", r.pass}, {"slip", r.q.slip}, {"load_N", r.q.load_N},
+                           {"sinkage_m", r.q.sinkage_m}, {"entry_angle_rad", r.q.entry_angle_rad},
+                           {"drawbar_pull_N", r.q.drawbar_pull_N},
+                           {"resisting_torque_Nm", r.q.resisting_torque_Nm}});
   }
-  if (parts.size() == 1) parts = {parts[0], parts[0], 1.0};
-  if (parts.size() != 3) throw UsageError("--load: '" + text + "' is not START:STOP:STEP (N)");
-  const double start = parts[0], stop = parts[1], step = parts[2];
-  if (!(start > 0.0)) throw UsageError("--load: START = " + std::to_string(start) + " N must be > 0");
-  if (!(stop >= start)) throw UsageError("--load: STOP must be >= START");
-  if (!(step > 0.0)) throw UsageError("--load: STEP must be > 0");
-  if ((stop - start) / step > 100000) throw UsageError("--load: more than 100000 loads");
-  std::vector<double> loads;
-  for (int i = 0;; ++i) {
-    const double w = start + i * step;
-    if (w > stop + 1e-9 * step) break;
-    loads.push_back(w);
+  out["fits"] = fits;
+  std::cout << out.dump(1) << '\n';
+}
+
+void printTable(const std::string& soil, const terrain::WheelParams& wheel, const terrain::ContactModelParams& model,
+                const std::vector<Row>& rows, const nlohmann::json& fits) {
+  std::printf("# soil %s, wheel r = %.4g m, b = %.4g m, c1 = %.3g, c2 = %.3g\n", soil.c_str(),
+              wheel.radius_m, wheel.width_m, model.c1, model.c2);
+  std::printf("%4s %7s %9s %10s %15s %14s %19s\n", "pass", "slip", "load_N", "sinkage_m",
+              "entry_angle_rad", "drawbar_pull_N", "resisting_torque_Nm");
+  for (const auto& r : rows) {
+    std::printf("%4d %7.3f %9.2f %10.5f %15.5f %14.3f %19.3f\n", r.pass, r.q.slip, r.q.load_N,
+                r.q.sinkage_m, r.q.entry_angle_rad, r.q.drawbar_pull_N, r.q.resisting_torque_Nm);
   }
-  return loads;
+  for (const auto& f : fits) {
+    std::printf("# fit pass %d slip %.3f: F_D =", f["pass"].get<int>(), f["slip"].get<double>());
+    const auto& c = f["coefficients"];
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      std::printf(" %+.6g F_n^%zu", c[i].get<double>(), c.size() - 1 - i);
+    }
+    std::printf("  (N)\n");
+  }
 }
 
 int runWheel(const WheelOptions& o) {
@@ -97,13 +101,22 @@ int runWheel(const WheelOptions& o) {
   model.validate();
   const terrain::SoilParams soil = [&] {
     try {
-      return services::loadSoil(o.soil);
+      return runtime::loadSoil(o.soil);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--soil: ") + e.what());
     }
   }();
-  const std::vector<double> slips = parseSlips(o.slips);
-  const std::vector<double> loads = parseLoads(o.loads);
+  const auto number = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  const std::vector<double> slips = parseValues(o.slips, "--slip", [&](double v) {
+    return v >= -1.0 && v <= 1.0 ? std::string() : number(v) + " is outside the allowed range [-1, 1]";
+  });
+  const std::vector<double> loads = parseValues(o.loads, "--load", [&](double v) {
+    return v > 0.0 ? std::string() : number(v) + " N must be > 0";
+  });
   if (o.fit_degree >= 0 && static_cast<int>(loads.size()) <= o.fit_degree) {
     throw UsageError("--fit: degree " + std::to_string(o.fit_degree) + " needs more than " +
                      std::to_string(o.fit_degree) + " loads");
@@ -111,54 +124,26 @@ int runWheel(const WheelOptions& o) {
   const terrain::MultipassParams multipass;
 
   // Compute everything before printing anything: an error never leaves a partial table.
-  struct Row { int pass; terrain::QuasiStaticResult q; };
   std::vector<Row> rows;
   nlohmann::json fits = nlohmann::json::array();
   for (int pass = 1; pass <= o.passes; ++pass) {
     for (double s : slips) {
       // Pass i sees the soil after i-1 passes at the same slip.
-      const terrain::SoilParams seen = terrain::soilAfterPasses(soil, multipass, pass - 1, s);
-      std::vector<double> fn, fd;
-      for (double w : loads) {
-        rows.push_back({pass, terrain::solveQuasiStatic(seen, wheel, model, w, s)});
-        fn.push_back(w);
-        fd.push_back(rows.back().q.drawbar_pull_N);
+      std::vector<double> fd;
+      for (const auto& q : terrain::quasiStaticCurve(soil, multipass, pass - 1, wheel, model, s, loads)) {
+        rows.push_back({pass, q});
+        fd.push_back(q.drawbar_pull_N);
       }
       if (o.fit_degree >= 0) {
-        fits.push_back({{"pass", pass}, {"slip", s}, {"coefficients", controller::fitPolynomial(fn, fd, o.fit_degree)}});
+        fits.push_back({{"pass", pass}, {"slip", s}, {"coefficients", controller::fitPolynomial(loads, fd, o.fit_degree)}});
       }
     }
   }
 
   if (o.json) {
-    nlohmann::json out;
-    out["soil"] = soil.name;
-    out["rows"] = nlohmann::json::array();
-    for (const auto& r : rows) {
-      out["rows"].push_back({{"pass", r.pass}, {"slip", r.q.slip}, {"load_N", r.q.load_N},
-                             {"sinkage_m", r.q.sinkage_m}, {"entry_angle_rad", r.q.entry_angle_rad},
-                             {"drawbar_pull_N", r.q.drawbar_pull_N},
-                             {"resisting_torque_Nm", r.q.resisting_torque_Nm}});
-    }
-    out["fits"] = fits;
-    std::cout << out.dump(1) << '\n';
-    return kExitOk;
-  }
-  std::printf("# soil %s, wheel r = %.4g m, b = %.4g m, c1 = %.3g, c2 = %.3g\n", soil.name.c_str(),
-              wheel.radius_m, wheel.width_m, model.c1, model.c2);
-  std::printf("%4s %7s %9s %10s %15s %14s %19s\n", "pass", "slip", "load_N", "sinkage_m",
-              "entry_angle_rad", "drawbar_pull_N", "resisting_torque_Nm");
-  for (const auto& r : rows) {
-    std::printf("%4d %7.3f %9.2f %10.5f %15.5f %14.3f %19.3f\n", r.pass, r.q.slip, r.q.load_N,
-                r.q.sinkage_m, r.q.entry_angle_rad, r.q.drawbar_pull_N, r.q.resisting_torque_Nm);
-  }
-  for (const auto& f : fits) {
-    std::printf("# fit pass %d slip %.3f: F_D =", f["pass"].get<int>(), f["slip"].get<double>());
-    const auto& c = f["coefficients"];
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      std::printf(" %+.6g F_n^%zu", c[i].get<double>(), c.size() - 1 - i);
-    }
-    std::printf("  (N)\n");
+    printJson(soil.name, rows, fits);
+  } else {
+    printTable(soil.name, wheel, model, rows, fits);
   }
   return kExitOk;
 }
@@ -174,9 +159,9 @@ void registerWheel(CLI::App& app, Action& action) {
                   "Soil: built-in A, B, table2-case1..3, table8, or a JSON file with keys "
                   "n, c_Pa, phi_deg, k_c, k_phi, K_m")
       ->capture_default_str();
-  cmd->add_option("--slip", opts->slips, "Slip value(s) in [-1, 1], comma separated (s = (r w - v)/(r w))")
+  cmd->add_option("--slip", opts->slips, "Slip values in [-1, 1]: a,b,c or START:STOP:STEP (s = (r w - v)/(r w))")
       ->capture_default_str();
-  cmd->add_option("--load", opts->loads, "Vertical loads in N: START:STOP:STEP or one value")
+  cmd->add_option("--load", opts->loads, "Vertical loads in N: START:STOP:STEP (STOP included), a,b,c or one value")
       ->capture_default_str();
   cmd->add_option("--passes", opts->passes,
                   "Number of passes; pass i sees the soil after i-1 passes at the same slip")

@@ -1,13 +1,7 @@
-# Distributed shell: node process loop, coordinator, launcher (one process per node over DDS).
-add_library(rovercosim_distributed
-  src/reports.cpp
-  src/heartbeat.cpp
-  src/fault.cpp
-  src/node_process.cpp
-  src/coordinator.cpp
-  src/launcher.cpp
-)
-add_library(rovercosim::distributed ALIAS rovercosim_distributed)
-target_link_libraries(rovercosim_distributed
-  PUBLIC rovercosim::runtime rovercosim::transport
-  PRIVATE rovercosim_warnings)
+# Distributed shell: one process per node over DDS. The node process loop, the coordinator, the
+# launcher of `run --mode distributed`, heartbeats, the silence judge and test fault injection.
+find_package(nlohmann_json 3 REQUIRED)
+rovercosim_library(distributed
+  SOURCES src/reports.cpp src/heartbeat.cpp src/fault.cpp src/node_process.cpp src/coordinator.cpp src/launcher.cpp
+  PUBLIC rovercosim::runtime rovercosim::transport rovercosim::messages
+  PRIVATE nlohmann_json::nlohmann_json)

@@ -1,20 +1,15 @@
-# Transport backends: in-memory, Fast DDS and Cyclone DDS (converters live here only).
-add_library(rovercosim_transport
-  src/memory_transport.cpp
-  src/factory.cpp
-  src/domain_id.cpp
-  src/fastdds_convert.cpp
-  src/fastdds_transport.cpp
-  src/cyclonedds_convert.cpp
-  src/cyclonedds_transport.cpp
-)
-add_library(rovercosim::transport ALIAS rovercosim_transport)
-target_include_directories(rovercosim_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Transport: the interface the nodes talk through and its backends, in-memory (src/memory),
+# Fast DDS (src/fastdds) and Cyclone DDS (src/cyclonedds). Depends on the message schema only;
+# the vendors' generated types and converters stay inside.
+find_package(Threads REQUIRED)
 # Vendor libraries are private: public headers only name the project's own types.
-target_link_libraries(rovercosim_transport
-  PUBLIC rovercosim::services_core Threads::Threads
-  PRIVATE rovercosim::idl_fastdds rovercosim::idl_cyclonedds rovercosim_warnings)
+rovercosim_library(transport
+  SOURCES src/qos.cpp src/factory.cpp src/domain_id.cpp src/memory/memory_transport.cpp
+          src/fastdds/fastdds_convert.cpp src/fastdds/fastdds_transport.cpp
+          src/cyclonedds/cyclonedds_convert.cpp src/cyclonedds/cyclonedds_transport.cpp
+  PUBLIC rovercosim::messages Threads::Threads
+  PRIVATE rovercosim::idl_fastdds rovercosim::idl_cyclonedds)
 
-if(ROVERCOSIM_BUILD_TESTS OR NOT DEFINED ROVERCOSIM_BUILD_TESTS)
+if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -60,10 +60,10 @@ void TerrainModel::leaveCell(TerrainState& state, WheelTrack& track) const {
   track.in_cell = false;
 }
 
-void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput, kTerrainWheels>& in,
-                        std::array<TerrainWheelOutput, kTerrainWheels>& out) const {
+void TerrainModel::step(TerrainState& state, const std::array<TerrainWheelInput, kWheelCount>& in,
+                        std::array<TerrainWheelOutput, kWheelCount>& out) const {
   const double r = params_.wheel.radius_m;
-  for (int i = 0; i < kTerrainWheels; ++i) {
+  for (int i = 0; i < kWheelCount; ++i) {
     const TerrainWheelInput& w = in[i];
     WheelTrack& track = state.tracks[i];
     const std::int64_t key = state.grid.keyAt(w.position_x_m, w.position_y_m);

@@ -262,4 +262,15 @@ QuasiStaticResult solveQuasiStatic(const SoilParams& soil, const WheelParams& wh
   return out;
 }
 
+std::vector<QuasiStaticResult> quasiStaticCurve(const SoilParams& fresh_soil, const MultipassParams& multipass,
+                                                int previous_passes, const WheelParams& wheel,
+                                                const ContactModelParams& model, double slip,
+                                                const std::vector<double>& loads_N) {
+  const SoilParams soil = soilAfterPasses(fresh_soil, multipass, previous_passes, slip);
+  std::vector<QuasiStaticResult> curve;
+  curve.reserve(loads_N.size());
+  for (double w : loads_N) curve.push_back(solveQuasiStatic(soil, wheel, model, w, slip));
+  return curve;
+}
+
 }  // namespace rovercosim::terrain

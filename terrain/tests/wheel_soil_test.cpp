@@ -1,4 +1,4 @@
-// Tests of the wheel–soil contact model (SPEC.md §2.1) and the multipass update (§2.2).
+// Tests of the wheel–soil contact model (docs/product.md §2.1) and the multipass update (§2.2).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -21,7 +21,7 @@
 #include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
-namespace svc = rovercosim::services;
+namespace svc = rovercosim::messages;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 

@@ -28,11 +28,8 @@ for _ in $(seq 400); do
   sleep 0.02
 done
 t1=$(date +%s.%N)
-set +e
-wait "$launcher"
-code=$?
-set -e
-t2=$(date +%s.%N)
+wait_launcher "$launcher"
+code=$CODE; t2=$T_END
 elapsed=$(node -e "console.log((${t1} - ${t0}).toFixed(2))")
 cleanup=$(node -e "console.log((${t2} - ${t0}).toFixed(2))")
 echo "killed $role (pid $pid): run aborted after $elapsed s, launcher exit $code after $cleanup s"

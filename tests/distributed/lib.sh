@@ -51,6 +51,15 @@ expect_status() {
   [ "$got" = "$2" ] || { cat "$1.log" >&2 || true; fail "$1: status $got, expected $2"; }
 }
 
+# wait_launcher PID: waits for the launcher; sets CODE (its exit code) and T_END (unix time, s).
+wait_launcher() {
+  set +e
+  wait "$1"
+  CODE=$?
+  set -e
+  T_END=$(date +%s.%N)
+}
+
 # No process of the run on DOMAIN is left (orphans).
 no_orphans() {
   local left

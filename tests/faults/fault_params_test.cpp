@@ -10,7 +10,7 @@
 #include "fault.hpp"
 #include "silence.hpp"
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
 namespace {
 
 TEST(FaultParams, ParsesModeRoleAndStep) {
@@ -92,4 +92,4 @@ TEST(SilenceJudge, AnEndedSharedSilenceDoesNotShortenTheNextGrace) {
 }
 
 }  // namespace
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -32,11 +32,8 @@ while kill -0 "$launcher" 2>/dev/null; do
   fi
   sleep 0.02
 done
-t_end=$(date +%s.%N)
-set +e
-wait "$launcher"
-code=$?
-set -e
+wait_launcher "$launcher"
+code=$CODE; t_end=$T_END
 [ -n "$t_result" ] || t_result="$t_end"
 tail -4 "$out.log"
 

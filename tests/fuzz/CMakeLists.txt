@@ -11,8 +11,8 @@ option(ROVERCOSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" 
 set(ROVERCOSIM_FUZZ_BUDGET_S 20 CACHE STRING "Seconds each fuzzer runs in the fuzz_short test")
 
 set(_fuzz_targets scenario samples mcap)
-set(_fuzz_libs_scenario rovercosim::runtime rovercosim::services_core rovercosim::scenario_proto)
-set(_fuzz_libs_samples rovercosim::runtime)
+set(_fuzz_libs_scenario rovercosim::runtime)
+set(_fuzz_libs_samples rovercosim::messages)
 set(_fuzz_libs_mcap rovercosim::mcap)
 
 if(ROVERCOSIM_FUZZ)

@@ -1,9 +1,9 @@
-// Fuzz target: services::checkSample for each step topic, fields filled from the input bytes.
+// Fuzz target: messages::checkSample for each step topic, fields filled from the input bytes.
 // Byte 0 picks the topic, bytes 1..8 the sample's run id (or byte 1 says "this run"); then every
 // double takes a tag byte: tags 0..15 pick a special value (NaN, inf, -0, DBL_MAX, subnormal...),
 // any other tag is followed by 8 raw bytes (every bit pattern, incl. signalling NaNs).
 // Oracle: a sample is accepted exactly when its run id is this run's and every double is
-// finite (SPEC.md §6: a run never integrates a NaN); a rejection names a reason.
+// finite (a run never integrates a NaN); a rejection names a reason.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -14,12 +14,11 @@
 #include <limits>
 #include <string>
 
-#include "rovercosim/services/messages.hpp"
-#include "rovercosim/services/nodes.hpp"
+#include "rovercosim/messages/checks.hpp"
 
 namespace {
 
-namespace svc = rovercosim::services;
+namespace svc = rovercosim::messages;
 
 constexpr std::uint64_t kRunId = 0x0123456789abcdefULL;
 
@@ -48,6 +47,7 @@ class Bytes {
     return v;
   }
   void fill(double& v) { v = real(); }
+  void fill(std::uint64_t& v) { v = u64(); }
   template <std::size_t N>
   void fill(std::array<double, N>& a) {
     for (double& v : a) v = real();
@@ -74,50 +74,13 @@ class Bytes {
   bool non_finite_ = false;
 };
 
-void fillFields(Bytes& b, svc::WheelKinematics& s) {
-  b.fill(s.time_s);
-  b.fill(s.position_x_m);
-  b.fill(s.position_y_m);
-  b.fill(s.heading_rad);
-  b.fill(s.v_lon_m_s);
-  b.fill(s.v_lat_m_s);
-  b.fill(s.omega_rad_s);
-  b.fill(s.sinkage_m);
-  b.fill(s.sinkage_rate_m_s);
-}
-
-void fillFields(Bytes& b, svc::WheelContacts& s) {
-  b.fill(s.time_s);
-  b.fill(s.force_lon_N);
-  b.fill(s.force_lat_N);
-  b.fill(s.force_normal_N);
-  b.fill(s.resisting_torque_Nm);
-  b.fill(s.slip);
-  b.fill(s.sinkage_m);
-  b.fill(s.passes);
-  b.fill(s.jacobian);
-}
-
-void fillFields(Bytes& b, svc::SensorReadings& s) {
-  b.fill(s.time_s);
-  b.fill(s.leg_normal_N);
-  b.fill(s.leg_tangential_N);
-  b.fill(s.leg_lateral_N);
-  b.fill(s.wheel_speed_rad_s);
-  b.fill(s.bogie_angle_rad);
-  b.fill(s.bogie_torque_Nm);
-  b.fill(s.body_position_m);
-  b.fill(s.body_orientation_wxyz);
-  b.fill(s.body_velocity_m_s);
-  b.fill(s.body_angular_velocity_rad_s);
-  b.fill(s.winch_tension_N);
-  b.fill(s.payload_position_m);
-}
-
-void fillFields(Bytes& b, svc::ActuatorCommands& s) {
-  b.fill(s.wheel_speed_rad_s);
-  b.fill(s.bogie_torque_Nm);
-  b.fill(s.payload_position_m);
+// Every field after run_id and step, in the order of the field lists (messages/topics.hpp):
+// the corpus was written against that order.
+template <class Sample> void fillFields(Bytes& b, Sample& s) {
+  rovercosim::messages::forEachField(s, [&](std::string_view name, auto& field) {
+    if (name == "run_id" || name == "step") return;
+    b.fill(field);
+  });
 }
 
 template <class Sample>

@@ -2,7 +2,7 @@
 // the whole run set-up (setupFromScenarioJson). Bad input must end in std::invalid_argument
 // (SchemaError derives from it); anything else escaping, a crash, a hang, UB or a leak is a bug.
 // Oracle beyond "no crash": a set-up that succeeds must be reproducible from its own canonical
-// JSON, because every process of a distributed run rebuilds it from that text (SPEC.md §1).
+// JSON, because every process of a distributed run rebuilds it from that text (docs/product.md §1).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "rovercosim/services/json_schema.hpp"
-#include "rovercosim/services/run_setup.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
 #include "scenario.pb.h"
 
 namespace {
@@ -31,21 +31,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   rovercosim::scenario::Scenario scenario;
   try {
-    rovercosim::services::messageFromJsonText(text, scenario, "scenario");
+    rovercosim::runtime::messageFromJsonText(text, scenario, "scenario");
   } catch (const std::invalid_argument&) {
     // Rejected with a message: the expected outcome for most inputs.
   }
 
-  rovercosim::services::RunSetup setup;
+  rovercosim::runtime::RunSetup setup;
   try {
-    setup = rovercosim::services::setupFromScenarioJson(text, "scenario", kBaseDir);
+    setup = rovercosim::runtime::setupFromScenarioJson(text, "scenario", kBaseDir);
   } catch (const std::invalid_argument&) {
     return 0;
   }
   // Canonical JSON must build again, to the same canonical JSON and step count.
-  rovercosim::services::RunSetup again;
+  rovercosim::runtime::RunSetup again;
   try {
-    again = rovercosim::services::setupFromScenarioJson(setup.scenario_json, "canonical", kBaseDir);
+    again = rovercosim::runtime::setupFromScenarioJson(setup.scenario_json, "canonical", kBaseDir);
   } catch (const std::invalid_argument& e) {
     fail("canonical JSON of an accepted scenario is rejected", std::string(e.what()) + "\n" + setup.scenario_json);
   }

@@ -1,5 +1,5 @@
 // Issue-3 acceptance tests of the rover plant inside the real monolithic co-simulation (plant +
-// terrain + controller through services::runMonolithic). Every expected value is computed here
+// terrain + controller through runtime::runMonolithic). Every expected value is computed here
 // from the run's own parameters (RoverParams, winch, controller), never copied from an output,
 // so the tests follow the calibration: statics and bogie torque against a hand moment balance
 // written in this file, the drawbar-pull slip from ω and v_t, multipass from the wheel
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "rovercosim/plant/plant.hpp"
-#include "rovercosim/services/runner.hpp"
+#include "rovercosim/runtime/runner.hpp"
 
 namespace rovercosim::plant_acceptance {
 namespace {
@@ -44,7 +44,7 @@ struct Sample {
 };
 
 /// Keeps every step of a run in memory.
-class RecordingSink final : public services::StepSink {
+class RecordingSink final : public logger::StepSink {
  public:
   explicit RecordingSink(std::vector<Sample>& out) : out_(out) {}
   void onStep(const logger::StepRecord& r) override {
@@ -77,22 +77,22 @@ std::string readFile(const std::string& path) {
 }
 
 /// Scenario file → run setup, optionally edited as JSON first (keys of idl/scenario.proto).
-services::RunSetup loadSetup(const std::string& path, const std::function<void(nlohmann::json&)>& edit = {}) {
+runtime::RunSetup loadSetup(const std::string& path, const std::function<void(nlohmann::json&)>& edit = {}) {
   nlohmann::json j = nlohmann::json::parse(readFile(path));
   if (edit) edit(j);
-  return services::setupFromScenarioJson(j.dump(), path, ".");
+  return runtime::setupFromScenarioJson(j.dump(), path, ".");
 }
 
 std::string ownScenario(const char* name) { return std::string(PLANT_ACCEPTANCE_DIR) + "/" + name; }
 std::string projectScenario(const char* name) { return std::string(ROVERCOSIM_SCENARIO_DIR) + "/" + name; }
 
 /// Runs the scenario monolithically and returns every step.
-std::vector<Sample> runScenario(const services::RunSetup& setup) {
+std::vector<Sample> runScenario(const runtime::RunSetup& setup) {
   std::vector<Sample> samples;
   samples.reserve(setup.total_steps);
-  services::RunOptions options;
+  runtime::RunOptions options;
   options.sinks.push_back(std::make_unique<RecordingSink>(samples));
-  const services::RunOutcome outcome = services::runMonolithic(setup, std::move(options));
+  const runtime::RunOutcome outcome = runtime::runMonolithic(setup, std::move(options));
   EXPECT_TRUE(outcome.completed) << outcome.failed_node << ": " << outcome.reason;
   EXPECT_EQ(samples.size(), setup.total_steps);
   return samples;
@@ -220,7 +220,7 @@ AxleLoads axles(const Wheels& n) {
 }
 
 /// First non-zero torque step of a schedule (time, torque).
-controller::TorqueStep firstTorqueStep(const services::RunSetup& setup) {
+controller::TorqueStep firstTorqueStep(const runtime::RunSetup& setup) {
   for (const auto& s : setup.controller.schedule) {
     if (s.torque_Nm != 0.0) return s;
   }
@@ -237,7 +237,7 @@ void expectWithin(double measured, double expected, double rel_tol, const std::s
 // 1. Statics: wheels held on flat soil A, after settling.
 
 TEST(PlantAcceptance, StaticsHeldOnFlatSoilMatchesWeightAndHandStatics) {
-  const services::RunSetup setup = loadSetup(ownScenario("held-flat.json"));
+  const runtime::RunSetup setup = loadSetup(ownScenario("held-flat.json"));
   ASSERT_EQ(setup.plant.slope_rad, 0.0);
   ASSERT_EQ(setup.controller.wheel_speed_rad_s, 0.0) << "wheels must be held";
   const controller::TorqueStep step = firstTorqueStep(setup);
@@ -273,7 +273,7 @@ TEST(PlantAcceptance, StaticsHeldOnFlatSoilMatchesWeightAndHandStatics) {
 // 2a. Bogie torque: a nose-down step on both side bogies, wheels held.
 
 TEST(PlantAcceptance, BogieTorqueMovesLoadFromMiddleToFrontAsGeometryPredicts) {
-  const services::RunSetup setup = loadSetup(ownScenario("held-flat.json"));
+  const runtime::RunSetup setup = loadSetup(ownScenario("held-flat.json"));
   ASSERT_EQ(setup.plant.slope_rad, 0.0);
   const controller::TorqueStep step = firstTorqueStep(setup);
   ASSERT_LT(std::abs(step.torque_Nm), setup.plant.bogie.torque_limit_Nm) << "the step must not saturate";
@@ -331,7 +331,7 @@ TEST(PlantAcceptance, BogieTorqueMovesLoadFromMiddleToFrontAsGeometryPredicts) {
 // 2b. Payload position: where the movable masses sit shifts load between side bogies and rear.
 
 /// Held at rest with no actuation: mean axle loads over the last 0.5 s.
-AxleLoads settledLoads(const services::RunSetup& setup) {
+AxleLoads settledLoads(const runtime::RunSetup& setup) {
   const std::vector<Sample> samples = runScenario(setup);
   const auto win = window(samples, setup.duration_s - 0.5, setup.duration_s, setup.dt_s);
   EXPECT_LT(maxBodySpeed(win), 1e-3);
@@ -339,7 +339,7 @@ AxleLoads settledLoads(const services::RunSetup& setup) {
 }
 
 /// held-flat.json with passive controller, ending after the settling, with rover keys edited.
-services::RunSetup heldConfig(const std::function<void(nlohmann::json&)>& edit_rover) {
+runtime::RunSetup heldConfig(const std::function<void(nlohmann::json&)>& edit_rover) {
   return loadSetup(ownScenario("held-flat.json"), [&](nlohmann::json& j) {
     j["controller"] = {{"mode", "passive"}};
     j["duration_s"] = j["settle_s"].get<double>() + 1.0;
@@ -347,8 +347,8 @@ services::RunSetup heldConfig(const std::function<void(nlohmann::json&)>& edit_r
   });
 }
 
-void expectShiftMatchesHand(const char* label, const services::RunSetup& a, double payload_a_m,
-                            const services::RunSetup& b, double payload_b_m, double moved_forward_m) {
+void expectShiftMatchesHand(const char* label, const runtime::RunSetup& a, double payload_a_m,
+                            const runtime::RunSetup& b, double payload_b_m, double moved_forward_m) {
   const AxleLoads ma = settledLoads(a), mb = settledLoads(b);
   const AxleLoads ha = handStatics(a.plant, 0.0, payload_a_m), hb = handStatics(b.plant, 0.0, payload_b_m);
   const AxleLoads dm{mb.front_N - ma.front_N, mb.middle_N - ma.middle_N, mb.rear_N - ma.rear_N};
@@ -425,7 +425,7 @@ TEST(PlantAcceptance, SlidingPayloadForwardShiftsLoadFromRearToSideBogies) {
 // 3. A straight run stays straight.
 
 TEST(PlantAcceptance, StraightRunDriftsLessThanOneCentimetreOverTenSeconds) {
-  const services::RunSetup setup = loadSetup(ownScenario("straight-run.json"));
+  const runtime::RunSetup setup = loadSetup(ownScenario("straight-run.json"));
   const double travel_s = setup.duration_s - setup.settle_s;
   ASSERT_GE(travel_s, 10.0 - 1e-9);
   const std::vector<Sample> samples = runScenario(setup);
@@ -451,7 +451,7 @@ TEST(PlantAcceptance, StraightRunDriftsLessThanOneCentimetreOverTenSeconds) {
 // 4. Drawbar-pull test at ≈ 60 % slip.
 
 TEST(PlantAcceptance, DrawbarPullSlipFromOmegaAndWinchSpeedAndTensionEqualsDrawbarPull) {
-  const services::RunSetup setup = loadSetup(projectScenario("drawbar-pull-60.json"));
+  const runtime::RunSetup setup = loadSetup(projectScenario("drawbar-pull-60.json"));
   ASSERT_TRUE(setup.plant.winch.enabled);
   const double r = setup.plant.rover.wheel_radius_m;
   const double vt = setup.plant.winch.speed_m_s;
@@ -483,7 +483,7 @@ TEST(PlantAcceptance, DrawbarPullSlipFromOmegaAndWinchSpeedAndTensionEqualsDrawb
 // 5. Multipass emerges from the grid on a straight run.
 
 TEST(PlantAcceptance, MultipassRearWheelsReportTwoPreviousPasses) {
-  const services::RunSetup setup = loadSetup(ownScenario("multipass-run.json"));
+  const runtime::RunSetup setup = loadSetup(ownScenario("multipass-run.json"));
   ASSERT_TRUE(setup.terrain.multipass_enabled);
   const double cell = setup.terrain.cell_size_m;
   const std::vector<Sample> samples = runScenario(setup);
@@ -529,7 +529,7 @@ TEST(PlantAcceptance, MultipassRearWheelsReportTwoPreviousPasses) {
 // As shipped, multipass on: the soil history starts after the settling (TerrainNode), so the
 // creep while the wheels are held is not a pass; the step times leave each torque ~3 s to settle.
 TEST(PlantAcceptance, TorqueStepLowersEtaAndSlipAfterEachStep) {
-  const services::RunSetup setup = loadSetup(projectScenario("torque-step.json"));
+  const runtime::RunSetup setup = loadSetup(projectScenario("torque-step.json"));
   const auto& schedule = setup.controller.schedule;
   ASSERT_GE(schedule.size(), 2U);
   const std::vector<Sample> samples = runScenario(setup);

@@ -1,5 +1,5 @@
 // Study reproduction (issue 7): the quick reproduction must keep every result it checks inside
-// its tolerance (the tolerances live in services/src/reproduce.cpp, copied from issue 7), and
+// its tolerance (the tolerances live in services/study/src/section_*.cpp, copied from issue 7), and
 // the sweep machinery must run, combine and reject bad input.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,11 +12,11 @@
 #include <string>
 #include <unistd.h>
 
-#include "rovercosim/services/reproduce.hpp"
+#include "rovercosim/study/sweep.hpp"
 
 namespace fs = std::filesystem;
-using rovercosim::services::parseSweepValues;
-using rovercosim::services::setDottedKey;
+using rovercosim::study::parseSweepValues;
+using rovercosim::study::setDottedKey;
 
 namespace {
 

@@ -18,7 +18,8 @@
 #include "rovercosim/transport/factory.hpp"
 
 using namespace std::chrono_literals;
-using namespace rovercosim::services;
+using namespace rovercosim::messages;
+using namespace rovercosim::transport;
 using Clock = std::chrono::steady_clock;
 
 namespace {

@@ -17,13 +17,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rovercosim/logger/columns.hpp"
 #include "rovercosim/logger/telemetry.hpp"
 #include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
 namespace fs = std::filesystem;
 namespace rl = rovercosim::logger;
-namespace sv = rovercosim::services;
+namespace sv = rovercosim::messages;
 
 namespace {
 
@@ -81,8 +82,8 @@ bool sameCommands(const sv::ActuatorCommands& a, const sv::ActuatorCommands& b) 
 
 bool sameStep(const rl::StepRecord& a, const rl::StepRecord& b) {
   std::vector<double> va, vb;
-  rl::signalValues(a, va);
-  rl::signalValues(b, vb);
+  rl::columnValues(a, va);
+  rl::columnValues(b, vb);
   return va == vb && a.contacts.jacobian == b.contacts.jacobian && a.kinematics.heading_rad == b.kinematics.heading_rad &&
          a.kinematics.sinkage_rate_m_s == b.kinematics.sinkage_rate_m_s && sameSensors(a.sensors, b.sensors) &&
          sameCommands(a.commands, b.commands);
@@ -126,15 +127,15 @@ TEST(TelemetryExport, SignalValuesFollowTheCsvColumns) {
   rl::writeCsvHeader(header);
   rl::writeCsvRow(row, rec.steps[7]);
   std::vector<double> values;
-  rl::signalValues(rec.steps[7], values);
-  ASSERT_EQ(values.size(), rl::signalNames().size());
+  rl::columnValues(rec.steps[7], values);
+  ASSERT_EQ(values.size(), rl::columnNames().size());
   std::istringstream cells(row.str());
   std::size_t i = 0;
   for (std::string cell; std::getline(cells, cell, ',');) {
     ASSERT_LT(i, values.size());
     double v = 0.0;
     std::from_chars(cell.data(), cell.data() + cell.size() - (cell.back() == '\n' ? 1 : 0), v);
-    EXPECT_EQ(v, values[i]) << rl::signalNames()[i];
+    EXPECT_EQ(v, values[i]) << rl::columnNames()[i];
     ++i;
   }
   EXPECT_EQ(i, values.size());

@@ -1,4 +1,4 @@
-// Runs `rovercosim optimize-load` (path in argv[1]) and checks it against paper.json.
+// Runs `rovercosim optimize-load` (path in argv[1]) and checks it against the study's Tables 9-10.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "rovercosim/study/paper.hpp"
 
 namespace {
 
@@ -32,10 +34,7 @@ Result run(const std::string& args) {
   return r;
 }
 
-nlohmann::json paper() {
-  std::ifstream in(ROVERCOSIM_PAPER_JSON);
-  return nlohmann::json::parse(in);
-}
+nlohmann::json paper() { return rovercosim::study::loadPaper(ROVERCOSIM_SUITE_DIR); }
 
 std::string curveArgs(const nlohmann::json& curves) {
   std::ostringstream os;

@@ -1,40 +1,31 @@
 // The coordinator: configuration out, readiness and heartbeats in, start and end of the run.
-#include "rovercosim/services/coordinator.hpp"
+#include "rovercosim/distributed/coordinator.hpp"
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
 
 #include "fault.hpp"
 #include "heartbeat.hpp"
-#include "silence.hpp"
-#include "rovercosim/services/distributed.hpp"
+#include "names.hpp"
+#include "rovercosim/distributed/node_process.hpp"
+#include "rovercosim/distributed/reports.hpp"
+#include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/transport/factory.hpp"
+#include "silence.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::distributed {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-using namespace std::chrono_literals;
+using messages::roleName;
+using runtime::RunOutcome;
 
 constexpr Role kRequired[] = {Role::kPlant, Role::kTerrain, Role::kController, Role::kLogger};
-
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-/// What the coordinator knows of one role of this run.
-struct Seen {
-  bool any = false;
-  Clock::time_point last{};
-  NodeState state = NodeState::kStarting;
-  std::uint64_t step = 0;
-  std::string name, vendor;
-  NodeReport report;
-};
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -43,38 +34,88 @@ std::string fmt(double v) {
   return s.str();
 }
 
-}  // namespace
+/// What the coordinator knows of one role of this run.
+struct Seen {
+  bool any = false;
+  Clock::time_point last{};
+  NodeState state = NodeState::kStarting;
+  std::uint64_t step = 0;
+  std::string name, vendor;
+  runtime::NodeReport report;
+};
 
-RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
-  if (!(o.heartbeat_timeout_s > 0.0)) throw std::invalid_argument("heartbeat_timeout_s must be > 0 s");
-  if (!(o.ready_timeout_s > 0.0)) throw std::invalid_argument("ready_timeout_s must be > 0 s");
-  std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(Role::kCoordinator);  // tests only
-  auto t = transport::makeTransport(o.vendor, o.domain_id);
-  auto status_reader = t->reader<NodeStatus>();  // before anything is published: miss no beat
-  auto config_writer = t->writer<RunConfig>();
-  auto control_writer = t->writer<RunControl>();
-  auto result_writer = t->writer<RunResult>();
-  detail::Heartbeat hb(*t, Role::kCoordinator);
-  hb.setRunId(setup.run_id);
+class Coordinator {
+ public:
+  Coordinator(const RunSetup& setup, const CoordinatorOptions& o)
+      : setup_(setup),
+        o_(o),
+        fault_(detail::faultFromEnvironment(Role::kCoordinator)),  // tests only
+        t_(transport::makeTransport(o.vendor, o.domain_id)),
+        status_reader_(t_->reader<NodeStatus>()),  // before anything is published: miss no beat
+        config_writer_(t_->writer<messages::RunConfig>()),
+        control_writer_(t_->writer<messages::RunControl>()),
+        result_writer_(t_->writer<messages::RunResult>()),
+        hb_(*t_, Role::kCoordinator),
+        // Heartbeats come every 100 ms: silences within 3 periods of the longest are shared, and
+        // a shared one is waited out for 6 periods (still well inside the 2 s faults must take).
+        judge_(o.heartbeat_timeout_s, 0.3, 0.6) {
+    hb_.setRunId(setup.run_id);
+    out_.mode = "distributed";
+  }
 
-  RunConfig config;
-  config.run_id = setup.run_id;
-  config.scenario_json = setup.scenario_json;
-  config.total_steps = setup.total_steps;
-  config.dt_s = setup.dt_s;
-  config_writer->write(config);
-  hb.setState(NodeState::kReady, {});
+  RunOutcome run() {
+    publishConfig();
+    if (o_.progress) progress_ = runtime::terminalProgress("run " + setup_.scenario_name);
+    while (!ended_ && !stopRequested().load()) {
+      status_reader_->waitForData(20ms);
+      drainStatus();
+      checkFailedRoles();
+      if (!ended_ && started_) checkSilences();
+      if (ended_) break;
+      if (!started_) {
+        startWhenReady();
+        continue;
+      }
+      watchProgress();
+    }
+    if (!ended_) abort(Role::kCoordinator, "coordinator interrupted by a signal at step " + std::to_string(plant().step), plant().step);
+    if (started_ && out_.wall_time_s == 0.0) out_.wall_time_s = secondsSince(started_at_);
+    if (progress_ && out_.completed) progress_(setup_.total_steps, setup_.total_steps);
+    collectOutcome();
+    endRun();
+    return out_;
+  }
 
-  std::array<Seen, 5> seen{};
-  auto& plant = seen[static_cast<int>(Role::kPlant)];
-  auto& logger = seen[static_cast<int>(Role::kLogger)];
-  NodeStatus s;
-  const auto drain = [&] {
-    while (status_reader->take(s)) {
-      if (s.run_id != setup.run_id || s.role == Role::kCoordinator) continue;
+ private:
+  Seen& seen(Role role) { return seen_[static_cast<std::size_t>(role)]; }
+  Seen& plant() { return seen(Role::kPlant); }
+  Seen& logger() { return seen(Role::kLogger); }
+
+  void abort(Role role, std::string reason, std::uint64_t step) {
+    out_.completed = false;
+    out_.failed_node = roleName(role);
+    out_.reason = std::move(reason);
+    failed_step_ = step;
+    ended_ = true;
+  }
+
+  void publishConfig() {
+    messages::RunConfig config;
+    config.run_id = setup_.run_id;
+    config.scenario_json = setup_.scenario_json;
+    config.total_steps = setup_.total_steps;
+    config.dt_s = setup_.dt_s;
+    config_writer_->write(config);
+    hb_.setState(NodeState::kReady, {});
+  }
+
+  void drainStatus() {
+    NodeStatus s;
+    while (status_reader_->take(s)) {
+      if (s.run_id != setup_.run_id || s.role == Role::kCoordinator) continue;
       const auto i = static_cast<std::size_t>(s.role);
-      if (i >= seen.size()) continue;
-      Seen& r = seen[i];
+      if (i >= seen_.size()) continue;
+      Seen& r = seen_[i];
       r.any = true;
       r.last = Clock::now();
       r.state = s.state;
@@ -83,177 +124,179 @@ RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
       r.vendor = s.vendor;
       r.report = decodeNodeReport(s.message);
     }
-  };
+  }
 
-  RunOutcome out;
-  out.mode = "distributed";
-  std::uint64_t failed_step = 0;  // step of the failure: the failed role's last reported step
-  const auto abort = [&](Role role, std::string reason, std::uint64_t step) {
-    out.completed = false;
-    out.failed_node = roleName(role);
-    out.reason = std::move(reason);
-    failed_step = step;
-  };
-  const auto begin = Clock::now();
-  ProgressFn progress = o.progress ? terminalProgress("run " + setup.scenario_name) : ProgressFn{};
-  std::uint64_t last_plant_step = 0;
-  auto plant_moved = Clock::now();
-  auto next_progress = Clock::now();
-
-  // ---- wait until every role is ready and matched ----
-  bool started = false, ended = false;
-  Clock::time_point started_at{};
-  // Heartbeats come every 100 ms: silences within 3 periods of the longest are shared, and a
-  // shared one is waited out for 6 periods (still well inside the 2 s the faults must take).
-  detail::SilenceJudge judge(o.heartbeat_timeout_s, 0.3, 0.6);
-  while (!ended && !stopRequested().load()) {
-    status_reader->waitForData(20ms);
-    drain();
+  /// A role that says it failed ends the run with its reason.
+  void checkFailedRoles() {
     for (Role role : kRequired) {
-      const Seen& r = seen[static_cast<int>(role)];
+      const Seen& r = seen(role);
       if (r.any && r.state == NodeState::kFailed) {
         abort(role, roleName(role) + " failed at step " + std::to_string(r.step) + ": " +
                         (r.report.error.empty() ? "no reason given" : r.report.error), r.step);
-        ended = true;
-        break;
+        return;
       }
     }
-    if (!ended && started) {
-      std::vector<double> silence_s;
-      for (Role role : kRequired) silence_s.push_back(secondsSince(seen[static_cast<int>(role)].last));
-      if (const auto lost = judge.judge(silence_s, secondsSince(begin))) {
-        const Role lost_role = kRequired[*lost];
-        const Seen& r = seen[static_cast<int>(lost_role)];
-        std::string others;  // the other roles' silences: shows a stall that came with the loss
-        for (std::size_t i = 0; i < silence_s.size(); ++i) {
-          if (i != *lost) others += (others.empty() ? "" : ", ") + roleName(kRequired[i]) + " " + fmt(silence_s[i]);
-        }
-        const bool shared = judge.sharedBy(silence_s, *lost) > 1;
-        abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(silence_s[*lost]) +
-                             " s (last at its step " + std::to_string(r.step) + "; plant at step " +
-                             std::to_string(plant.step) + "; others silent for " + others + " s" +
-                             (shared ? "; a shared silence, waited out: blamed the longest" : "") + ")",
-              r.step);
-        ended = true;
-      }
+  }
+
+  /// A role silent for longer than the heartbeat timeout is lost.
+  void checkSilences() {
+    std::vector<double> silence_s;
+    for (Role role : kRequired) silence_s.push_back(secondsSince(seen(role).last));
+    const auto lost = judge_.judge(silence_s, secondsSince(begin_));
+    if (!lost) return;
+    const Role lost_role = kRequired[*lost];
+    const Seen& r = seen(lost_role);
+    std::string others;  // the other roles' silences: shows a stall that came with the loss
+    for (std::size_t i = 0; i < silence_s.size(); ++i) {
+      if (i != *lost) others += (others.empty() ? "" : ", ") + roleName(kRequired[i]) + " " + fmt(silence_s[i]);
     }
-    if (ended) break;
-    if (!started) {
-      bool all = true;
-      std::string missing;
+    const bool shared = judge_.sharedBy(silence_s, *lost) > 1;
+    abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(silence_s[*lost]) + " s (last at its step " +
+                         std::to_string(r.step) + "; plant at step " + std::to_string(plant().step) +
+                         "; others silent for " + others + " s" +
+                         (shared ? "; a shared silence, waited out: blamed the longest" : "") + ")",
+          r.step);
+  }
+
+  /// Starts the run once every role is ready and heard from lately; gives up after the ready timeout.
+  void startWhenReady() {
+    std::string missing;
+    for (Role role : kRequired) {
+      const Seen& r = seen(role);
+      const bool ready = r.any && r.state != NodeState::kStarting && secondsSince(r.last) <= o_.heartbeat_timeout_s;
+      if (!ready) missing += (missing.empty() ? "" : ", ") + roleName(role);
+    }
+    if (missing.empty()) {
+      messages::RunControl c;
+      c.run_id = setup_.run_id;
+      c.command = RunCommand::kStart;
+      control_writer_->write(c);
+      started_ = true;
+      started_at_ = plant_moved_ = Clock::now();
+      hb_.setState(NodeState::kRunning, {});
+    } else if (secondsSince(begin_) > o_.ready_timeout_s) {
+      Role first = Role::kPlant;  // the first role that never said it was configured
       for (Role role : kRequired) {
-        const Seen& r = seen[static_cast<int>(role)];
-        const bool ready = r.any && r.state != NodeState::kStarting && secondsSince(r.last) <= o.heartbeat_timeout_s;
-        if (!ready) missing += (missing.empty() ? "" : ", ") + roleName(role);
-        all = all && ready;
+        const Seen& r = seen(role);
+        if (!(r.any && r.state != NodeState::kStarting)) {
+          first = role;
+          break;
+        }
       }
-      if (all) {
-        RunControl c;
-        c.run_id = setup.run_id;
-        c.command = RunCommand::kStart;
-        control_writer->write(c);
-        started = true;
-        started_at = plant_moved = Clock::now();
-        hb.setState(NodeState::kRunning, {});
-      } else if (secondsSince(begin) > o.ready_timeout_s) {
-        const Role first = [&] {
-          for (Role role : kRequired) {
-            const Seen& r = seen[static_cast<int>(role)];
-            if (!(r.any && r.state != NodeState::kStarting)) return role;
-          }
-          return Role::kPlant;
-        }();
-        abort(first, "not ready after " + fmt(o.ready_timeout_s) + " s: " + missing, 0);
-        ended = true;
+      abort(first, "not ready after " + fmt(o_.ready_timeout_s) + " s: " + missing, 0);
+    }
+  }
+
+  /// While running: a stalled plant aborts, the plant and logger both done complete the run.
+  void watchProgress() {
+    detail::maybeInjectFault(fault_, plant().step);  // tests only (ROVERCOSIM_FAULT)
+    if (plant().step != last_plant_step_) {
+      last_plant_step_ = plant().step;
+      plant_moved_ = Clock::now();
+    } else if (plant().state != NodeState::kDone && secondsSince(plant_moved_) > o_.stall_timeout_s) {
+      abort(Role::kPlant, "run stalled at step " + std::to_string(plant().step) + " for " + fmt(o_.stall_timeout_s) + " s",
+            plant().step);
+    }
+    if (plant().state == NodeState::kDone && out_.wall_time_s == 0.0) out_.wall_time_s = secondsSince(started_at_);
+    if (plant().state == NodeState::kDone && logger().state == NodeState::kDone && logger().step >= setup_.total_steps) {
+      out_.completed = true;
+      ended_ = true;
+    }
+    if (progress_ && Clock::now() >= next_progress_) {
+      next_progress_ = Clock::now() + 200ms;
+      progress_(plant().step, setup_.total_steps);
+    }
+  }
+
+  void collectOutcome() {
+    out_.steps = plant().state == NodeState::kDone ? setup_.total_steps : plant().step;
+    std::string vendors;
+    bool mixed = false;
+    for (Role role : kRequired) {
+      const Seen& r = seen(role);
+      out_.rejected_samples += r.report.rejected;
+      out_.first_rejections.insert(out_.first_rejections.end(), r.report.first_rejections.begin(),
+                                   r.report.first_rejections.end());
+      if (!r.vendor.empty()) {
+        if (vendors.empty()) vendors = r.vendor;
+        else mixed = mixed || vendors != r.vendor;
       }
-      continue;
     }
-    detail::maybeInjectFault(fault, plant.step);  // tests only (ROVERCOSIM_FAULT)
-    if (plant.step != last_plant_step) {
-      last_plant_step = plant.step;
-      plant_moved = Clock::now();
-    } else if (plant.state != NodeState::kDone && secondsSince(plant_moved) > o.stall_timeout_s) {
-      abort(Role::kPlant, "run stalled at step " + std::to_string(plant.step) + " for " + fmt(o.stall_timeout_s) + " s",
-            plant.step);
-      ended = true;
-    }
-    if (plant.state == NodeState::kDone && out.wall_time_s == 0.0) out.wall_time_s = secondsSince(started_at);
-    if (plant.state == NodeState::kDone && logger.state == NodeState::kDone && logger.step >= setup.total_steps) {
-      out.completed = true;
-      ended = true;
-    }
-    if (progress && Clock::now() >= next_progress) {
-      next_progress = Clock::now() + 200ms;
-      progress(plant.step, setup.total_steps);
-    }
+    out_.vendors = mixed ? "mixed" : vendors;
+    out_.late_commands = plant().report.late_commands;
+    out_.deadline_misses = plant().report.deadline_misses;
   }
-  if (!ended) abort(Role::kCoordinator, "coordinator interrupted by a signal at step " + std::to_string(plant.step), plant.step);
-  if (started && out.wall_time_s == 0.0) out.wall_time_s = secondsSince(started_at);
-  if (progress && out.completed) progress(setup.total_steps, setup.total_steps);
 
-  // ---- outcome ----
-  out.steps = plant.state == NodeState::kDone ? setup.total_steps : plant.step;
-  std::string vendors;
-  bool mixed = false;
-  for (Role role : kRequired) {
-    const Seen& r = seen[static_cast<int>(role)];
-    out.rejected_samples += r.report.rejected;
-    out.first_rejections.insert(out.first_rejections.end(), r.report.first_rejections.begin(), r.report.first_rejections.end());
-    if (!r.vendor.empty()) {
-      if (vendors.empty()) vendors = r.vendor;
-      else mixed = mixed || vendors != r.vendor;
+  /// Result out, the logger's summary.json waited for, STOP or ABORT, result.json.
+  void endRun() {
+    messages::RunResult result;
+    result.run_id = setup_.run_id;
+    result.status = out_.completed ? messages::RunStatus::kCompleted : messages::RunStatus::kAborted;
+    result.steps = out_.steps;
+    result.failed_node = out_.failed_node;
+    result.reason = out_.reason;
+    nlohmann::json result_extra = nlohmann::json::parse(outcomeToJson(out_));
+    if (!out_.completed) result_extra["failed_step"] = failed_step_;  // the logger copies it to summary.json
+    result.summary_json = result_extra.dump();
+    result_writer_->write(result);
+    messages::RunControl c;
+    c.run_id = setup_.run_id;
+    c.step = plant().step;
+    // The logger writes summary.json from the result before anyone goes: wait for its word
+    // (briefly when aborting or when it is gone).
+    const bool logger_alive = logger().any && secondsSince(logger().last) <= o_.heartbeat_timeout_s;
+    if (!out_.completed) {
+      c.command = RunCommand::kAbort;
+      c.reason = out_.failed_node + ": " + out_.reason;
+      control_writer_->write(c);
     }
+    const auto ack_deadline = Clock::now() + (out_.completed ? 10s : 500ms);
+    while (logger_alive && !logger().report.summary_written && Clock::now() < ack_deadline) {
+      status_reader_->waitForData(20ms);
+      drainStatus();
+    }
+    if (out_.completed) {
+      c.command = RunCommand::kStop;
+      control_writer_->write(c);
+    }
+    hb_.setState(out_.completed ? NodeState::kDone : NodeState::kFailed, {});
+    if (!o_.out_dir.empty()) {
+      std::filesystem::create_directories(o_.out_dir);
+      runtime::writeJsonAtomic((std::filesystem::path(o_.out_dir) / runtime::kResultFileName).string(),
+                               runtime::runReport(setup_, out_, failed_step_));
+    }
+    // The control sample is durable but lives in this writer: give the nodes a moment to get it
+    // (each leaves on it; the launcher reaps the rest).
+    std::this_thread::sleep_for(150ms);
+    hb_.stop();
   }
-  out.vendors = mixed ? "mixed" : vendors;
-  out.late_commands = plant.report.late_commands;
-  out.deadline_misses = plant.report.deadline_misses;
 
-  RunResult result;
-  result.run_id = setup.run_id;
-  result.status = out.completed ? RunStatus::kCompleted : RunStatus::kAborted;
-  result.steps = out.steps;
-  result.failed_node = out.failed_node;
-  result.reason = out.reason;
-  nlohmann::json result_extra = nlohmann::json::parse(outcomeToJson(out));
-  if (!out.completed) result_extra["failed_step"] = failed_step;  // the logger copies it to summary.json
-  result.summary_json = result_extra.dump();
-  result_writer->write(result);
-  RunControl c;
-  c.run_id = setup.run_id;
-  c.step = plant.step;
-  // The logger writes summary.json from the result before anyone goes: wait for its word
-  // (briefly when aborting or when it is gone).
-  const bool logger_alive = logger.any && secondsSince(logger.last) <= o.heartbeat_timeout_s;
-  if (!out.completed) {
-    c.command = RunCommand::kAbort;
-    c.reason = out.failed_node + ": " + out.reason;
-    control_writer->write(c);
-  }
-  const auto ack_deadline = Clock::now() + (out.completed ? 10s : 500ms);
-  while (logger_alive && !logger.report.summary_written && Clock::now() < ack_deadline) {
-    status_reader->waitForData(20ms);
-    drain();
-  }
-  if (out.completed) {
-    c.command = RunCommand::kStop;
-    control_writer->write(c);
-  }
-  hb.setState(out.completed ? NodeState::kDone : NodeState::kFailed, {});
-  if (!o.out_dir.empty()) {
-    std::filesystem::create_directories(o.out_dir);
-    const auto path = std::filesystem::path(o.out_dir) / "result.json";
-    std::ofstream f(path.string() + ".tmp");
-    nlohmann::json j = summaryJson(setup, out);
-    if (!out.completed) j["failed_step"] = failed_step;
-    f << j.dump(2) << '\n';
-    f.close();
-    std::filesystem::rename(path.string() + ".tmp", path);
-  }
-  // The control sample is durable but lives in this writer: give the nodes a moment to get it
-  // (each leaves on it; the launcher reaps the rest).
-  std::this_thread::sleep_for(150ms);
-  hb.stop();
-  return out;
+  const RunSetup& setup_;
+  const CoordinatorOptions& o_;
+  std::optional<detail::FaultParams> fault_;
+  std::unique_ptr<transport::Transport> t_;
+  std::unique_ptr<transport::Reader<NodeStatus>> status_reader_;
+  std::unique_ptr<transport::Writer<messages::RunConfig>> config_writer_;
+  std::unique_ptr<transport::Writer<messages::RunControl>> control_writer_;
+  std::unique_ptr<transport::Writer<messages::RunResult>> result_writer_;
+  detail::Heartbeat hb_;
+  detail::SilenceJudge judge_;
+  std::array<Seen, 5> seen_{};
+  RunOutcome out_;
+  std::uint64_t failed_step_ = 0;  ///< step of the failure: the failed role's last reported step
+  bool started_ = false, ended_ = false;
+  const Clock::time_point begin_ = Clock::now();
+  Clock::time_point started_at_{}, plant_moved_ = Clock::now(), next_progress_ = Clock::now();
+  std::uint64_t last_plant_step_ = 0;
+  runtime::ProgressFn progress_;
+};
+
+}  // namespace
+
+RunOutcome runCoordinator(const RunSetup& setup, const CoordinatorOptions& o) {
+  if (!(o.heartbeat_timeout_s > 0.0)) throw std::invalid_argument("heartbeat_timeout_s must be > 0 s");
+  if (!(o.ready_timeout_s > 0.0)) throw std::invalid_argument("ready_timeout_s must be > 0 s");
+  return Coordinator(setup, o).run();
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::distributed

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "rovercosim/services/coordinator.hpp"
+#include "rovercosim/messages/topics.hpp"
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
 namespace {
 
 [[noreturn]] void badFault(const std::string& text, const std::string& why) {
@@ -41,7 +41,7 @@ FaultParams parseFault(const std::string& text) {
   else if (mode == "stop") f.mode = FaultMode::kStop;
   else badFault(text, "unknown MODE \"" + mode + "\"");
   try {
-    f.role = roleFromName(role, "ROVERCOSIM_FAULT role");
+    f.role = messages::roleFromName(role, "ROVERCOSIM_FAULT role");
   } catch (const std::invalid_argument&) {
     badFault(text, "unknown ROLE \"" + role + "\"");
   }
@@ -64,7 +64,7 @@ void maybeInjectFault(std::optional<FaultParams>& fault, std::uint64_t step) {
   if (!fault || step < fault->step) return;
   const double now_s =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  std::fprintf(stderr, "ROVERCOSIM_FAULT: %s %s at step %llu (unix time %.3f)\n", roleName(fault->role).c_str(),
+  std::fprintf(stderr, "ROVERCOSIM_FAULT: %s %s at step %llu (unix time %.3f)\n", messages::roleName(fault->role).c_str(),
                modeName(fault->mode), static_cast<unsigned long long>(step), now_s);
   std::fflush(stderr);
   switch (fault->mode) {
@@ -75,4 +75,4 @@ void maybeInjectFault(std::optional<FaultParams>& fault, std::uint64_t step) {
   fault.reset();
 }
 
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -1,4 +1,4 @@
-// Test-only process-fault injection (internal to services/distributed). A node or coordinator
+// Test-only process-fault injection (internal to the distributed library). A node or coordinator
 // process reads ROVERCOSIM_FAULT="MODE:ROLE:STEP" once at start; when ROLE is its own role and
 // its step reaches STEP it exits with code 3 (MODE exit), kills itself with SIGKILL (kill) or
 // stops itself with SIGSTOP (stop, a hung process). Used by tests/faults; never set in
@@ -9,9 +9,13 @@
 #include <optional>
 #include <string>
 
-#include "rovercosim/services/messages.hpp"
+#include "rovercosim/messages/topics.hpp"
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
+
+using messages::NodeState;
+using messages::NodeStatus;
+using messages::Role;
 
 /// How an injected fault ends the process.
 enum class FaultMode { kExit, kKill, kStop };
@@ -35,4 +39,4 @@ std::optional<FaultParams> faultFromEnvironment(Role role);
 /// Returns only when no fault is due, or after SIGCONT for MODE stop (the fault is then spent).
 void maybeInjectFault(std::optional<FaultParams>& fault, std::uint64_t step);
 
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -2,17 +2,17 @@
 
 #include <unistd.h>
 
-#include "rovercosim/services/coordinator.hpp"
+#include "rovercosim/messages/topics.hpp"
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
 
-Heartbeat::Heartbeat(Transport& transport, Role role, std::chrono::milliseconds period)
+Heartbeat::Heartbeat(transport::Transport& transport, Role role, std::chrono::milliseconds period)
     : writer_(transport.writer<NodeStatus>()), period_(period) {
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   status_.role = role;
   status_.vendor = transport.vendor();
-  status_.node_name = roleName(role) + "@" + host + ":" + std::to_string(::getpid());
+  status_.node_name = messages::roleName(role) + "@" + host + ":" + std::to_string(::getpid());
   status_.state = NodeState::kStarting;
   thread_ = std::thread([this] { loop(); });
 }
@@ -77,4 +77,4 @@ void Heartbeat::loop() {
   }
 }
 
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -1,4 +1,4 @@
-// Periodic NodeStatus publisher of one process (internal to services/distributed). Runs in its
+// Periodic NodeStatus publisher of one process (internal to the distributed library). Runs in its
 // own small thread so a node keeps reporting while it builds its models or blocks in a write;
 // the main loop only stores its state and step (atomics) and, now and then, its report.
 #pragma once
@@ -11,14 +11,18 @@
 #include <string>
 #include <thread>
 
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/transport/transport.hpp"
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
+
+using messages::NodeState;
+using messages::NodeStatus;
+using messages::Role;
 
 class Heartbeat {
  public:
   /// Publishes on `transport` as `role`, every `period` and whenever something changed.
-  Heartbeat(Transport& transport, Role role, std::chrono::milliseconds period = std::chrono::milliseconds(100));
+  Heartbeat(transport::Transport& transport, Role role, std::chrono::milliseconds period = std::chrono::milliseconds(100));
   ~Heartbeat();
   Heartbeat(const Heartbeat&) = delete;
   Heartbeat& operator=(const Heartbeat&) = delete;
@@ -38,7 +42,7 @@ class Heartbeat {
  private:
   void loop();
 
-  std::unique_ptr<Writer<NodeStatus>> writer_;
+  std::unique_ptr<transport::Writer<NodeStatus>> writer_;
   std::chrono::milliseconds period_;
   NodeStatus status_;
   std::atomic<std::uint64_t> step_{0};
@@ -49,4 +53,4 @@ class Heartbeat {
   std::thread thread_;
 };
 
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -1,10 +1,11 @@
 // Body of `rovercosim node --role plant|terrain|controller|logger`: transport, configuration,
-// the node (the very class the monolithic runner uses), heartbeats, start, the step loop, end.
+// the node (the StepNode the monolithic runner uses), heartbeats, start, the step loop, end.
+#include "rovercosim/distributed/node_process.hpp"
+
 #include <csignal>
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,22 +13,23 @@
 
 #include "fault.hpp"
 #include "heartbeat.hpp"
-#include "rovercosim/services/distributed.hpp"
-#include "rovercosim/services/recorders.hpp"
-#include "rovercosim/services/runner.hpp"
+#include "names.hpp"
+#include "rovercosim/distributed/reports.hpp"
+#include "rovercosim/runtime/recorders.hpp"
+#include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/transport/factory.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::distributed {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-using namespace std::chrono_literals;
+using messages::RunConfig;
+using messages::RunControl;
+using messages::RunResult;
+using runtime::StepNode;
 
 std::atomic<bool> g_stop{false};
 
 extern "C" void onStopSignal(int) { g_stop.store(true); }
-
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// How the step loop of a process ended.
 enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed };
@@ -35,7 +37,7 @@ enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed };
 /// The control side every node process shares: run control, the coordinator's heartbeat.
 class ControlWatch {
  public:
-  ControlWatch(Transport& t, double coordinator_timeout_s)
+  ControlWatch(transport::Transport& t, double coordinator_timeout_s)
       : control_(t.reader<RunControl>()), status_(t.reader<NodeStatus>()), timeout_s_(coordinator_timeout_s) {}
 
   void setRunId(std::uint64_t run_id) {
@@ -76,10 +78,19 @@ class ControlWatch {
   const std::string& reason() const { return reason_; }
   /// Blocks until a control sample may be there, at most `timeout`.
   void wait(std::chrono::nanoseconds timeout) { control_->waitForData(timeout); }
+  /// Waits up to `limit` for the coordinator's next word; returns the end it gives, if any.
+  End waitFor(std::chrono::nanoseconds limit) {
+    End end = End::kNone;
+    for (auto until = Clock::now() + limit; end == End::kNone && Clock::now() < until;) {
+      wait(50ms);
+      end = check();
+    }
+    return end;
+  }
 
  private:
-  std::unique_ptr<Reader<RunControl>> control_;
-  std::unique_ptr<Reader<NodeStatus>> status_;
+  std::unique_ptr<transport::Reader<RunControl>> control_;
+  std::unique_ptr<transport::Reader<NodeStatus>> status_;
   double timeout_s_;
   std::uint64_t run_id_ = 0;
   Clock::time_point coordinator_seen_ = Clock::now();
@@ -90,8 +101,31 @@ class ControlWatch {
   std::string reason_;
 };
 
+/// One node process: the transport and what every role shares.
+struct Process {
+  const NodeProcessOptions& options;
+  std::unique_ptr<transport::Transport> transport;
+  ControlWatch control;
+  detail::Heartbeat heartbeat;
+
+  explicit Process(const NodeProcessOptions& o)
+      : options(o),
+        transport(transport::makeTransport(o.vendor, o.domain_id)),
+        control(*transport, o.coordinator_timeout_s),
+        heartbeat(*transport, o.role) {}
+
+  /// Says why the node gives up, and stays a moment so the coordinator reads it.
+  void fail(const std::string& error) {
+    runtime::NodeReport r;
+    r.error = error;
+    heartbeat.setState(NodeState::kFailed, encodeNodeReport(r));
+    std::cerr << messages::roleName(options.role) << ": " << error << '\n';
+    std::this_thread::sleep_for(1500ms);
+  }
+};
+
 /// Waits for the durable RunConfig (any run; the newest wins). Empty when stopped.
-std::optional<RunConfig> waitForConfig(Reader<RunConfig>& reader) {
+std::optional<RunConfig> waitForConfig(transport::Reader<RunConfig>& reader) {
   RunConfig config;
   bool have = false;
   while (!g_stop.load()) {
@@ -102,218 +136,182 @@ std::optional<RunConfig> waitForConfig(Reader<RunConfig>& reader) {
   return std::nullopt;
 }
 
-template <class Node> NodeReport reportOf(const Node& node) {
-  NodeReport r;
-  r.rejected = node.rejections().count();
-  r.first_rejections = node.rejections().first();
-  return r;
+/// The run's setup from the coordinator's configuration (every process derives the same).
+RunSetup setupOf(const RunConfig& config) {
+  RunSetup setup = runtime::setupFromScenarioJson(config.scenario_json, "scenario");
+  setup.run_id = config.run_id;
+  if (setup.total_steps != config.total_steps) {
+    throw std::invalid_argument("RunConfig.total_steps = " + std::to_string(config.total_steps) +
+                                " but the scenario gives " + std::to_string(setup.total_steps));
+  }
+  return setup;
 }
 
-/// Role-specific bits of the loop, one small adapter per node class.
-struct PlantAdapter {
-  PlantNode node;
-  PlantAdapter(const RunSetup& s, Transport& t, const NodeProcessOptions& o) : node(s, t) { node.setRealtime(o.realtime); }
-  std::uint64_t step() const { return node.step(); }
-  bool finished() const { return node.done(); }
-  bool failed() const { return node.failed(); }
-  std::string error() const { return node.error(); }
-  NodeReport report() const {
-    NodeReport r = reportOf(node);
-    r.late_commands = node.lateCommands();
-    r.deadline_misses = node.deadlineMisses();
-    r.error = node.error();
-    return r;
+/// Ready once every step endpoint sees its peers from this side too (transport README: a
+/// volatile sample written before the remote reader matched is lost); then waits for START.
+End waitForStart(Process& p, StepNode& node, std::uint64_t run_id) {
+  End end = End::kNone;
+  while (!node.matched() || p.control.controlWriters() == 0) {
+    end = p.control.check();
+    if (end != End::kNone && end != End::kCoordinatorLost) break;
+    if (end == End::kCoordinatorLost) end = End::kNone;  // still starting: the coordinator may come later
+    std::this_thread::sleep_for(5ms);
   }
-};
-
-struct TerrainAdapter {
-  TerrainNode node;
-  std::uint64_t total;
-  TerrainAdapter(const RunSetup& s, Transport& t, const NodeProcessOptions&) : node(s, t), total(s.total_steps) {}
-  std::uint64_t step() const { return node.step(); }
-  bool finished() const { return node.step() >= total; }
-  bool failed() const { return false; }
-  std::string error() const { return {}; }
-  NodeReport report() const { return reportOf(node); }
-};
-
-struct ControllerAdapter {
-  ControllerNode node;
-  std::uint64_t total;
-  ControllerAdapter(const RunSetup& s, Transport& t, const NodeProcessOptions& o) : node(s, t), total(s.total_steps) {
-    node.setAnswerDelay(o.answer_delay);
+  if (end == End::kNone) p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
+  p.control.setRunId(run_id);  // coordinator timeout counts from here
+  while (end == End::kNone && !p.control.started()) {
+    p.control.wait(50ms);
+    end = p.control.check();
   }
-  std::uint64_t step() const { return node.step(); }
-  bool finished() const { return node.step() >= total; }
-  bool failed() const { return false; }
-  std::string error() const { return {}; }
-  NodeReport report() const { return reportOf(node); }
-};
-
-struct LoggerAdapter {
-  LoggerNode node;
-  LoggerAdapter(const RunSetup& s, Transport& t, const NodeProcessOptions& o) : node(s, t) {
-    std::filesystem::create_directories(o.out_dir);
-    RecorderOptions rec;
-    rec.csv = o.csv;
-    rec.vendors = t.vendor();
-    rec.mode = "distributed";
-    for (auto& sink : makeRecorders(s, o.out_dir, rec)) node.addSink(std::move(sink));
-  }
-  std::uint64_t step() const { return node.stepsRecorded(); }
-  bool finished() const { return node.complete(); }
-  bool failed() const { return false; }
-  std::string error() const { return {}; }
-  NodeReport report() const { return reportOf(node); }
-};
-
-void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& j) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out << j.dump(2) << '\n';
-  }
-  std::filesystem::rename(tmp, path);  // readers never see half a file
+  if (end == End::kNone) p.heartbeat.setState(NodeState::kRunning, encodeNodeReport(node.report()));
+  return end;
 }
 
-/// The logger's end: wait for the coordinator's RunResult, write summary.json from it.
-End finishLogger(LoggerAdapter& logger, const RunSetup& setup, Transport& t, Reader<RunResult>& results,
-                 ControlWatch& control, detail::Heartbeat& hb, const NodeProcessOptions& o, End end) {
-  logger.node.close();
-  RunOutcome outcome;
-  outcome.mode = "distributed";
-  bool have = false;
-  std::optional<std::uint64_t> failed_step;  // from the coordinator's result, when aborted
+/// Steps the node until the run ends (the logger: until it recorded every step).
+End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fault) {
+  End end = End::kNone;
+  auto next_check = Clock::now();
+  auto next_report = Clock::now();
+  bool finished = false;
+  while (end == End::kNone) {
+    if (!finished) {
+      if (!node.poll()) node.waitForInput(20ms);
+      p.heartbeat.setStep(node.step());
+      detail::maybeInjectFault(fault, node.step());  // tests only (ROVERCOSIM_FAULT)
+      p.control.noteStep(node.step());
+      if (node.failed()) {
+        p.heartbeat.setState(NodeState::kFailed, encodeNodeReport(node.report()));
+        return End::kFailed;
+      }
+      if (node.finished()) {
+        finished = true;
+        p.heartbeat.setState(NodeState::kDone, encodeNodeReport(node.report()));
+        if (node.role() == Role::kLogger) return End::kNone;  // on to the result
+      }
+    } else {
+      p.control.wait(50ms);
+    }
+    const auto now = Clock::now();
+    if (now >= next_check) {
+      next_check = now + 20ms;
+      end = p.control.check();
+      if (now >= next_report) {  // fresh counters for the coordinator (rejections, late commands)
+        next_report = now + 100ms;
+        p.heartbeat.setReport(encodeNodeReport(node.report()));
+      }
+    }
+  }
+  return end;
+}
+
+/// The coordinator's RunResult, waited for as the way the recording ended allows. Fills
+/// `outcome` and `failed_step` from it; false when none came.
+bool waitForResult(Process& p, transport::Reader<RunResult>& results, std::uint64_t run_id, End& end,
+                   runtime::RunOutcome& outcome, std::optional<std::uint64_t>& failed_step) {
   // Completed recording: wait as long as the coordinator lives. Aborted: the result is
   // published just before the abort command, a short wait is enough. Coordinator lost or a
-  // signal: no result is coming, write at once (the launcher kills us soon after SIGTERM).
+  // signal: no result is coming (the launcher kills us soon after SIGTERM).
   const bool result_may_come = end == End::kNone || end == End::kAbort || end == End::kStop;
   auto deadline = Clock::now() + (end == End::kNone ? 24h : result_may_come ? 1s : 0s);
   RunResult r;
-  while (!have && Clock::now() < deadline) {
+  while (Clock::now() < deadline) {
     if (end == End::kNone) {
-      end = control.check();
-      if (end == End::kCoordinatorLost || end == End::kSignal) break;
+      end = p.control.check();
+      if (end == End::kCoordinatorLost || end == End::kSignal) return false;
       if (end != End::kNone) deadline = std::min(deadline, Clock::now() + 1s);
     }
     results.waitForData(50ms);
     while (results.take(r)) {
-      if (r.run_id != setup.run_id) continue;
+      if (r.run_id != run_id) continue;
       try {
         outcomeFromJson(r.summary_json, outcome);
         const nlohmann::json extra = nlohmann::json::parse(r.summary_json, nullptr, false);
         if (extra.is_object() && extra.contains("failed_step") && extra["failed_step"].is_number_unsigned()) {
           failed_step = extra["failed_step"].get<std::uint64_t>();
         }
-        have = true;
+        return true;
       } catch (const std::invalid_argument& e) {
         std::cerr << "logger: " << e.what() << '\n';
       }
     }
   }
-  if (!have) {  // no result: say what we know
+  return false;
+}
+
+/// The logger's end: the coordinator's result, summary.json from it, the plots.
+End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator& summary, const RunSetup& setup,
+                 transport::Reader<RunResult>& results, End end) {
+  logger.close();
+  runtime::RunOutcome outcome;
+  outcome.mode = "distributed";
+  std::optional<std::uint64_t> failed_step;  // from the coordinator's result, when aborted
+  if (!waitForResult(p, results, setup.run_id, end, outcome, failed_step)) {  // no result: say what we know
     outcome.completed = false;
-    outcome.steps = logger.node.stepsRecorded();
+    outcome.steps = logger.step();
     outcome.failed_node = end == End::kCoordinatorLost ? "coordinator" : "";
-    outcome.reason = !control.reason().empty() ? control.reason()
+    outcome.reason = !p.control.reason().empty() ? p.control.reason()
                    : end == End::kSignal ? "logger interrupted by a signal"
                                          : "no run result from the coordinator";
-    outcome.vendors = t.vendor();
-    const NodeReport mine = logger.report();
-    outcome.rejected_samples = mine.rejected;
-    outcome.first_rejections = mine.first_rejections;
+    outcome.vendors = p.transport->vendor();
+    runtime::addReport(outcome, logger.report());
   }
-  outcome.summary = logger.node.summary();
-  nlohmann::json summary = summaryJson(setup, outcome);
+  outcome.summary = summary.finish();
   // Without the coordinator's word, the step of the failure is where it was last heard from.
-  if (!outcome.completed) summary["failed_step"] = failed_step.value_or(control.stepAtCoordinatorSeen());
-  writeJsonFile(std::filesystem::path(o.out_dir) / "summary.json", summary);
-  NodeReport rep = logger.report();
+  const auto report = runtime::runReport(setup, outcome, failed_step.value_or(p.control.stepAtCoordinatorSeen()));
+  runtime::writeJsonAtomic((std::filesystem::path(p.options.out_dir) / runtime::kSummaryFileName).string(), report);
+  runtime::NodeReport rep = logger.report();
   rep.summary_written = true;
-  hb.setState(outcome.completed ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(rep));
+  p.heartbeat.setState(outcome.completed ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(rep));
   if (outcome.completed) {
-    RecorderOptions rec;
-    rec.csv = o.csv;
+    runtime::RecorderOptions rec;
+    rec.csv = p.options.csv;
     rec.vendors = outcome.vendors;
     rec.mode = "distributed";
-    writeRunOutputs(setup, o.out_dir, rec);
+    runtime::writeRunOutputs(setup, p.options.out_dir, rec);
   }
+  // Keep the process (and its readers) until the coordinator says so, briefly.
+  if (end == End::kNone) end = p.control.waitFor(2s);
   return end;
 }
 
-template <class Adapter>
-int runRole(const NodeProcessOptions& o, Transport& t, const RunSetup& setup, ControlWatch& control,
-            detail::Heartbeat& hb, Reader<RunResult>* results, std::optional<detail::FaultParams> fault) {
-  Adapter a(setup, t, o);
-  // Ready once every step endpoint sees its peers from this side too (README of transport:
-  // a volatile sample written before the remote reader matched is lost).
-  End end = End::kNone;
-  while (!a.node.matched() || control.controlWriters() == 0) {
-    end = control.check();
-    if (end != End::kNone && end != End::kCoordinatorLost) break;
-    if (end == End::kCoordinatorLost) end = End::kNone;  // still starting: the coordinator may come later
-    std::this_thread::sleep_for(5ms);
+/// A node other than the logger after its loop: report how it ended.
+int finishNode(Process& p, StepNode& node, End end) {
+  const std::string role = messages::roleName(node.role());
+  if (end == End::kFailed) {
+    std::cerr << role << ": " << node.report().error << '\n';
+    // Stay until the coordinator reacts, so it reads our reason rather than a silence.
+    p.control.waitFor(3s);
+    return 1;
   }
-  if (end == End::kNone) hb.setState(NodeState::kReady, encodeNodeReport(a.report()));
-  control.setRunId(setup.run_id);  // coordinator timeout counts from here
-  while (end == End::kNone && !control.started()) {
-    control.wait(50ms);
-    end = control.check();
-  }
-  if (end == End::kNone) hb.setState(NodeState::kRunning, encodeNodeReport(a.report()));
+  p.heartbeat.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(node.report()));
+  if (end == End::kCoordinatorLost) std::cerr << role << ": coordinator lost, stopping\n";
+  return end == End::kStop ? 0 : 1;
+}
 
-  auto next_check = Clock::now();
-  auto next_report = Clock::now();
-  bool finished = false;
-  while (end == End::kNone) {
-    if (!finished) {
-      if (!a.node.poll()) a.node.waitForInput(20ms);
-      hb.setStep(a.step());
-      detail::maybeInjectFault(fault, a.step());  // tests only (ROVERCOSIM_FAULT)
-      control.noteStep(a.step());
-      if (a.failed()) {
-        hb.setState(NodeState::kFailed, encodeNodeReport(a.report()));
-        end = End::kFailed;
-        break;
-      }
-      if (a.finished()) {
-        finished = true;
-        hb.setState(NodeState::kDone, encodeNodeReport(a.report()));
-        if constexpr (std::is_same_v<Adapter, LoggerAdapter>) break;  // on to the result
-      }
-    } else {
-      control.wait(50ms);
-    }
-    const auto now = Clock::now();
-    if (now >= next_check) {
-      next_check = now + 20ms;
-      end = control.check();
-      if (now >= next_report) {  // fresh counters for the coordinator (rejections, late commands)
-        next_report = now + 100ms;
-        hb.setReport(encodeNodeReport(a.report()));
-      }
-    }
+int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* results,
+            std::optional<detail::FaultParams> fault) {
+  const NodeProcessOptions& o = p.options;
+  runtime::NodeOptions node_options;
+  node_options.realtime = o.realtime;
+  node_options.answer_delay = o.answer_delay;
+  const logger::SummaryAccumulator* summary = nullptr;
+  if (o.role == Role::kLogger) {
+    std::filesystem::create_directories(o.out_dir);
+    auto acc = std::make_unique<logger::SummaryAccumulator>(setup.summary);
+    summary = acc.get();
+    node_options.sinks.push_back(std::move(acc));
+    runtime::RecorderOptions rec;
+    rec.csv = o.csv;
+    rec.vendors = p.transport->vendor();
+    rec.mode = "distributed";
+    for (auto& sink : runtime::makeRecorders(setup, o.out_dir, rec)) node_options.sinks.push_back(std::move(sink));
   }
-  if constexpr (std::is_same_v<Adapter, LoggerAdapter>) {
-    end = finishLogger(a, setup, t, *results, control, hb, o, end);
-    // Keep the process (and its readers) until the coordinator says so, briefly.
-    for (auto until = Clock::now() + 2s; end == End::kNone && Clock::now() < until;) {
-      control.wait(50ms);
-      end = control.check();
-    }
-    return end == End::kStop ? 0 : 1;
-  } else {
-    if (end == End::kFailed) {
-      std::cerr << roleName(o.role) << ": " << a.error() << '\n';
-      // Stay until the coordinator reacts, so it reads our reason rather than a silence.
-      for (auto until = Clock::now() + 3s; Clock::now() < until && control.check() == End::kNone;) control.wait(50ms);
-      return 1;
-    }
-    hb.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(a.report()));
-    if (end == End::kCoordinatorLost) std::cerr << roleName(o.role) << ": coordinator lost, stopping\n";
-    return end == End::kStop ? 0 : 1;
-  }
+  const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
+  End end = waitForStart(p, *node, setup.run_id);
+  if (end == End::kNone) end = stepLoop(p, *node, fault);
+  if (o.role != Role::kLogger) return finishNode(p, *node, end);
+  end = finishLogger(p, *node, *summary, setup, *results, end);
+  return end == End::kStop ? 0 : 1;
 }
 
 }  // namespace
@@ -330,52 +328,30 @@ void installStopHandlers() {
 int runNodeProcess(const NodeProcessOptions& o) {
   if (o.role == Role::kCoordinator) throw std::invalid_argument("role = \"coordinator\": use runCoordinator");
   installStopHandlers();
-  const std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
-  auto t = transport::makeTransport(o.vendor, o.domain_id);
-  auto config_reader = t->reader<RunConfig>();
-  std::unique_ptr<Reader<RunResult>> results;
-  if (o.role == Role::kLogger) results = t->reader<RunResult>();
-  ControlWatch control(*t, o.coordinator_timeout_s);
-  detail::Heartbeat hb(*t, o.role);
+  std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
+  Process p(o);
+  auto config_reader = p.transport->reader<RunConfig>();
+  std::unique_ptr<transport::Reader<RunResult>> results;
+  if (o.role == Role::kLogger) results = p.transport->reader<RunResult>();
 
   const std::optional<RunConfig> config = waitForConfig(*config_reader);
   if (!config) return 1;
   RunSetup setup;
   try {
-    setup = setupFromScenarioJson(config->scenario_json, "scenario");
-    setup.run_id = config->run_id;
-    if (setup.total_steps != config->total_steps) {
-      throw std::invalid_argument("RunConfig.total_steps = " + std::to_string(config->total_steps) +
-                                  " but the scenario gives " + std::to_string(setup.total_steps));
-    }
+    setup = setupOf(*config);
   } catch (const std::exception& e) {
-    NodeReport r;
-    r.error = std::string("bad run configuration: ") + e.what();
-    hb.setRunId(config->run_id);
-    hb.setState(NodeState::kFailed, encodeNodeReport(r));
-    std::cerr << roleName(o.role) << ": " << r.error << '\n';
-    std::this_thread::sleep_for(1500ms);  // let the coordinator read it
+    p.heartbeat.setRunId(config->run_id);
+    p.fail(std::string("bad run configuration: ") + e.what());
     return 1;
   }
-  hb.setRunId(setup.run_id);
-  control.setRunId(setup.run_id);
+  p.heartbeat.setRunId(setup.run_id);
+  p.control.setRunId(setup.run_id);
   try {
-    switch (o.role) {
-      case Role::kPlant: return runRole<PlantAdapter>(o, *t, setup, control, hb, nullptr, fault);
-      case Role::kTerrain: return runRole<TerrainAdapter>(o, *t, setup, control, hb, nullptr, fault);
-      case Role::kController: return runRole<ControllerAdapter>(o, *t, setup, control, hb, nullptr, fault);
-      case Role::kLogger: return runRole<LoggerAdapter>(o, *t, setup, control, hb, results.get(), fault);
-      case Role::kCoordinator: break;
-    }
+    return runRole(p, setup, results.get(), fault);
   } catch (const std::exception& e) {
-    // Say why before going: the coordinator names us with this text instead of a silence.
-    NodeReport r;
-    r.error = e.what();
-    hb.setState(NodeState::kFailed, encodeNodeReport(r));
-    std::cerr << roleName(o.role) << ": " << e.what() << '\n';
-    std::this_thread::sleep_for(1500ms);
+    p.fail(e.what());  // the coordinator names us with this text instead of a silence
   }
   return 1;
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::distributed

@@ -1,15 +1,15 @@
-// Role names, node reports and coordinator outcomes as JSON (the text fields of the status and
-// result topics).
+#include "rovercosim/distributed/reports.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
 
-#include "rovercosim/services/coordinator.hpp"
-
-namespace rovercosim::services {
+namespace rovercosim::distributed {
 namespace {
 
-constexpr const char* kRoleNames[] = {"coordinator", "plant", "terrain", "controller", "logger"};
+using runtime::NodeReport;
+using runtime::Rejection;
+using runtime::RunOutcome;
 
 nlohmann::json rejectionsJson(const std::vector<Rejection>& rejections) {
   nlohmann::json a = nlohmann::json::array();
@@ -27,19 +27,6 @@ std::vector<Rejection> rejectionsFrom(const nlohmann::json& a) {
 }
 
 }  // namespace
-
-std::string roleName(Role role) {
-  const auto i = static_cast<std::size_t>(role);
-  return i < std::size(kRoleNames) ? kRoleNames[i] : "role#" + std::to_string(i);
-}
-
-Role roleFromName(std::string_view name, std::string_view field) {
-  for (std::size_t i = 0; i < std::size(kRoleNames); ++i) {
-    if (name == kRoleNames[i]) return static_cast<Role>(i);
-  }
-  throw std::invalid_argument(std::string(field) + " = \"" + std::string(name) +
-                              "\", allowed: coordinator, plant, terrain, controller, logger");
-}
 
 std::string encodeNodeReport(const NodeReport& r) {
   nlohmann::json j{{"rejected", r.rejected},
@@ -107,4 +94,4 @@ void outcomeFromJson(const std::string& text, RunOutcome& o) {
   }
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::distributed

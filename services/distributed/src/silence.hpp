@@ -1,4 +1,4 @@
-// Which silent node the coordinator blames (internal to services/distributed). Pure and small so
+// Which silent node the coordinator blames (internal to the distributed library). Pure and small so
 // that the rule is unit-tested without DDS (tests/faults/fault_params_test.cpp).
 //
 // One dead node can silence others for a while: a Fast DDS process killed inside a
@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-namespace rovercosim::services::detail {
+namespace rovercosim::distributed::detail {
 
 class SilenceJudge {
  public:
@@ -54,4 +54,4 @@ class SilenceJudge {
   double shared_since_s_ = 0.0;  ///< when it was first seen
 };
 
-}  // namespace rovercosim::services::detail
+}  // namespace rovercosim::distributed::detail

@@ -1,26 +1,17 @@
-#include "rovercosim/services/recorders.hpp"
+#include "rovercosim/runtime/recorders.hpp"
 
 #include <filesystem>
 #include <iostream>
 
+#include "rovercosim/logger/columns.hpp"
+#include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/logger/plots.hpp"
 #include "rovercosim/logger/telemetry.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 namespace {
 
 namespace fs = std::filesystem;
-
-// StepSink face of the logger's MCAP recorder (logger/ does not depend on the runtime).
-class McapSink final : public StepSink {
- public:
-  McapSink(const std::string& path, const logger::RunHeaderInfo& header) : recorder_(path, header) {}
-  void onStep(const logger::StepRecord& record) override { recorder_.onStep(record); }
-  void close() override { recorder_.close(); }
-
- private:
-  logger::McapRecorder recorder_;
-};
 
 logger::RunHeaderInfo headerOf(const RunSetup& setup, const RecorderOptions& options) {
   logger::RunHeaderInfo h;
@@ -36,13 +27,13 @@ logger::RunHeaderInfo headerOf(const RunSetup& setup, const RecorderOptions& opt
 
 }  // namespace
 
-std::vector<std::unique_ptr<StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
-                                                     const RecorderOptions& options) {
-  std::vector<std::unique_ptr<StepSink>> sinks;
-  if (options.csv) sinks.push_back(makeCsvSink((fs::path(out_dir) / "timeseries.csv").string()));
+std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
+                                                             const RecorderOptions& options) {
+  std::vector<std::unique_ptr<logger::StepSink>> sinks;
+  if (options.csv) sinks.push_back(std::make_unique<logger::CsvRecorder>((fs::path(out_dir) / kTimeseriesFileName).string()));
   if (options.mcap) {
-    sinks.push_back(std::make_unique<McapSink>((fs::path(out_dir) / kTelemetryFileName).string(),
-                                               headerOf(setup, options)));
+    sinks.push_back(std::make_unique<logger::McapRecorder>((fs::path(out_dir) / kTelemetryFileName).string(),
+                                                           headerOf(setup, options)));
   }
   return sinks;
 }
@@ -76,4 +67,4 @@ void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const Re
   }
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

@@ -1,4 +1,4 @@
-#include "rovercosim/services/run_setup.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <unistd.h>
 
 #include "rovercosim/controller/polynomial.hpp"
-#include "rovercosim/services/json_schema.hpp"
-#include "rovercosim/services/soil_loader.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
+#include "rovercosim/runtime/soil_loader.hpp"
 #include "scenario.pb.h"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -26,18 +26,136 @@ plant::MassConfig massConfig(const std::string& name) {
 // F_D(F_n) quadratics for the front, middle and rear wheel groups (passes 1, 2, 3 on the same
 // track when multipass is on), fitted from the run's own terrain model at the design slip.
 std::vector<std::vector<double>> fitGroupCurves(const terrain::TerrainParams& t, double slip) {
+  std::vector<double> loads;
+  for (double w = 100.0; w <= 450.0 + 1e-9; w += 25.0) loads.push_back(w);
   std::vector<std::vector<double>> curves;
   for (int pass = 0; pass < 3; ++pass) {
-    const terrain::SoilParams soil =
-        t.multipass_enabled ? terrain::soilAfterPasses(t.soil, t.multipass, pass, slip) : t.soil;
-    std::vector<double> fn, fd;
-    for (double w = 100.0; w <= 450.0 + 1e-9; w += 25.0) {
-      fn.push_back(w);
-      fd.push_back(terrain::solveQuasiStatic(soil, t.wheel, t.contact, w, slip).drawbar_pull_N);
+    std::vector<double> fd;
+    for (const auto& q : terrain::quasiStaticCurve(t.soil, t.multipass, t.multipass_enabled ? pass : 0, t.wheel,
+                                                   t.contact, slip, loads)) {
+      fd.push_back(q.drawbar_pull_N);
     }
-    curves.push_back(controller::fitPolynomial(fn, fd, 2));
+    curves.push_back(controller::fitPolynomial(loads, fd, 2));
   }
   return curves;
+}
+
+/// Runs `validate` and prefixes what it throws with `where` (the scenario key it concerns).
+template <class Validate> void validated(const std::string& where, Validate&& validate) {
+  try {
+    validate();
+  } catch (const SchemaError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw SchemaError(where + e.what());
+  }
+}
+
+terrain::TerrainParams terrainParams(const scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
+  terrain::TerrainParams t;
+  scenario::SoilChoice choice = sc.soil();
+  if (!choice.file().empty() && std::filesystem::path(choice.file()).is_relative()) {
+    choice.set_file((std::filesystem::path(base_dir) / choice.file()).string());
+  }
+  if (choice.builtin().empty() && choice.file().empty() && !choice.has_custom()) choice.set_builtin("A");
+  validated(label + ".soil: ", [&] { t.soil = soilFromChoice(choice, label + ".soil"); });
+  t.wheel = {0.175, 0.15};
+  t.contact.c1 = sc.contact().c1();
+  t.contact.c2 = sc.contact().c2();
+  t.contact.rebound_ratio = sc.contact().rebound_ratio();
+  t.contact.sinkage_damping_Ns_m = sc.contact().sinkage_damping_ns_m();
+  t.contact.quadrature_points = sc.contact().quadrature_points();
+  t.slip_velocity_floor_m_s = sc.contact().slip_velocity_floor_m_s();
+  t.multipass_enabled = !sc.multipass().has_enabled() || sc.multipass().enabled();
+  t.multipass.k1 = sc.multipass().k1();
+  t.multipass.k2 = sc.multipass().k2();
+  t.multipass.k3 = sc.multipass().k3();
+  t.cell_size_m = sc.multipass().cell_size_m();
+  validated(label + ".", [&] { t.validate(); });
+  return t;
+}
+
+void applyGeometry(const scenario::RoverGeometry& g, plant::RoverParams& r) {
+  const auto set = [](bool has, double value, double& field) {
+    if (has) field = value;
+  };
+  set(g.has_front_wheel_x_m(), g.front_wheel_x_m(), r.front_wheel_x_m);
+  set(g.has_middle_wheel_x_m(), g.middle_wheel_x_m(), r.middle_wheel_x_m);
+  set(g.has_rear_wheel_x_m(), g.rear_wheel_x_m(), r.rear_wheel_x_m);
+  set(g.has_side_pivot_x_m(), g.side_pivot_x_m(), r.side_pivot_x_m);
+  set(g.has_side_pivot_height_m(), g.side_pivot_height_m(), r.side_pivot_height_m);
+  set(g.has_rear_pivot_height_m(), g.rear_pivot_height_m(), r.rear_pivot_height_m);
+  set(g.has_com_x_m(), g.com_x_m(), r.com_x_m);
+  set(g.has_com_height_m(), g.com_height_m(), r.com_height_m);
+  set(g.has_front_attachment_x_m(), g.front_attachment_x_m(), r.front_attachment_x_m);
+  set(g.has_front_attachment_height_m(), g.front_attachment_height_m(), r.front_attachment_height_m);
+  set(g.has_side_bogie_com_x_m(), g.side_bogie_com_x_m(), r.side_bogie_com_x_m);
+  if (g.has_front_attachment_mount()) {
+    r.front_attachment_mount =
+        g.front_attachment_mount() == "side-bogies" ? plant::FrontMount::kSideBogies : plant::FrontMount::kBody;
+  }
+}
+
+plant::PlantParams plantParams(const scenario::Scenario& sc, const std::string& label) {
+  plant::PlantParams p;
+  p.slope_rad = sc.slope_deg() * kDeg;
+  p.rover.mass_config = massConfig(sc.rover().mass_config());
+  p.rover.movable_mass_kg = sc.rover().movable_mass_kg();
+  if (sc.rover().has_body_mass_kg()) {
+    throw SchemaError(label + ".rover.body_mass_kg: not supported yet (set movable_mass_kg)");
+  }
+  p.rover.payload_initial_x_m = sc.rover().payload_position_m();
+  applyGeometry(sc.rover().geometry(), p.rover);
+  p.motor.torque_limit_Nm = sc.rover().wheel_torque_limit_nm();
+  p.bogie.torque_limit_Nm = sc.rover().bogie_torque_limit_nm();
+  p.bogie.time_constant_s = sc.rover().bogie_actuator_lag_s();
+  p.winch.enabled = sc.winch().enabled();
+  p.winch.speed_m_s = sc.winch().speed_m_s();
+  p.noise.enabled = sc.sensors().force_sigma_n() > 0.0 || sc.sensors().force_bias_n() != 0.0;
+  p.noise.seed = sc.sensors().seed();
+  p.noise.force_std_N = sc.sensors().force_sigma_n();
+  p.noise.force_bias_N = sc.sensors().force_bias_n();
+  validated(label + ".rover: ", [&] { p.validate(); });
+  return p;
+}
+
+/// Controller parameters; the optimal controller's curves come from the run's own terrain.
+void controllerParams(const scenario::Scenario& sc, const std::string& label, RunSetup& s) {
+  const auto& c = sc.controller();
+  s.external_controller = c.mode() == "external";
+  s.command_timeout_s = c.command_timeout_s();
+  controller::ControllerParams& cp = s.controller;
+  cp.mode = s.external_controller ? "passive" : c.mode();
+  cp.step_s = s.dt_s;
+  cp.wheel_speed_rad_s = sc.rover().wheel_speed_rad_s();
+  cp.torque_limit_Nm = c.torque_limit_nm();
+  cp.torque_rate_limit_Nm_s = c.rate_limit_nm_s();
+  cp.payload_position_m = sc.rover().payload_position_m();
+  cp.feedback.kp_Nm_per_N = c.kp_nm_per_n();
+  cp.feedback.ki_Nm_per_N_s = c.ki_nm_per_ns();
+  for (const auto& step : c.schedule()) cp.schedule.push_back({step.time_s(), step.torque_nm()});
+  if (cp.mode == "optimal") {
+    const plant::PlantParams& p = s.plant;
+    const double rolling = 0.175 * cp.wheel_speed_rad_s;
+    const double slip = p.winch.enabled && rolling > 0.0 ? 1.0 - p.winch.speed_m_s / rolling : 0.5;
+    cp.optimal.drawbar_pull_curves = fitGroupCurves(s.terrain, slip);
+    cp.optimal.total_load_N = p.rover.total_mass_kg * p.gravity_m_s2 * std::cos(p.slope_rad);
+  }
+  validated(label + ".", [&] { controller::validateControllerParams(cp); });
+}
+
+/// Steady-state window: by default the last 40 % of the driving time.
+logger::SummaryConfig summaryConfig(const scenario::Scenario& sc, const std::string& label, const RunSetup& s) {
+  logger::SummaryConfig c;
+  c.dt_s = s.dt_s;
+  c.wheel_radius_m = s.terrain.wheel.radius_m;
+  c.steady_end_s = sc.steady_state().has_end_s() ? sc.steady_state().end_s() : s.duration_s;
+  c.steady_start_s = sc.steady_state().has_start_s() ? sc.steady_state().start_s()
+                                                     : s.duration_s - 0.4 * (s.duration_s - s.settle_s);
+  if (!(c.steady_start_s < c.steady_end_s)) {
+    throw SchemaError(label + ".steady_state: start_s must be smaller than end_s");
+  }
+  return c;
 }
 
 }  // namespace
@@ -57,117 +175,10 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
                       " must be smaller than duration_s = " + std::to_string(s.duration_s));
   }
   s.total_steps = static_cast<std::uint64_t>(std::llround(s.duration_s / s.dt_s));
-
-  // Terrain.
-  scenario::SoilChoice choice = sc.soil();
-  if (!choice.file().empty() && std::filesystem::path(choice.file()).is_relative()) {
-    choice.set_file((std::filesystem::path(base_dir) / choice.file()).string());
-  }
-  if (choice.builtin().empty() && choice.file().empty() && !choice.has_custom()) choice.set_builtin("A");
-  try {
-    s.terrain.soil = soilFromChoice(choice, label + ".soil");
-  } catch (const SchemaError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw SchemaError(label + ".soil: " + e.what());
-  }
-  s.terrain.wheel = {0.175, 0.15};
-  s.terrain.contact.c1 = sc.contact().c1();
-  s.terrain.contact.c2 = sc.contact().c2();
-  s.terrain.contact.rebound_ratio = sc.contact().rebound_ratio();
-  s.terrain.contact.sinkage_damping_Ns_m = sc.contact().sinkage_damping_ns_m();
-  s.terrain.contact.quadrature_points = sc.contact().quadrature_points();
-  s.terrain.slip_velocity_floor_m_s = sc.contact().slip_velocity_floor_m_s();
-  s.terrain.multipass_enabled = !sc.multipass().has_enabled() || sc.multipass().enabled();
-  s.terrain.multipass.k1 = sc.multipass().k1();
-  s.terrain.multipass.k2 = sc.multipass().k2();
-  s.terrain.multipass.k3 = sc.multipass().k3();
-  s.terrain.cell_size_m = sc.multipass().cell_size_m();
-  try {
-    s.terrain.validate();
-  } catch (const std::invalid_argument& e) {
-    throw SchemaError(label + "." + e.what());
-  }
-
-  // Plant.
-  plant::PlantParams& p = s.plant;
-  p.slope_rad = sc.slope_deg() * kDeg;
-  p.rover.mass_config = massConfig(sc.rover().mass_config());
-  p.rover.movable_mass_kg = sc.rover().movable_mass_kg();
-  if (sc.rover().has_body_mass_kg()) {
-    throw SchemaError(label + ".rover.body_mass_kg: not supported yet (set movable_mass_kg)");
-  }
-  p.rover.payload_initial_x_m = sc.rover().payload_position_m();
-  const auto& g = sc.rover().geometry();
-  const auto set = [](bool has, double value, double& field) {
-    if (has) field = value;
-  };
-  set(g.has_front_wheel_x_m(), g.front_wheel_x_m(), p.rover.front_wheel_x_m);
-  set(g.has_middle_wheel_x_m(), g.middle_wheel_x_m(), p.rover.middle_wheel_x_m);
-  set(g.has_rear_wheel_x_m(), g.rear_wheel_x_m(), p.rover.rear_wheel_x_m);
-  set(g.has_side_pivot_x_m(), g.side_pivot_x_m(), p.rover.side_pivot_x_m);
-  set(g.has_side_pivot_height_m(), g.side_pivot_height_m(), p.rover.side_pivot_height_m);
-  set(g.has_rear_pivot_height_m(), g.rear_pivot_height_m(), p.rover.rear_pivot_height_m);
-  set(g.has_com_x_m(), g.com_x_m(), p.rover.com_x_m);
-  set(g.has_com_height_m(), g.com_height_m(), p.rover.com_height_m);
-  set(g.has_front_attachment_x_m(), g.front_attachment_x_m(), p.rover.front_attachment_x_m);
-  set(g.has_front_attachment_height_m(), g.front_attachment_height_m(), p.rover.front_attachment_height_m);
-  set(g.has_side_bogie_com_x_m(), g.side_bogie_com_x_m(), p.rover.side_bogie_com_x_m);
-  if (g.has_front_attachment_mount()) {
-    p.rover.front_attachment_mount =
-        g.front_attachment_mount() == "side-bogies" ? plant::FrontMount::kSideBogies : plant::FrontMount::kBody;
-  }
-  p.motor.torque_limit_Nm = sc.rover().wheel_torque_limit_nm();
-  p.bogie.torque_limit_Nm = sc.rover().bogie_torque_limit_nm();
-  p.bogie.time_constant_s = sc.rover().bogie_actuator_lag_s();
-  p.winch.enabled = sc.winch().enabled();
-  p.winch.speed_m_s = sc.winch().speed_m_s();
-  p.noise.enabled = sc.sensors().force_sigma_n() > 0.0 || sc.sensors().force_bias_n() != 0.0;
-  p.noise.seed = sc.sensors().seed();
-  p.noise.force_std_N = sc.sensors().force_sigma_n();
-  p.noise.force_bias_N = sc.sensors().force_bias_n();
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw SchemaError(label + ".rover: " + e.what());
-  }
-
-  // Controller.
-  const auto& c = sc.controller();
-  s.external_controller = c.mode() == "external";
-  s.command_timeout_s = c.command_timeout_s();
-  controller::ControllerParams& cp = s.controller;
-  cp.mode = s.external_controller ? "passive" : c.mode();
-  cp.step_s = s.dt_s;
-  cp.wheel_speed_rad_s = sc.rover().wheel_speed_rad_s();
-  cp.torque_limit_Nm = c.torque_limit_nm();
-  cp.torque_rate_limit_Nm_s = c.rate_limit_nm_s();
-  cp.payload_position_m = sc.rover().payload_position_m();
-  cp.feedback.kp_Nm_per_N = c.kp_nm_per_n();
-  cp.feedback.ki_Nm_per_N_s = c.ki_nm_per_ns();
-  for (const auto& step : c.schedule()) cp.schedule.push_back({step.time_s(), step.torque_nm()});
-  if (cp.mode == "optimal") {
-    const double rolling = 0.175 * cp.wheel_speed_rad_s;
-    const double slip = p.winch.enabled && rolling > 0.0 ? 1.0 - p.winch.speed_m_s / rolling : 0.5;
-    cp.optimal.drawbar_pull_curves = fitGroupCurves(s.terrain, slip);
-    cp.optimal.total_load_N = p.rover.total_mass_kg * p.gravity_m_s2 * std::cos(p.slope_rad);
-  }
-  try {
-    controller::validateControllerParams(cp);
-  } catch (const std::invalid_argument& e) {
-    throw SchemaError(label + "." + e.what());
-  }
-
-  // Steady-state window: by default the last 40 % of the driving time.
-  s.summary.dt_s = s.dt_s;
-  s.summary.wheel_radius_m = s.terrain.wheel.radius_m;
-  s.summary.steady_end_s = sc.steady_state().has_end_s() ? sc.steady_state().end_s() : s.duration_s;
-  s.summary.steady_start_s = sc.steady_state().has_start_s()
-                                 ? sc.steady_state().start_s()
-                                 : s.duration_s - 0.4 * (s.duration_s - s.settle_s);
-  if (!(s.summary.steady_start_s < s.summary.steady_end_s)) {
-    throw SchemaError(label + ".steady_state: start_s must be smaller than end_s");
-  }
+  s.terrain = terrainParams(sc, label, base_dir);
+  s.plant = plantParams(sc, label);
+  controllerParams(sc, label, s);
+  s.summary = summaryConfig(sc, label, s);
   return s;
 }
 
@@ -186,4 +197,4 @@ std::uint64_t makeRunId() {
   return x == 0 ? 1 : x;
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

@@ -1,4 +1,4 @@
-#include "rovercosim/services/json_schema.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
 
 #include <google/protobuf/descriptor.h>
 
@@ -9,7 +9,7 @@
 
 #include "options.pb.h"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 namespace {
 
 namespace pb = google::protobuf;
@@ -265,4 +265,4 @@ std::string readTextFile(const std::string& path) {
   return s.str();
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

@@ -1,12 +1,12 @@
-#include "rovercosim/services/soil_loader.hpp"
+#include "rovercosim/runtime/soil_loader.hpp"
 
 #include <filesystem>
 #include <numbers>
 
-#include "rovercosim/services/json_schema.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
 #include "scenario.pb.h"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 terrain::SoilParams soilFromMessage(const scenario::Soil& soil, const std::string& fallback_name) {
   terrain::SoilParams p;
@@ -43,4 +43,4 @@ terrain::SoilParams soilFromChoice(const scenario::SoilChoice& choice, const std
   return soilFromMessage(choice.custom(), "custom");
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

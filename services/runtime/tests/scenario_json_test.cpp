@@ -1,12 +1,12 @@
 // Schema-driven JSON loading: every kind of bad input names its key.
 #include <gtest/gtest.h>
 
-#include "rovercosim/services/json_schema.hpp"
-#include "rovercosim/services/soil_loader.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
+#include "rovercosim/runtime/soil_loader.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 #include "scenario.pb.h"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 namespace {
 
 std::string errorOf(const std::string& text) {
@@ -63,4 +63,4 @@ TEST(SoilLoader, BuiltinCustomAndUnknown) {
 }
 
 }  // namespace
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

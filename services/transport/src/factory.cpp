@@ -30,17 +30,18 @@ DdsOptions ddsOptionsFromEnvironment() {
   return options;
 }
 
-void validateDomainId(int domain_id) {
-  if (domain_id < 0 || domain_id > 232) {
-    throw std::invalid_argument("domain_id = " + std::to_string(domain_id) + ", allowed range [0, 232]");
+void validateDomainId(int domain_id, std::string_view field) {
+  if (domain_id < 0 || domain_id > kMaxDomainId) {
+    throw std::invalid_argument(std::string(field) + " = " + std::to_string(domain_id) + ", allowed range [0, " +
+                                std::to_string(kMaxDomainId) + "]");
   }
 }
 
-std::unique_ptr<services::Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus) {
+std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus) {
   return std::make_unique<MemoryTransport>(std::move(bus));
 }
 
-std::unique_ptr<services::Transport> makeTransport(std::string_view vendor, int domain_id,
+std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
                                                    std::shared_ptr<MemoryBus> bus, DdsOptions options) {
   if (vendor == "fastdds") return std::make_unique<FastDdsTransport>(domain_id, options);
   if (vendor == "cyclonedds") return std::make_unique<CycloneDdsTransport>(domain_id, options);
@@ -52,7 +53,7 @@ std::unique_ptr<services::Transport> makeTransport(std::string_view vendor, int 
                               "\", allowed: \"fastdds\", \"cyclonedds\" or \"memory\"");
 }
 
-std::unique_ptr<services::Transport> makeTransport(std::string_view vendor, int domain_id, DdsOptions options) {
+std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id, DdsOptions options) {
   return makeTransport(vendor, domain_id, nullptr, options);
 }
 

@@ -1,6 +1,6 @@
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/transport/transport.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::transport {
 
 std::string qosDescription(QosClass qos) {
   switch (qos) {
@@ -11,4 +11,4 @@ std::string qosDescription(QosClass qos) {
   return "unknown";
 }
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::transport

@@ -25,36 +25,9 @@ namespace rovercosim::transport {
 namespace {
 
 using namespace std::chrono_literals;
-using services::Reader;
-using services::Transport;
-using services::Writer;
 
-// --- Every field of every topic, written out by hand (independently of the converters' lists).
-auto fields(services::RunConfig& m) { return std::tie(m.run_id, m.scenario_json, m.total_steps, m.dt_s); }
-auto fields(services::RunControl& m) { return std::tie(m.run_id, m.command, m.step, m.reason); }
-auto fields(services::NodeStatus& m) {
-  return std::tie(m.run_id, m.role, m.node_name, m.state, m.step, m.sequence, m.vendor, m.message);
-}
-auto fields(services::WheelKinematics& m) {
-  return std::tie(m.run_id, m.step, m.time_s, m.position_x_m, m.position_y_m, m.heading_rad, m.v_lon_m_s,
-                  m.v_lat_m_s, m.omega_rad_s, m.sinkage_m, m.sinkage_rate_m_s);
-}
-auto fields(services::WheelContacts& m) {
-  return std::tie(m.run_id, m.step, m.time_s, m.force_lon_N, m.force_lat_N, m.force_normal_N,
-                  m.resisting_torque_Nm, m.slip, m.sinkage_m, m.passes, m.jacobian);
-}
-auto fields(services::SensorReadings& m) {
-  return std::tie(m.run_id, m.step, m.time_s, m.leg_normal_N, m.leg_tangential_N, m.leg_lateral_N,
-                  m.wheel_speed_rad_s, m.bogie_angle_rad, m.bogie_torque_Nm, m.body_position_m,
-                  m.body_orientation_wxyz, m.body_velocity_m_s, m.body_angular_velocity_rad_s, m.winch_tension_N,
-                  m.payload_position_m);
-}
-auto fields(services::ActuatorCommands& m) {
-  return std::tie(m.run_id, m.step, m.wheel_speed_rad_s, m.bogie_torque_Nm, m.payload_position_m);
-}
-auto fields(services::RunResult& m) {
-  return std::tie(m.run_id, m.status, m.steps, m.failed_node, m.reason, m.summary_json);
-}
+// Every field of every topic comes from the field lists (messages/topics.hpp); a member the
+// lists miss is caught by messages_tests (member count, rovercosim.idl, telemetry.proto).
 
 /// Random values: full-range integers, doubles of all magnitudes and signs, strings with
 /// quotes, braces and UTF-8 (no NUL: DDS strings are NUL-terminated).
@@ -74,10 +47,7 @@ struct Randomizer {
   template <class E> void pickEnum(E& e, int max) {
     e = static_cast<E>(std::uniform_int_distribution<int>(0, max)(rng));
   }
-  void operator()(services::Role& e) { pickEnum(e, 4); }
-  void operator()(services::NodeState& e) { pickEnum(e, 4); }
-  void operator()(services::RunCommand& e) { pickEnum(e, 3); }
-  void operator()(services::RunStatus& e) { pickEnum(e, 1); }
+  template <class E> requires std::is_enum_v<E> void operator()(E& e) { pickEnum(e, messages::EnumTraits<E>::max); }
   template <class E, std::size_t N> void operator()(std::array<E, N>& a) {
     for (auto& e : a) (*this)(e);
   }
@@ -85,20 +55,28 @@ struct Randomizer {
 
 template <class T> T randomSample(Randomizer& random, std::uint64_t run_id) {
   T sample;
-  std::apply([&](auto&... f) { (random(f), ...); }, fields(sample));
+  messages::forEachField(sample, [&](std::string_view, auto& f) { random(f); });
   sample.run_id = run_id;
   return sample;
 }
 
-void expectField(bool same, std::size_t index) { EXPECT_TRUE(same) << "field #" << index << " differs"; }
-
-/// Checks every field, reporting the index of the first one that differs.
-template <class T> void expectSame(T expected, T actual) {
-  auto a = fields(expected);
-  auto b = fields(actual);
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (expectField(std::get<I>(a) == std::get<I>(b), I), ...);
-  }(std::make_index_sequence<std::tuple_size_v<decltype(a)>>{});
+/// Checks every field, naming each one that differs.
+template <class T> void expectSame(const T& expected, const T& actual) {
+  std::vector<std::string> names;
+  messages::forEachField(expected, [&](std::string_view name, const auto&) { names.emplace_back(name); });
+  std::size_t i = 0;
+  std::vector<bool> same(names.size());
+  messages::forEachField(expected, [&](std::string_view, const auto& a) {
+    std::size_t j = 0;
+    messages::forEachField(actual, [&](std::string_view, const auto& b) {
+      if constexpr (std::is_same_v<decltype(a), decltype(b)>) {
+        if (j == i) same[i] = a == b;
+      }
+      ++j;
+    });
+    ++i;
+  });
+  for (std::size_t k = 0; k < names.size(); ++k) EXPECT_TRUE(same[k]) << "field " << names[k] << " differs";
 }
 
 /// This test process's domain id, held with a lock file for the process's life (DomainLock),
@@ -158,7 +136,7 @@ std::string pairName(const ::testing::TestParamInfo<VendorPair>& info) {
 class TransportPairTest : public ::testing::TestWithParam<VendorPair> {};
 
 template <class T> void roundTrip(Pair& pair, Randomizer& random, std::uint64_t run_id) {
-  SCOPED_TRACE(std::string(services::TopicTraits<T>::name));
+  SCOPED_TRACE(std::string(TopicTraits<T>::name));
   auto writer = pair.writer_side->writer<T>();
   auto reader = pair.reader_side->reader<T>();
   ASSERT_TRUE(waitMatched(*writer, *reader));
@@ -176,7 +154,7 @@ TEST_P(TransportPairTest, RoundTripsEveryTopicAndField) {
   Pair pair(GetParam().writer, GetParam().reader, testDomainId());
   Randomizer random{std::mt19937_64(std::hash<std::string>{}(pairName({GetParam(), 0})))};
   const std::uint64_t run_id = testRunId();
-#define ROUND_TRIP(Type) roundTrip<services::Type>(pair, random, run_id);
+#define ROUND_TRIP(Type) roundTrip<messages::Type>(pair, random, run_id);
   ROVERCOSIM_FOR_EACH_TOPIC(ROUND_TRIP)
 #undef ROUND_TRIP
 }
@@ -185,14 +163,14 @@ TEST_P(TransportPairTest, DurableRunConfigReachesLateJoiningReader) {
   Pair pair(GetParam().writer, GetParam().reader, testDomainId());
   Randomizer random{std::mt19937_64(7)};
   const std::uint64_t run_id = testRunId();
-  auto writer = pair.writer_side->writer<services::RunConfig>();
-  const auto old_config = randomSample<services::RunConfig>(random, run_id);
-  const auto config = randomSample<services::RunConfig>(random, run_id);
+  auto writer = pair.writer_side->writer<messages::RunConfig>();
+  const auto old_config = randomSample<messages::RunConfig>(random, run_id);
+  const auto config = randomSample<messages::RunConfig>(random, run_id);
   writer->write(old_config);
   writer->write(config);  // keep-last 1: only this one is kept for late joiners
   std::this_thread::sleep_for(200ms);
-  auto reader = pair.reader_side->reader<services::RunConfig>();
-  services::RunConfig got;
+  auto reader = pair.reader_side->reader<messages::RunConfig>();
+  messages::RunConfig got;
   ASSERT_TRUE(receive(*reader, run_id, got));
   expectSame(config, got);
   EXPECT_FALSE(reader->waitForData(300ms)) << "only the last configuration is durable";
@@ -201,12 +179,12 @@ TEST_P(TransportPairTest, DurableRunConfigReachesLateJoiningReader) {
 TEST_P(TransportPairTest, KeepAllBurstOf10000StepSamplesArrivesInOrder) {
   Pair pair(GetParam().writer, GetParam().reader, testDomainId());
   const std::uint64_t run_id = testRunId();
-  auto writer = pair.writer_side->writer<services::WheelKinematics>();
-  auto reader = pair.reader_side->reader<services::WheelKinematics>();
+  auto writer = pair.writer_side->writer<messages::WheelKinematics>();
+  auto reader = pair.reader_side->reader<messages::WheelKinematics>();
   ASSERT_TRUE(waitMatched(*writer, *reader));
   constexpr std::uint64_t kSamples = 10000;
   std::thread producer([&] {
-    services::WheelKinematics sample;
+    messages::WheelKinematics sample;
     sample.run_id = run_id;
     for (std::uint64_t k = 0; k < kSamples; ++k) {
       sample.step = k;
@@ -216,7 +194,7 @@ TEST_P(TransportPairTest, KeepAllBurstOf10000StepSamplesArrivesInOrder) {
     }
   });
   std::uint64_t expected = 0;
-  services::WheelKinematics got;
+  messages::WheelKinematics got;
   while (expected < kSamples && receive(*reader, run_id, got, 20s)) {
     ASSERT_EQ(got.step, expected) << "out of order or lost";
     ASSERT_EQ(got.omega_rad_s[expected % 6], static_cast<double>(expected));
@@ -235,8 +213,8 @@ double cpuSeconds() {
 
 TEST_P(TransportPairTest, WaitForDataTimesOutWithoutSpinning) {
   Pair pair(GetParam().writer, GetParam().reader, testDomainId());
-  auto writer = pair.writer_side->writer<services::WheelContacts>();
-  auto reader = pair.reader_side->reader<services::WheelContacts>();
+  auto writer = pair.writer_side->writer<messages::WheelContacts>();
+  auto reader = pair.reader_side->reader<messages::WheelContacts>();
   ASSERT_TRUE(waitMatched(*writer, *reader));
   const double cpu_before = cpuSeconds();
   const auto start = std::chrono::steady_clock::now();
@@ -247,7 +225,7 @@ TEST_P(TransportPairTest, WaitForDataTimesOutWithoutSpinning) {
   EXPECT_LT(waited, 1500ms);
   // A busy wait would burn ~0.5 s of CPU; the DDS background threads use a few ms.
   EXPECT_LT(cpu_used, 0.15) << "waitForData spins";
-  services::WheelContacts sample;
+  messages::WheelContacts sample;
   EXPECT_FALSE(reader->take(sample));
   EXPECT_FALSE(reader->waitForData(0ns));
 }
@@ -264,12 +242,12 @@ TEST(FastDdsTransport, RoundTripOverUdpOnlyWithoutSharedMemory) {
   FastDdsTransport a(testDomainId(), udp_only);
   FastDdsTransport b(testDomainId(), udp_only);
   Randomizer random{std::mt19937_64(11)};
-  auto writer = a.writer<services::WheelContacts>();
-  auto reader = b.reader<services::WheelContacts>();
+  auto writer = a.writer<messages::WheelContacts>();
+  auto reader = b.reader<messages::WheelContacts>();
   ASSERT_TRUE(waitMatched(*writer, *reader));
-  const auto sent = randomSample<services::WheelContacts>(random, testRunId());
+  const auto sent = randomSample<messages::WheelContacts>(random, testRunId());
   writer->write(sent);
-  services::WheelContacts got;
+  messages::WheelContacts got;
   ASSERT_TRUE(receive(*reader, testRunId(), got));
   expectSame(sent, got);
 }
@@ -303,11 +281,11 @@ TEST(MemoryTransport, StatusKeepsLast32AndFifoPerReader) {
   auto bus = std::make_shared<MemoryBus>();
   MemoryTransport a(bus);
   MemoryTransport b(bus);
-  auto writer = a.writer<services::NodeStatus>();
-  auto reader = b.reader<services::NodeStatus>();
+  auto writer = a.writer<messages::NodeStatus>();
+  auto reader = b.reader<messages::NodeStatus>();
   EXPECT_EQ(writer->matchedReaders(), 1u);
   EXPECT_EQ(reader->matchedWriters(), 1u);
-  services::NodeStatus status;
+  messages::NodeStatus status;
   for (std::uint64_t k = 0; k < 40; ++k) {
     status.sequence = k;
     writer->write(status);
@@ -338,7 +316,7 @@ TEST(DdsOptions, EnvironmentParsing) {
 
 /// An enum octet out of range from a peer is rejected naming the field, on both vendors.
 TEST(Converters, EnumOutOfRangeIsRejectedNamingTheField) {
-  services::NodeStatus status;
+  messages::NodeStatus status;
   ::rovercosim::idl::NodeStatus fast_sample;
   fast_sample.role(9);
   try {
@@ -349,7 +327,7 @@ TEST(Converters, EnumOutOfRangeIsRejectedNamingTheField) {
   }
   ::rovercosim_idl_RunResult cyclone_sample{};
   cyclone_sample.status = 2;
-  services::RunResult result;
+  messages::RunResult result;
   try {
     cyclonedds::fromIdl(cyclone_sample, result);
     FAIL() << "no exception";
@@ -360,7 +338,7 @@ TEST(Converters, EnumOutOfRangeIsRejectedNamingTheField) {
   cyclone_sample.status = 1;
   result.summary_json = "stale";
   cyclonedds::fromIdl(cyclone_sample, result);
-  EXPECT_EQ(result.status, services::RunStatus::kAborted);
+  EXPECT_EQ(result.status, messages::RunStatus::kAborted);
   EXPECT_EQ(result.summary_json, "");
 }
 

@@ -1,4 +1,4 @@
-// Load-distribution controllers of the RCP (SPEC §2.5): passive, schedule, nfd-feedback and
+// Load-distribution controllers of the RCP (docs/product.md §2.5): passive, schedule, nfd-feedback and
 // optimal. Pure: STL + Eigen (+ NLopt for the optimal target, computed once at construction).
 // One seam per step: step(input) reads the sensors of step k and returns the commands for the
 // plant's integration from x_k to x_{k+1}; everything carried between steps is ControllerState.
@@ -18,11 +18,9 @@
 #include <vector>
 
 #include "rovercosim/controller/load_optimizer.hpp"
+#include "rovercosim/messages/rover.hpp"
 
 namespace rovercosim::controller {
-
-/// Number of wheels (and legs) of the RCP.
-inline constexpr std::size_t kWheelCount = 6;
 
 /// Index of each wheel / leg in the arrays of ControllerInput and ControllerOutput.
 enum WheelIndex : std::size_t { kFL = 0, kFR = 1, kML = 2, kMR = 3, kRL = 4, kRR = 5 };
@@ -33,18 +31,18 @@ enum BogieIndex : std::size_t { kStarboard = 0, kPort = 1, kRear = 2 };
 /// What the controller reads at step k (sensor readings of the plant state x_k).
 struct ControllerInput {
   double time_s = 0.0;                              ///< simulation time of step k [s]
-  std::array<double, 6> leg_normal_N{};             ///< leg force sensors, ground-normal [N]
-  std::array<double, 6> leg_tangential_N{};         ///< leg force sensors, along travel [N]
-  std::array<double, 3> bogie_angle_rad{};          ///< bogie joint angles [rad]
+  PerWheel<double> leg_normal_N{};             ///< leg force sensors, ground-normal [N]
+  PerWheel<double> leg_tangential_N{};         ///< leg force sensors, along travel [N]
+  PerBogie<double> bogie_angle_rad{};          ///< bogie joint angles [rad]
   double body_pitch_rad = 0.0;                      ///< body pitch, nose up positive [rad]
-  std::array<double, 6> wheel_speed_rad_s{};        ///< measured wheel speeds [rad/s]
+  PerWheel<double> wheel_speed_rad_s{};        ///< measured wheel speeds [rad/s]
   double winch_tension_N = 0.0;                     ///< winch rope tension [N]
 };
 
 /// What the controller commands for the step from x_k to x_{k+1}.
 struct ControllerOutput {
-  std::array<double, 6> wheel_speed_rad_s{};        ///< wheel speed servo set-points [rad/s]
-  std::array<double, 3> bogie_torque_Nm{};          ///< starboard, port, rear actuator torque [N m]
+  PerWheel<double> wheel_speed_rad_s{};        ///< wheel speed servo set-points [rad/s]
+  PerBogie<double> bogie_torque_Nm{};          ///< starboard, port, rear actuator torque [N m]
   double payload_position_m = 0.0;                  ///< payload set-point along body, fwd + [m]
 };
 
@@ -141,7 +139,7 @@ struct ControllerState {
   std::uint64_t steps = 0;                   ///< steps taken
   double last_time_s = 0.0;                  ///< time_s of the last step [s]
   bool filter_initialised = false;           ///< filtered_normal_N holds data
-  std::array<double, 6> filtered_normal_N{}; ///< low-passed leg normal forces [N]
+  PerWheel<double> filtered_normal_N{}; ///< low-passed leg normal forces [N]
   double nfd_N = 0.0;                        ///< η of filtered_normal_N, population form [N]
   double split_error_N = 0.0;                ///< last front/middle load error [N]
   PiState torque{};                          ///< side-bogie torque loop [N m]

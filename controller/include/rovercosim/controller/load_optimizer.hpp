@@ -55,8 +55,4 @@ void validateLoadOptimizerParams(const LoadOptimizerParams& params);
 /// KKT point.
 LoadOptimum optimizeLoad(const LoadOptimizerParams& params);
 
-/// Normal force dispersion of `forces_N` [N]: standard deviation dividing by p (sample = false)
-/// or by p − 1 (sample = true). Zero for fewer than two forces.
-double normalForceDispersion(const std::vector<double>& forces_N, bool sample);
-
 }  // namespace rovercosim::controller

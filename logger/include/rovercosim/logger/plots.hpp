@@ -1,4 +1,4 @@
-// The standard plots of a run (SPEC.md §4), drawn with gnuplot: normal force per wheel, eta,
+// The standard plots of a run (docs/telemetry.md), drawn with gnuplot: normal force per wheel, eta,
 // slip and drawbar pull vs simulation time, and, across several recordings, steady-state
 // drawbar pull vs eta. Axes are labelled with SI units.
 #pragma once
@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rovercosim/logger/step_record.hpp"
 #include "rovercosim/logger/summary.hpp"
 
 namespace rovercosim::logger {
@@ -28,8 +29,8 @@ struct PlotParams {
   void validate() const;
 };
 
-/// Path of the gnuplot executable found on PATH, empty if there is none.
-std::string findGnuplot();
+/// Columns of the per-step table (columns.hpp) the standard plots draw, by name.
+std::vector<std::string> standardPlotColumns();
 
 /// Writes normal_forces, nfd, slip, drawbar_pull (and, with two or more inputs,
 /// drawbar_vs_nfd) into `out_dir` in the chosen formats; returns the files written.

@@ -1,25 +1,14 @@
-// Per-step records joined from the step topics, and the steady-state statistics of a run
-// (SPEC.md §2.4, §5). The same accumulator produces summary.json at the end of a run and
-// `rovercosim telemetry summary` from a recording, so the two agree by construction.
+// Steady-state statistics of a run (docs/telemetry.md, "summary.json"). The same accumulator
+// produces summary.json at the end of a run and `rovercosim telemetry summary` from a
+// recording, so the two agree by construction.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <ostream>
-#include <string>
 
-#include "rovercosim/services/messages.hpp"
+#include "rovercosim/logger/step_record.hpp"
 
 namespace rovercosim::logger {
-
-/// Everything that crossed the step topics for one step k.
-struct StepRecord {
-  services::WheelKinematics kinematics;
-  services::WheelContacts contacts;
-  services::SensorReadings sensors;
-  services::ActuatorCommands commands;
-};
 
 /// What the summary needs to know about the run besides the samples.
 struct SummaryConfig {
@@ -42,19 +31,20 @@ struct RunSummary {
   double nfd_sample_N = 0.0;          ///< eta, sample form (divide by p - 1)
   double drawbar_pull_N = 0.0;        ///< mean of the sum of the wheels' drawbar pulls
   double winch_tension_N = 0.0;       ///< mean winch tension (drawbar-pull test)
-  std::array<double, 6> wheel_normal_forces_N{};
-  std::array<double, 6> wheel_slip{};
-  std::array<double, 6> wheel_sinkage_m{};
-  std::array<double, 6> wheel_drawbar_pull_N{};
-  std::array<int, 6> wheel_max_passes{};  ///< most previous passes a wheel saw in the window
-  std::array<double, 3> bogie_torque_Nm{};  ///< mean actual bogie torque
+  PerWheel<double> wheel_normal_forces_N{};
+  PerWheel<double> wheel_slip{};
+  PerWheel<double> wheel_sinkage_m{};
+  PerWheel<double> wheel_drawbar_pull_N{};
+  PerWheel<int> wheel_max_passes{};  ///< most previous passes a wheel saw in the window
+  PerBogie<double> bogie_torque_Nm{};  ///< mean actual bogie torque
 };
 
 /// Streaming accumulator over StepRecords (order of steps as recorded).
-class SummaryAccumulator {
+class SummaryAccumulator final : public StepSink {
  public:
   explicit SummaryAccumulator(const SummaryConfig& config) : config_(config) {}
-  void add(const StepRecord& record);
+  void onStep(const StepRecord& record) override;
+  /// The statistics of the steps so far.
   RunSummary finish() const;
 
  private:
@@ -63,20 +53,12 @@ class SummaryAccumulator {
   double last_time_s_ = 0.0;
   std::uint64_t n_ = 0;
   double slip_ = 0.0, speed_ = 0.0, wheel_speed_cmd_ = 0.0, drawbar_ = 0.0, tension_ = 0.0;
-  std::array<double, 6> normal_{}, wheel_slip_{}, sinkage_{}, wheel_drawbar_{};
-  std::array<int, 6> passes_{};
-  std::array<double, 3> torque_{};
+  PerWheel<double> normal_{}, wheel_slip_{}, sinkage_{}, wheel_drawbar_{};
+  PerWheel<int> passes_{};
+  PerBogie<double> torque_{};
 };
 
-/// eta of six normal forces: population (divide by p) or sample (divide by p - 1) form.
-double normalForceDispersion(const std::array<double, 6>& forces, bool sample);
-
-/// Summary as JSON with the keys of SPEC.md §5 (plus per-wheel detail).
+/// Summary as JSON: the keys of summary.json (docs/telemetry.md), per-wheel detail included.
 nlohmann::json summaryToJson(const RunSummary& summary);
-
-/// Header line and one line per step of the wide per-step CSV (columns documented in
-/// docs/telemetry.md): time, wheel kinematics, contacts, sensors, commands, eta.
-void writeCsvHeader(std::ostream& out);
-void writeCsvRow(std::ostream& out, const StepRecord& record);
 
 }  // namespace rovercosim::logger

@@ -18,12 +18,12 @@
 
 namespace rovercosim::logger {
 
-/// Channel topics of a recording (the DDS topic names of the step topics).
+/// Channel topics of a recording: the run header, and the step topics under their DDS names.
 inline constexpr std::string_view kTopicRunHeader = "rovercosim/run_header";
-inline constexpr std::string_view kTopicWheelKinematics = "rovercosim/wheel_kinematics";
-inline constexpr std::string_view kTopicWheelContacts = "rovercosim/wheel_contacts";
-inline constexpr std::string_view kTopicSensorReadings = "rovercosim/sensor_readings";
-inline constexpr std::string_view kTopicActuatorCommands = "rovercosim/actuator_commands";
+inline constexpr std::string_view kTopicWheelKinematics = messages::TopicTraits<messages::WheelKinematics>::name;
+inline constexpr std::string_view kTopicWheelContacts = messages::TopicTraits<messages::WheelContacts>::name;
+inline constexpr std::string_view kTopicSensorReadings = messages::TopicTraits<messages::SensorReadings>::name;
+inline constexpr std::string_view kTopicActuatorCommands = messages::TopicTraits<messages::ActuatorCommands>::name;
 
 /// What a recording says about its run (message RunHeader of idl/telemetry.proto).
 struct RunHeaderInfo {
@@ -44,14 +44,14 @@ std::string softwareVersion();
 /// Writes one run's telemetry.mcap: schemas (FileDescriptorSet) and channels at construction,
 /// the run header first, then four messages per step. Chunks are committed and fflush'ed at
 /// least every params.chunk_wall_time_s of wall time while steps arrive (crash loss bounded).
-class McapRecorder {
+class McapRecorder final : public StepSink {
  public:
   /// Creates `path`; throws std::runtime_error when it cannot be written.
   McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params = {});
   /// Records the four samples of one step.
-  void onStep(const StepRecord& record);
+  void onStep(const StepRecord& record) override;
   /// Commits the open chunk and writes the summary section and footer. Idempotent.
-  void close();
+  void close() override;
   /// Messages written so far (header included).
   std::uint64_t messagesWritten() const { return writer_.statistics().message_count; }
   /// Bytes committed to the file so far [bytes].
@@ -86,10 +86,5 @@ SummaryConfig summaryConfigOf(const Recording& recording);
 /// Summary of a recording over the window of `config` (same numbers as the run's summary.json;
 /// sim_time_s = steps * dt as the runner reports it).
 RunSummary summarizeRecording(const Recording& recording, const SummaryConfig& config);
-
-/// Names of the signals of the wide per-step table (the CSV columns, in order).
-const std::vector<std::string>& signalNames();
-/// Values of one step in the order of signalNames() (resized to fit).
-void signalValues(const StepRecord& record, std::vector<double>& values);
 
 }  // namespace rovercosim::logger

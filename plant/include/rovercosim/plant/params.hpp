@@ -11,7 +11,7 @@ namespace rovercosim::plant {
 /// Where the two movable masses sit (or one sliding payload of their combined mass).
 enum class MassConfig { kFront, kMiddle, kRear, kSlidingPayload };
 
-/// What carries the front attachment: the main body (SPEC.md §2.3's "front tip of the body"),
+/// What carries the front attachment: the main body (docs/product.md §2.3's "front tip of the body"),
 /// or the two side bogies, half of the attached mass each, so it loads the front and middle
 /// wheels through the bogie lever instead of through the side pivots (docs/calibration.md,
 /// "Mass mounting"). The rear attachment and the sliding payload are always on the body.

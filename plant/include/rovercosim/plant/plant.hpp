@@ -12,14 +12,13 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "rovercosim/messages/rover.hpp"
 #include "rovercosim/plant/params.hpp"
 #include "rovercosim/plant/spatial.hpp"
 
 namespace rovercosim::plant {
 
 inline constexpr int kNumBodies = 10;  ///< body 0 main body, 1..3 bogies, 4..9 wheels
-inline constexpr int kNumWheels = 6;   ///< order FL FR ML MR RL RR
-inline constexpr int kNumBogies = 3;   ///< order starboard, port, rear
 inline constexpr int kNq = 16;         ///< position coordinates: p(3) quat wxyz(4) bogie(3) wheel(6)
 inline constexpr int kNv = 15;         ///< velocity coordinates: body twist [omega; v] in body frame(6) bogie(3) wheel(6)
 inline constexpr int kBogieQ = 7;      ///< first bogie angle index in q
@@ -43,36 +42,36 @@ struct WheelContactInput {
   double force_normal_N = 0.0;      ///< along the ground normal, applied at the wheel centre
   double resisting_torque_Nm = 0.0; ///< about the axle opposing forward spin (applies -T * axle)
   /// Row-major 4x4 d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate].
-  std::array<double, 16> jacobian{};
+  std::array<double, kInterfaceJacobianSize> jacobian{};
 };
 
 /// Commands from the controller for one step.
 struct PlantCommands {
-  std::array<double, kNumWheels> wheel_speed_rad_s{};  ///< servo set-points (joint rates)
-  std::array<double, kNumBogies> bogie_torque_Nm{};    ///< starboard, port, rear; + = nose-down (sides)
+  std::array<double, kWheelCount> wheel_speed_rad_s{};  ///< servo set-points (joint rates)
+  std::array<double, kBogieCount> bogie_torque_Nm{};    ///< starboard, port, rear; + = nose-down (sides)
   double payload_position_m = 0.0;                     ///< sliding-payload layout x set-point (kSlidingPayload only)
 };
 
 /// Wheel kinematic quantities for the terrain, at state x_k (ground frame G).
 struct WheelKinematicsOutput {
-  std::array<double, kNumWheels> position_x_m{};     ///< wheel centre x
-  std::array<double, kNumWheels> position_y_m{};     ///< wheel centre y
-  std::array<double, kNumWheels> heading_rad{};      ///< atan2 of e_lon
-  std::array<double, kNumWheels> v_lon_m_s{};        ///< centre velocity along e_lon
-  std::array<double, kNumWheels> v_lat_m_s{};        ///< centre velocity along e_lat
-  std::array<double, kNumWheels> omega_rad_s{};      ///< absolute spin about the axle, + = forward rolling
-  std::array<double, kNumWheels> sinkage_m{};        ///< r - centre height (negative: no contact)
-  std::array<double, kNumWheels> sinkage_rate_m_s{}; ///< d/dt sinkage
+  std::array<double, kWheelCount> position_x_m{};     ///< wheel centre x
+  std::array<double, kWheelCount> position_y_m{};     ///< wheel centre y
+  std::array<double, kWheelCount> heading_rad{};      ///< atan2 of e_lon
+  std::array<double, kWheelCount> v_lon_m_s{};        ///< centre velocity along e_lon
+  std::array<double, kWheelCount> v_lat_m_s{};        ///< centre velocity along e_lat
+  std::array<double, kWheelCount> omega_rad_s{};      ///< absolute spin about the axle, + = forward rolling
+  std::array<double, kWheelCount> sinkage_m{};        ///< r - centre height (negative: no contact)
+  std::array<double, kWheelCount> sinkage_rate_m_s{}; ///< d/dt sinkage
 };
 
 /// Sensor readings at state x_k (ground frame G unless stated).
 struct SensorOutput {
-  std::array<double, kNumWheels> leg_normal_N{};          ///< normal reaction applied over the previous step
-  std::array<double, kNumWheels> leg_tangential_N{};      ///< longitudinal reaction applied over the previous step
-  std::array<double, kNumWheels> leg_lateral_N{};         ///< lateral reaction applied over the previous step
-  std::array<double, kNumWheels> wheel_speed_rad_s{};     ///< wheel joint rates
-  std::array<double, kNumBogies> bogie_angle_rad{};       ///< bogie joint angles (+ = nose-down for sides)
-  std::array<double, kNumBogies> bogie_torque_Nm{};       ///< actual (lagged) bogie torques
+  std::array<double, kWheelCount> leg_normal_N{};          ///< normal reaction applied over the previous step
+  std::array<double, kWheelCount> leg_tangential_N{};      ///< longitudinal reaction applied over the previous step
+  std::array<double, kWheelCount> leg_lateral_N{};         ///< lateral reaction applied over the previous step
+  std::array<double, kWheelCount> wheel_speed_rad_s{};     ///< wheel joint rates
+  std::array<double, kBogieCount> bogie_angle_rad{};       ///< bogie joint angles (+ = nose-down for sides)
+  std::array<double, kBogieCount> bogie_torque_Nm{};       ///< actual (lagged) bogie torques
   std::array<double, 3> body_position_m{};                ///< body origin
   std::array<double, 4> body_orientation_wxyz{};          ///< body -> G rotation quaternion
   std::array<double, 3> body_velocity_m_s{};              ///< body origin velocity
@@ -101,7 +100,7 @@ class PlantModel {
   std::array<BodyInertia, kNumBodies> inertia{};        ///< body inertias (body 0 without movable masses)
   std::array<spatial::Mat6, kNumBodies> spatial_inertia{};  ///< same, as spatial inertias
   std::array<spatial::RigidInertia, kNumBodies> rigid_inertia{};  ///< same, by parameters
-  std::array<int, kNumWheels> wheel_bogie{};            ///< bogie body carrying each wheel
+  std::array<int, kWheelCount> wheel_bogie{};            ///< bogie body carrying each wheel
   spatial::Vec3 gravity_G_m_s2 = spatial::Vec3::Zero(); ///< gravity vector in G
   spatial::Vec3 front_attachment_B_m = spatial::Vec3::Zero();  ///< front attachment in body frame
   spatial::Vec3 rear_attachment_B_m = spatial::Vec3::Zero();   ///< rear attachment in body frame
@@ -112,12 +111,12 @@ class PlantModel {
 struct PlantState {
   VecQ q = VecQ::Zero();   ///< p_G_body (m), quat wxyz body->G, bogie angles, wheel angles (rad)
   VecV u = VecV::Zero();   ///< body twist in body frame [omega; v], bogie rates, wheel rates
-  std::array<double, kNumBogies> bogie_torque_Nm{};   ///< actual bogie actuator torques (lag states)
+  std::array<double, kBogieCount> bogie_torque_Nm{};   ///< actual bogie actuator torques (lag states)
   double payload_position_m = 0.0;                    ///< sliding-payload layout x
-  std::array<WheelContactInput, kNumWheels> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
-  std::array<double, kNumWheels> wheel_torque_Nm{};   ///< servo torques applied over the last step
-  std::array<double, kNumWheels> wheel_servo_integral_Nm{};  ///< integral part of each wheel servo
-  std::array<int, kNumWheels> wheel_servo_saturation{};  ///< servo at its limit over the last step: -1, 0, +1 (active-set start)
+  std::array<WheelContactInput, kWheelCount> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
+  std::array<double, kWheelCount> wheel_torque_Nm{};   ///< servo torques applied over the last step
+  std::array<double, kWheelCount> wheel_servo_integral_Nm{};  ///< integral part of each wheel servo
+  std::array<int, kWheelCount> wheel_servo_saturation{};  ///< servo at its limit over the last step: -1, 0, +1 (active-set start)
   double winch_tension_N = 0.0;                       ///< rope tension over the last step
   std::mt19937_64 rng;                                ///< sensor-noise generator
   double time_s = 0.0;                                ///< simulation time
@@ -138,8 +137,9 @@ struct PlantWorkspace {
   MatV S = MatV::Zero();                           ///< step system matrix with the servos of the active set
   VecV bias = VecV::Zero();                        ///< C(q, u) + g(q)
   VecV rhs = VecV::Zero();                         ///< step right-hand side
-  std::array<Eigen::Matrix<double, 4, kNv>, kNumWheels> G{};   ///< wheel kinematic maps w = G u
-  std::array<Eigen::Matrix<double, kNv, 4>, kNumWheels> B{};   ///< generalised-force maps tau = B F
+  VecV tau = VecV::Zero();                         ///< step: generalised forces but the wheel servos
+  std::array<Eigen::Matrix<double, 4, kNv>, kWheelCount> G{};   ///< wheel kinematic maps w = G u
+  std::array<Eigen::Matrix<double, kNv, 4>, kWheelCount> B{};   ///< generalised-force maps tau = B F
   PointJacobian J = PointJacobian::Zero();         ///< point Jacobian scratch
   Eigen::PartialPivLU<MatV> lu;                    ///< factorisation of A
 };
@@ -177,7 +177,7 @@ void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& sta
 
 /// One linearly-implicit Euler step of dt_s with the contact inputs evaluated at x_k.
 StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
-                const std::array<WheelContactInput, kNumWheels>& contact, const PlantCommands& commands,
+                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
                 double dt_s);
 
 // ---- helpers for tests and calibration ----
@@ -213,7 +213,7 @@ double potentialEnergy(const PlantModel& model, PlantWorkspace& ws, const PlantS
 
 /// Hand statics on flat ground (isostatic, planar, symmetric) in wheel order FL FR ML MR RL RR (N).
 /// bogie_torque_Nm: nose-down torque on each side bogie; payload defaults to the initial one.
-std::array<double, kNumWheels> staticNormalForces(const PlantModel& model, double bogie_torque_Nm = 0.0,
+std::array<double, kWheelCount> staticNormalForces(const PlantModel& model, double bogie_torque_Nm = 0.0,
                                                   std::optional<double> payload_position_m = std::nullopt);
 
 }  // namespace rovercosim::plant

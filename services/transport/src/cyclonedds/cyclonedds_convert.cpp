@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "topic_fields.hpp"
+#include "rovercosim/messages/checks.hpp"
 
 namespace rovercosim::transport::cyclonedds {
 namespace {
@@ -27,18 +27,18 @@ void copyArray(const std::array<E, N>& from, F (&to)[M]) {
 #define TO_V(f) out.f = in.f;
 #define TO_A(f) copyArray(in.f, out.f);
 #define TO_S(f) out.f = const_cast<char*>(in.f.c_str());
-#define TO_E(f, Enum, max) out.f = static_cast<std::uint8_t>(in.f);
+#define TO_E(f) out.f = static_cast<std::uint8_t>(in.f);
 #define FROM_V(f) out.f = in.f;
 #define FROM_A(f) copyArray(in.f, out.f);
 #define FROM_S(f) out.f = in.f != nullptr ? in.f : "";
-#define FROM_E(f, Enum, max) \
-  out.f = detail::decodeEnum<services::Enum>(in.f, max, std::string(type_name) + "." #f);
+#define FROM_E(f) \
+  out.f = messages::decodeEnum<decltype(out.f)>(in.f, std::string(type_name) + "." #f);
 
 #define ROVERCOSIM_CYCLONE_CONVERT(Type)                                        \
-  void toIdl(const services::Type& in, ::rovercosim_idl_##Type& out) {           \
+  void toIdl(const messages::Type& in, ::rovercosim_idl_##Type& out) {           \
     ROVERCOSIM_FIELDS_##Type(TO_V, TO_A, TO_S, TO_E)                             \
   }                                                                              \
-  void fromIdl(const ::rovercosim_idl_##Type& in, services::Type& out) {         \
+  void fromIdl(const ::rovercosim_idl_##Type& in, messages::Type& out) {         \
     [[maybe_unused]] constexpr std::string_view type_name = #Type;               \
     ROVERCOSIM_FIELDS_##Type(FROM_V, FROM_A, FROM_S, FROM_E)                      \
   }

@@ -14,7 +14,6 @@
 
 namespace rovercosim::transport {
 
-using services::QosClass;
 
 namespace {
 
@@ -194,7 +193,7 @@ struct CycloneDdsTransport::Impl {
   /// Topic of T, created on first use.
   template <class T> dds_entity_t topic() {
     const std::lock_guard lock(mutex);
-    const std::string_view name = services::TopicTraits<T>::name;
+    const std::string_view name = TopicTraits<T>::name;
     if (auto it = topics.find(name); it != topics.end()) return it->second.get();
     const std::string topic_name(name);
     Entity created(check(dds_create_topic(participant.get(), cyclonedds::IdlOf<T>::descriptor(), topic_name.c_str(),
@@ -208,18 +207,18 @@ struct CycloneDdsTransport::Impl {
 
 namespace {
 
-template <class T> class CycloneWriter final : public services::Writer<T> {
+template <class T> class CycloneWriter final : public Writer<T> {
  public:
   explicit CycloneWriter(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
-    const Qos qos = makeQos(services::TopicTraits<T>::qos);
+    const Qos qos = makeQos(TopicTraits<T>::qos);
     writer_ = Entity(check(dds_create_writer(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
-                           "dds_create_writer(" + std::string(services::TopicTraits<T>::name) + ")"));
+                           "dds_create_writer(" + std::string(TopicTraits<T>::name) + ")"));
   }
 
   void write(const T& sample) override {
     typename cyclonedds::IdlOf<T>::Sample out{};
     cyclonedds::toIdl(sample, out);
-    check(dds_write(writer_.get(), &out), "dds_write(" + std::string(services::TopicTraits<T>::name) + ")");
+    check(dds_write(writer_.get(), &out), "dds_write(" + std::string(TopicTraits<T>::name) + ")");
   }
 
   std::size_t matchedReaders() const override {
@@ -233,11 +232,11 @@ template <class T> class CycloneWriter final : public services::Writer<T> {
   Entity writer_;
 };
 
-template <class T> class CycloneReader final : public services::Reader<T> {
+template <class T> class CycloneReader final : public Reader<T> {
  public:
   explicit CycloneReader(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
-    const std::string name(services::TopicTraits<T>::name);
-    const Qos qos = makeQos(services::TopicTraits<T>::qos);
+    const std::string name(TopicTraits<T>::name);
+    const Qos qos = makeQos(TopicTraits<T>::qos);
     reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_reader(" + name + ")"));
     // Every sample we hold is unread: take() removes them.
@@ -259,7 +258,7 @@ template <class T> class CycloneReader final : public services::Reader<T> {
       dds_sample_info_t info{};
       const dds_return_t n = dds_take(reader_.get(), buffer, &info, 1, 1);
       if (n <= 0) {
-        check(n, "dds_take(" + std::string(services::TopicTraits<T>::name) + ")");
+        check(n, "dds_take(" + std::string(TopicTraits<T>::name) + ")");
         return false;
       }
       const bool valid = info.valid_data;
@@ -278,7 +277,7 @@ template <class T> class CycloneReader final : public services::Reader<T> {
     const dds_duration_t relative =
         timeout.count() <= 0 ? 0 : static_cast<dds_duration_t>(timeout.count());  // int64 ns, INT64_MAX = infinite
     const dds_return_t triggered = dds_waitset_wait(waitset_.get(), nullptr, 0, relative);
-    check(triggered, "dds_waitset_wait(" + std::string(services::TopicTraits<T>::name) + ")");
+    check(triggered, "dds_waitset_wait(" + std::string(TopicTraits<T>::name) + ")");
     return triggered > 0;
   }
 
@@ -307,11 +306,11 @@ CycloneDdsTransport::~CycloneDdsTransport() = default;
 int CycloneDdsTransport::domainId() const { return impl_->domain_id; }
 
 #define ROVERCOSIM_CYCLONE_FACTORY(Type)                                                                        \
-  std::unique_ptr<services::Writer<services::Type>> CycloneDdsTransport::createWriter(const services::Type*) { \
-    return std::make_unique<CycloneWriter<services::Type>>(impl_);                                             \
+  std::unique_ptr<Writer<messages::Type>> CycloneDdsTransport::createWriter(const messages::Type*) { \
+    return std::make_unique<CycloneWriter<messages::Type>>(impl_);                                             \
   }                                                                                                            \
-  std::unique_ptr<services::Reader<services::Type>> CycloneDdsTransport::createReader(const services::Type*) { \
-    return std::make_unique<CycloneReader<services::Type>>(impl_);                                             \
+  std::unique_ptr<Reader<messages::Type>> CycloneDdsTransport::createReader(const messages::Type*) { \
+    return std::make_unique<CycloneReader<messages::Type>>(impl_);                                             \
   }
 ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_CYCLONE_FACTORY)
 #undef ROVERCOSIM_CYCLONE_FACTORY

@@ -27,7 +27,6 @@ namespace rovercosim::transport {
 
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
-using services::QosClass;
 
 namespace {
 
@@ -224,7 +223,7 @@ struct FastDdsTransport::Impl {
   /// Topic of T, registering its type on first use.
   template <class T> dds::Topic* topic() {
     const std::lock_guard lock(mutex);
-    const std::string_view name = services::TopicTraits<T>::name;
+    const std::string_view name = TopicTraits<T>::name;
     if (auto it = topics.find(name); it != topics.end()) return it->second;
     dds::TypeSupport type(new typename fastdds::IdlOf<T>::PubSubType());
     if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
@@ -239,14 +238,14 @@ struct FastDdsTransport::Impl {
 
 namespace {
 
-template <class T> class FastDdsWriter final : public services::Writer<T> {
+template <class T> class FastDdsWriter final : public Writer<T> {
  public:
   explicit FastDdsWriter(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
-    applyQos(qos, services::TopicTraits<T>::qos);
+    applyQos(qos, TopicTraits<T>::qos);
     writer_ = impl_->publisher->create_datawriter(impl_->template topic<T>(), qos);
     if (writer_ == nullptr) {
-      throw std::runtime_error("Fast DDS: cannot create writer on " + std::string(services::TopicTraits<T>::name));
+      throw std::runtime_error("Fast DDS: cannot create writer on " + std::string(TopicTraits<T>::name));
     }
   }
   ~FastDdsWriter() override { impl_->publisher->delete_datawriter(writer_); }
@@ -257,7 +256,7 @@ template <class T> class FastDdsWriter final : public services::Writer<T> {
     const std::lock_guard lock(mutex_);
     fastdds::toIdl(sample, scratch_);
     if (!writer_->write(&scratch_)) {
-      throw std::runtime_error("Fast DDS: write on " + std::string(services::TopicTraits<T>::name) +
+      throw std::runtime_error("Fast DDS: write on " + std::string(TopicTraits<T>::name) +
                                " failed (flow control blocked longer than 10 s?)");
     }
   }
@@ -275,14 +274,14 @@ template <class T> class FastDdsWriter final : public services::Writer<T> {
   typename fastdds::IdlOf<T>::Sample scratch_;
 };
 
-template <class T> class FastDdsReader final : public services::Reader<T> {
+template <class T> class FastDdsReader final : public Reader<T> {
  public:
   explicit FastDdsReader(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-    applyQos(qos, services::TopicTraits<T>::qos);
+    applyQos(qos, TopicTraits<T>::qos);
     reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos);
     if (reader_ == nullptr) {
-      throw std::runtime_error("Fast DDS: cannot create reader on " + std::string(services::TopicTraits<T>::name));
+      throw std::runtime_error("Fast DDS: cannot create reader on " + std::string(TopicTraits<T>::name));
     }
   }
   ~FastDdsReader() override { impl_->subscriber->delete_datareader(reader_); }
@@ -334,11 +333,11 @@ FastDdsTransport::~FastDdsTransport() = default;
 int FastDdsTransport::domainId() const { return impl_->domain_id; }
 
 #define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                                    \
-  std::unique_ptr<services::Writer<services::Type>> FastDdsTransport::createWriter(const services::Type*) { \
-    return std::make_unique<FastDdsWriter<services::Type>>(impl_);                                         \
+  std::unique_ptr<Writer<messages::Type>> FastDdsTransport::createWriter(const messages::Type*) { \
+    return std::make_unique<FastDdsWriter<messages::Type>>(impl_);                                         \
   }                                                                                                        \
-  std::unique_ptr<services::Reader<services::Type>> FastDdsTransport::createReader(const services::Type*) { \
-    return std::make_unique<FastDdsReader<services::Type>>(impl_);                                         \
+  std::unique_ptr<Reader<messages::Type>> FastDdsTransport::createReader(const messages::Type*) { \
+    return std::make_unique<FastDdsReader<messages::Type>>(impl_);                                         \
   }
 ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FASTDDS_FACTORY)
 #undef ROVERCOSIM_FASTDDS_FACTORY

@@ -10,8 +10,6 @@
 namespace rovercosim::transport {
 namespace {
 
-using services::QosClass;
-using services::TopicTraits;
 
 /// History depth per reader queue for a QoS class (0 = unbounded), as in qosDescription().
 template <class T> constexpr std::size_t readerDepth() {
@@ -62,7 +60,7 @@ template <class T> std::shared_ptr<Channel<T>> channelOf(MemoryBus& bus) {
   return std::static_pointer_cast<Channel<T>>(bus.channel(TopicTraits<T>::name, &Channel<T>::make));
 }
 
-template <class T> class MemoryWriter final : public services::Writer<T> {
+template <class T> class MemoryWriter final : public Writer<T> {
  public:
   explicit MemoryWriter(std::shared_ptr<Channel<T>> channel) : channel_(std::move(channel)) {
     const std::lock_guard lock(channel_->mutex);
@@ -97,7 +95,7 @@ template <class T> class MemoryWriter final : public services::Writer<T> {
   std::uint64_t id_ = 0;
 };
 
-template <class T> class MemoryReader final : public services::Reader<T> {
+template <class T> class MemoryReader final : public Reader<T> {
  public:
   explicit MemoryReader(std::shared_ptr<Channel<T>> channel)
       : channel_(std::move(channel)), queue_(std::make_shared<ReaderQueue<T>>()) {
@@ -150,11 +148,11 @@ MemoryTransport::MemoryTransport(std::shared_ptr<MemoryBus> bus) : bus_(std::mov
 }
 
 #define ROVERCOSIM_MEMORY_FACTORY(Type)                                                           \
-  std::unique_ptr<services::Writer<services::Type>> MemoryTransport::createWriter(const services::Type*) { \
-    return std::make_unique<MemoryWriter<services::Type>>(channelOf<services::Type>(*bus_));      \
+  std::unique_ptr<Writer<messages::Type>> MemoryTransport::createWriter(const messages::Type*) { \
+    return std::make_unique<MemoryWriter<messages::Type>>(channelOf<messages::Type>(*bus_));      \
   }                                                                                               \
-  std::unique_ptr<services::Reader<services::Type>> MemoryTransport::createReader(const services::Type*) { \
-    return std::make_unique<MemoryReader<services::Type>>(channelOf<services::Type>(*bus_));      \
+  std::unique_ptr<Reader<messages::Type>> MemoryTransport::createReader(const messages::Type*) { \
+    return std::make_unique<MemoryReader<messages::Type>>(channelOf<messages::Type>(*bus_));      \
   }
 ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_MEMORY_FACTORY)
 #undef ROVERCOSIM_MEMORY_FACTORY

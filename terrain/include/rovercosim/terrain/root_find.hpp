@@ -1,5 +1,5 @@
 // Bracketed scalar root finding (Brent's method). Kept here rather than taken from Boost.Math
-// because the numerical cores depend on the standard library and Eigen only (SPEC.md §1).
+// because the numerical cores depend on the standard library and Eigen only (docs/product.md §1).
 #pragma once
 
 #include <functional>

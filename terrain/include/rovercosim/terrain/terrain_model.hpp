@@ -2,7 +2,7 @@
 // wrenches (with their interface Jacobian), and records multipass history as wheels roll over
 // cells. Pure library; the terrain node in services/ only converts messages.
 //
-// Which cells a wheel reads and writes (SPEC.md §2.2): the cell containing the ground projection
+// Which cells a wheel reads and writes (docs/product.md §2.2): the cell containing the ground projection
 // of the wheel centre (the bottom of the rim, where the soil under the wheel is sheared). When a
 // wheel enters a cell it reads that cell's history (passes so far, slip of the last pass) and
 // keeps seeing that soil while it stays in the cell. When it leaves the cell, and only if it
@@ -16,11 +16,11 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "rovercosim/messages/rover.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 
 namespace rovercosim::terrain {
 
-inline constexpr int kTerrainWheels = 6;
 
 /// History of one soil cell.
 struct SoilCell {
@@ -78,7 +78,7 @@ struct TerrainWheelOutput {
   double sinkage_m = 0.0;
   int passes = 0;  ///< previous passes on the cell the wheel reads
   /// Row-major d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate].
-  std::array<double, 16> jacobian{};
+  std::array<double, kInterfaceJacobianSize> jacobian{};
 };
 
 /// Per-wheel tracking of the cell it is in.
@@ -96,7 +96,7 @@ struct WheelTrack {
 struct TerrainState {
   explicit TerrainState(double cell_size_m) : grid(cell_size_m) {}
   SoilGrid grid;
-  std::array<WheelTrack, kTerrainWheels> tracks{};
+  std::array<WheelTrack, kWheelCount> tracks{};
 };
 
 /// The terrain component's model: constant parameters plus the quadrature rule.
@@ -107,8 +107,8 @@ class TerrainModel {
   TerrainState initialState() const { return TerrainState(params_.cell_size_m); }
 
   /// Contact wrenches for the wheels' kinematics at one step; updates the soil history.
-  void step(TerrainState& state, const std::array<TerrainWheelInput, kTerrainWheels>& in,
-            std::array<TerrainWheelOutput, kTerrainWheels>& out) const;
+  void step(TerrainState& state, const std::array<TerrainWheelInput, kWheelCount>& in,
+            std::array<TerrainWheelOutput, kWheelCount>& out) const;
 
   /// Records the passes of wheels still in a cell (call at the end of a run, optional).
   void finish(TerrainState& state) const;

@@ -8,6 +8,8 @@
 // s < 0 towed or braked (s = -1: locked wheel sliding forward).
 #pragma once
 
+#include <vector>
+
 #include "rovercosim/terrain/quadrature.hpp"
 #include "rovercosim/terrain/soil.hpp"
 
@@ -116,5 +118,13 @@ struct QuasiStaticResult {
 /// z <= r.
 QuasiStaticResult solveQuasiStatic(const SoilParams& soil, const WheelParams& wheel,
                                    const ContactModelParams& model, double load_N, double slip);
+
+/// One single-wheel curve: solveQuasiStatic at each of `loads_N` for a wheel at `slip` on the
+/// soil left by `previous_passes` earlier passes at the same slip (eqs. 10-12; 0: fresh soil).
+/// The loop behind `rovercosim wheel`, the study's curves and the optimal controller's fits.
+std::vector<QuasiStaticResult> quasiStaticCurve(const SoilParams& fresh_soil, const MultipassParams& multipass,
+                                                int previous_passes, const WheelParams& wheel,
+                                                const ContactModelParams& model, double slip,
+                                                const std::vector<double>& loads_N);
 
 }  // namespace rovercosim::terrain

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "rovercosim/services/nodes.hpp"
-#include "rovercosim/services/run_setup.hpp"
+#include "rovercosim/logger/step_record.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 /// Which recorders a run uses, and what its run header says about it.
 struct RecorderOptions {
@@ -21,17 +21,19 @@ struct RecorderOptions {
   std::string mode = "monolithic"; ///< recorded in the run header
 };
 
+/// File name of the per-step CSV inside a run's output directory.
+inline constexpr const char* kTimeseriesFileName = "timeseries.csv";
 /// File name of the MCAP recording inside a run's output directory.
 inline constexpr const char* kTelemetryFileName = "telemetry.mcap";
 /// Sub-directory of a run's output directory holding the standard plots.
 inline constexpr const char* kPlotsDirName = "plots";
 
 /// The sinks the logger feeds for a run writing into `out_dir`.
-std::vector<std::unique_ptr<StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
+std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
                                                      const RecorderOptions& options);
 
 /// Files made after the run from what was recorded (plots). Never throws: problems are
 /// reported on stderr, the run's result stands.
 void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const RecorderOptions& options);
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

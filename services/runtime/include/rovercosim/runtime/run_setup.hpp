@@ -12,7 +12,7 @@
 #include "rovercosim/plant/plant.hpp"
 #include "rovercosim/terrain/terrain_model.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 struct RunSetup {
   std::uint64_t run_id = 0;
@@ -42,4 +42,4 @@ RunSetup setupFromScenarioFile(const std::string& path);
 /// A run id that is unique enough across hosts and time (time and process id mixed).
 std::uint64_t makeRunId();
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

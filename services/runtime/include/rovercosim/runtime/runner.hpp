@@ -1,5 +1,5 @@
-// Running a scenario: the monolithic shell (all four nodes in one process over the in-memory
-// transport, polled in a fixed order) and what every shell writes at the end (summary.json).
+// Running a scenario in one process: the monolithic shell (all four step nodes over the
+// in-memory transport, polled in kStepOrder), and how a run's outcome is described.
 #pragma once
 
 #include <cstdint>
@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "rovercosim/services/nodes.hpp"
-#include "rovercosim/services/run_setup.hpp"
+#include "rovercosim/logger/summary.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/runtime/step_node.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 /// How a run ended and what it measured.
 struct RunOutcome {
@@ -29,24 +30,23 @@ struct RunOutcome {
   std::string vendors = "memory";
 };
 
+/// Adds a node's report into the outcome (rejections, late commands, deadline misses).
+void addReport(RunOutcome& outcome, const NodeReport& report);
+
 /// Called now and then during a run with (steps done, total steps).
 using ProgressFn = std::function<void(std::uint64_t, std::uint64_t)>;
 
 struct RunOptions {
-  std::string csv_path;        ///< per-step CSV time series; empty: none
   ProgressFn progress;         ///< may be empty
-  std::vector<std::unique_ptr<StepSink>> sinks;  ///< extra recorders (e.g. MCAP)
-  bool realtime = false;       ///< pace the plant to the wall clock (PlantNode::setRealtime)
+  std::vector<std::unique_ptr<logger::StepSink>> sinks;  ///< recorders the logger feeds (recorders.hpp)
+  bool realtime = false;       ///< pace the plant to the wall clock
 };
 
 /// Runs the scenario with all components in this process. Deterministic: the same setup gives
 /// the same trajectory bit for bit.
 RunOutcome runMonolithic(const RunSetup& setup, RunOptions options);
 
-/// summary.json of a run (SPEC.md §5 keys plus detail). Wheel order FL FR ML MR RL RR.
-nlohmann::json summaryJson(const RunSetup& setup, const RunOutcome& outcome);
-
 /// A progress printer for terminals (carriage-return updates, quiet when not a terminal).
 ProgressFn terminalProgress(const std::string& label);
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

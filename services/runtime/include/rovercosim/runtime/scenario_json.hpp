@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 /// Bad input in a JSON document; what() names the key and the allowed values.
 class SchemaError : public std::invalid_argument {
@@ -33,4 +33,4 @@ nlohmann::json messageToJson(const google::protobuf::Message& message);
 /// Reads a whole file; throws SchemaError naming the file when it cannot be read.
 std::string readTextFile(const std::string& path);
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

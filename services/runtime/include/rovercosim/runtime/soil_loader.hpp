@@ -7,7 +7,7 @@
 
 namespace rovercosim::scenario { class Soil; class SoilChoice; }
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
 
 /// Converts a validated scenario::Soil message to model parameters (degrees -> radians).
 terrain::SoilParams soilFromMessage(const scenario::Soil& soil, const std::string& fallback_name);
@@ -20,4 +20,4 @@ terrain::SoilParams loadSoil(const std::string& name_or_file);
 /// The soil a scenario's "soil" block selects (exactly one of builtin, file, custom).
 terrain::SoilParams soilFromChoice(const scenario::SoilChoice& choice, const std::string& path);
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

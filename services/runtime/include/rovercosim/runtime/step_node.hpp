@@ -1,22 +1,29 @@
-// The four components as nodes of the step protocol (SPEC.md §1). Each node only talks through
-// the Transport interface, so the same code runs in one process over the in-memory transport
-// (monolithic) and in one process per node over DDS (distributed): the trajectory is the same
-// bit for bit. A node's poll() does whatever its inputs allow and returns whether it did
-// anything; it never blocks. Inputs are taken at one seam per step (STYLE.md rule 3).
+// One node interface for the four components of the step protocol (plant, terrain, controller,
+// logger), as Chrono's co-simulation has one base node and ros2_control one SystemInterface.
+// A node only talks through the Transport interface, so the same code runs in one process over
+// the in-memory transport (monolithic, runner.hpp) and in one process per node over DDS
+// (services/distributed): the trajectory is the same bit for bit. Both shells loop over nodes
+// with this interface and nothing else.
+//
+// A node's poll() does whatever its inputs allow and returns whether it did anything; it never
+// blocks. Inputs are taken at one seam per step: no callback writes into a node's state.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "rovercosim/logger/summary.hpp"
-#include "rovercosim/services/run_setup.hpp"
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/logger/step_record.hpp"
+#include "rovercosim/messages/topics.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/transport/transport.hpp"
 
-namespace rovercosim::services {
+namespace rovercosim::runtime {
+
+using messages::Role;
 
 /// A sample that was not used, and why.
 struct Rejection {
@@ -24,12 +31,6 @@ struct Rejection {
   std::uint64_t step = 0;
   std::string reason;
 };
-
-/// Checks of a sample before use. Empty string: usable. Otherwise the reason, naming the field.
-std::string checkSample(const WheelKinematics& s, std::uint64_t run_id);
-std::string checkSample(const WheelContacts& s, std::uint64_t run_id);
-std::string checkSample(const SensorReadings& s, std::uint64_t run_id);
-std::string checkSample(const ActuatorCommands& s, std::uint64_t run_id);
 
 /// Keeps the first rejections (for reports) and counts all of them.
 class RejectionLog {
@@ -43,102 +44,55 @@ class RejectionLog {
   std::vector<Rejection> first_;
 };
 
-/// Rover dynamics. Publishes kinematics and sensors for x_k, waits for contacts(k) and
-/// commands(k), integrates to x_{k+1}.
-class PlantNode {
- public:
-  PlantNode(const RunSetup& setup, Transport& transport);
-  ~PlantNode();
-  bool poll();
-  /// Blocks until an input may be available (distributed shells), at most `timeout`.
-  void waitForInput(std::chrono::nanoseconds timeout);
-  bool done() const;
-  bool failed() const;
-  const std::string& error() const;
-  std::uint64_t step() const;
-  const RejectionLog& rejections() const;
-  /// External controller: steps that used a held command because commands(k) was late.
-  std::uint64_t lateCommands() const;
-  /// Real-time pacing: set a wall-clock deadline per step (see RealtimePacer).
-  void setRealtime(bool on);
-  std::uint64_t deadlineMisses() const;
-  /// Every step endpoint sees its peers (writers: terrain/controller and logger readers;
-  /// readers: a writer), from both sides of this process. Before it, volatile samples may be lost.
-  bool matched() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+/// What a node says about itself: the distributed shell sends it with every heartbeat (as
+/// JSON in NodeStatus.message), the monolithic runner adds them up into the run's outcome.
+struct NodeReport {
+  std::string error;                    ///< why the node failed (failed() true)
+  std::uint64_t rejected = 0;           ///< samples rejected so far
+  std::vector<Rejection> first_rejections;
+  std::uint64_t late_commands = 0;      ///< plant: steps that held a late command
+  std::uint64_t deadline_misses = 0;    ///< plant: real-time steps finished after their deadline
+  bool summary_written = false;         ///< logger of a distributed run: summary.json written
 };
 
-/// Terrain / soil state. Answers WheelKinematics(k) with WheelContacts(k).
-class TerrainNode {
+/// A component of the step protocol.
+class StepNode {
  public:
-  TerrainNode(const RunSetup& setup, Transport& transport);
-  ~TerrainNode();
-  bool poll();
-  void waitForInput(std::chrono::nanoseconds timeout);
-  std::uint64_t step() const;  ///< next step expected
-  const RejectionLog& rejections() const;
-  /// Reader sees the plant's writer, writer sees the plant and logger readers.
-  bool matched() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-/// Load-distribution controller. Answers SensorReadings(k) with ActuatorCommands(k).
-class ControllerNode {
- public:
-  ControllerNode(const RunSetup& setup, Transport& transport);
-  ~ControllerNode();
-  bool poll();
-  void waitForInput(std::chrono::nanoseconds timeout);
-  std::uint64_t step() const;
-  const RejectionLog& rejections() const;
-  /// Reader sees the plant's writer, writer sees the plant and logger readers.
-  bool matched() const;
-  /// Test and demo knob: sleep this long (wall clock) before answering each step, to play a
-  /// slow external controller. Zero (default): answer at once.
-  void setAnswerDelay(std::chrono::nanoseconds delay);
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-/// Something that consumes the joined per-step records (CSV, MCAP, summary...).
-class StepSink {
- public:
-  virtual ~StepSink() = default;
-  virtual void onStep(const logger::StepRecord& record) = 0;
+  virtual ~StepNode() = default;
+  /// Which component this is.
+  virtual Role role() const = 0;
+  /// Does what the inputs allow (never blocks); true if it did anything.
+  virtual bool poll() = 0;
+  /// Blocks until an input may be there (distributed shells), at most `timeout`.
+  virtual void waitForInput(std::chrono::nanoseconds timeout) = 0;
+  /// The node's step: the next it will handle (the plant: the state index k).
+  virtual std::uint64_t step() const = 0;
+  /// Its part of the run is done (all total_steps handled).
+  virtual bool finished() const = 0;
+  /// It stopped on an error (report().error says which).
+  virtual bool failed() const { return false; }
+  /// Counters and the error, for the coordinator and the run's outcome.
+  virtual NodeReport report() const = 0;
+  /// Every step endpoint of this node sees its peers; before that, volatile samples may be lost.
+  virtual bool matched() const = 0;
+  /// The run is over: flush and close what the node writes. Idempotent.
   virtual void close() {}
 };
 
-/// Records every sample: joins the four step topics by step index and feeds the sinks in
-/// step order. Its summary is the run's summary.
-class LoggerNode {
- public:
-  LoggerNode(const RunSetup& setup, Transport& transport);
-  ~LoggerNode();
-  void addSink(std::unique_ptr<StepSink> sink);
-  bool poll();
-  void waitForInput(std::chrono::nanoseconds timeout);
-  std::uint64_t stepsRecorded() const;
-  bool complete() const;  ///< all total_steps recorded
-  logger::RunSummary summary() const;
-  void close();
-  const RejectionLog& rejections() const;
-  /// Each of the four step readers sees a writer.
-  bool matched() const;
+/// The order in which one process polls the nodes it holds so that one pass is one step:
+/// the plant publishes x_k, terrain and controller answer, the logger records step k.
+inline constexpr Role kStepOrder[] = {Role::kPlant, Role::kTerrain, Role::kController, Role::kLogger};
 
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+/// What makes one node differ from the scenario's defaults.
+struct NodeOptions {
+  bool realtime = false;                     ///< plant: pace steps to the wall clock, hold late commands
+  std::chrono::nanoseconds answer_delay{0};  ///< controller: sleep this long before each answer (tests)
+  std::vector<std::unique_ptr<logger::StepSink>> sinks;  ///< logger: what it feeds, in order
 };
 
-/// Per-step CSV series (columns: logger::writeCsvHeader).
-std::unique_ptr<StepSink> makeCsvSink(const std::string& path);
+/// The node of `role` (plant, terrain, controller or logger) on `transport`. `setup` and
+/// `transport` must outlive it. Throws std::invalid_argument for the coordinator role.
+std::unique_ptr<StepNode> makeStepNode(Role role, const RunSetup& setup, transport::Transport& transport,
+                                       NodeOptions options = {});
 
-}  // namespace rovercosim::services
+}  // namespace rovercosim::runtime

@@ -1,43 +1,14 @@
-// Reproducing the study (SPEC.md §7, issue 7): parameter sweeps over scenario keys, a pool of
-// worker processes (each a `rovercosim run` / `max-slope` of its own), the study's checks with
-// their tolerances and the generated validation report.
+// Reproducing the study (docs/validation.md): the suite's simulations in a pool of worker
+// processes (each a `rovercosim run` / `max-slope` of its own), the study's checks with their
+// tolerances, the generated report and its plots. The study's numbers come from
+// scenarios/study/paper.json (paper.hpp), the simulations from a table of runs.
 #pragma once
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-namespace rovercosim::services {
-
-/// Values of a sweep: "a,b,c" or "start:stop:step" (inclusive stop). Throws
-/// std::invalid_argument naming `field` when the text is not one of these forms.
-std::vector<double> parseSweepValues(const std::string& text, const std::string& field = "--values");
-
-/// Sets a dotted key ("rover.payload_position_m", "controller.schedule.0.torque_Nm") in a scenario
-/// JSON object; numeric segments index arrays. Missing objects are created (the schema check
-/// that follows rejects unknown keys). Throws std::invalid_argument naming the key when a
-/// segment crosses a non-object or an array index is out of range.
-void setDottedKey(nlohmann::json& scenario, const std::string& key, double value);
-
-/// One worker process: its argument vector (argv[0] is the executable) and where its stdout
-/// and stderr go.
-struct WorkerJob {
-  std::vector<std::string> argv;
-  std::string log_path;     ///< stderr (and stdout unless stdout_path is set)
-  std::string stdout_path;  ///< empty: stdout goes to log_path
-  std::string label;        ///< shown in progress
-};
-
-/// Called when a job ends: (index of the job, exit code, jobs done, jobs in all).
-using WorkerDoneFn = std::function<void(std::size_t, int, std::size_t, std::size_t)>;
-
-/// Runs the jobs with at most `parallel` processes at a time (fork + execv); returns the exit
-/// code of each job (128 + signal when killed, 127 when exec failed).
-std::vector<int> runWorkers(const std::vector<WorkerJob>& jobs, int parallel, const WorkerDoneFn& done = {});
-
-/// Path of the running executable (/proc/self/exe), for re-executing it as a worker.
-std::string selfExecutable(const char* argv0_fallback = "rovercosim");
+namespace rovercosim::study {
 
 /// Options of `rovercosim reproduce`.
 struct ReproduceOptions {
@@ -66,4 +37,7 @@ struct StudyCheck {
 /// Progress goes to stderr. Returns the checks (all of them, pass or miss).
 std::vector<StudyCheck> reproduceStudy(const ReproduceOptions& options);
 
-}  // namespace rovercosim::services
+/// Columns of a run's timeseries.csv the report's plots read (a test checks they exist).
+const std::vector<std::string>& studyColumns();
+
+}  // namespace rovercosim::study

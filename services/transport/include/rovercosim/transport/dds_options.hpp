@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace rovercosim::transport {
 
@@ -23,8 +24,11 @@ struct DdsOptions {
 /// other value, naming the variable.
 DdsOptions ddsOptionsFromEnvironment();
 
-/// Validates a DDS domain id: throws std::invalid_argument unless 0 <= domain_id <= 232
-/// (the RTPS well-known port mapping overflows 16 bits above 232).
-void validateDomainId(int domain_id);
+/// The largest DDS domain id: the RTPS well-known port mapping overflows 16 bits above it.
+inline constexpr int kMaxDomainId = 232;
+
+/// Validates a DDS domain id: throws std::invalid_argument naming `field` unless
+/// 0 <= domain_id <= kMaxDomainId. The one check of a domain id (command line and transports).
+void validateDomainId(int domain_id, std::string_view field = "domain_id");
 
 }  // namespace rovercosim::transport

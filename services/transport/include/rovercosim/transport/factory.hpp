@@ -4,7 +4,7 @@
 #include <memory>
 #include <string_view>
 
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/transport/transport.hpp"
 #include "rovercosim/transport/dds_options.hpp"
 #include "rovercosim/transport/memory_transport.hpp"
 
@@ -13,14 +13,14 @@ namespace rovercosim::transport {
 /// A DDS transport: vendor "fastdds" or "cyclonedds" on `domain_id` ([0, 232]).
 /// "memory" needs a bus: use makeMemoryTransport. Throws std::invalid_argument for an unknown
 /// vendor (naming it and the allowed ones) or a bad domain id.
-std::unique_ptr<services::Transport> makeTransport(std::string_view vendor, int domain_id,
+std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
                                                    DdsOptions options = ddsOptionsFromEnvironment());
 
 /// A transport attached to `bus` (must not be null).
-std::unique_ptr<services::Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus);
+std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus);
 
 /// Like makeTransport, but "memory" attaches to `bus` (which must then not be null).
-std::unique_ptr<services::Transport> makeTransport(std::string_view vendor, int domain_id,
+std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
                                                    std::shared_ptr<MemoryBus> bus,
                                                    DdsOptions options = ddsOptionsFromEnvironment());
 

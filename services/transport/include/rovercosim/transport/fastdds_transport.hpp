@@ -4,13 +4,13 @@
 
 #include <memory>
 
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/transport/transport.hpp"
 #include "rovercosim/transport/dds_options.hpp"
 
 namespace rovercosim::transport {
 
 /// A Fast DDS participant on `domain_id` ([0, 232]).
-class FastDdsTransport final : public services::Transport {
+class FastDdsTransport final : public Transport {
  public:
   explicit FastDdsTransport(int domain_id, DdsOptions options = ddsOptionsFromEnvironment());
   ~FastDdsTransport() override;
@@ -19,8 +19,8 @@ class FastDdsTransport final : public services::Transport {
   int domainId() const override;
 
 #define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                       \
-  std::unique_ptr<services::Writer<services::Type>> createWriter(const services::Type*) override; \
-  std::unique_ptr<services::Reader<services::Type>> createReader(const services::Type*) override;
+  std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) override; \
+  std::unique_ptr<Reader<messages::Type>> createReader(const messages::Type*) override;
   ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FASTDDS_FACTORY)
 #undef ROVERCOSIM_FASTDDS_FACTORY
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "rovercosim/services/transport.hpp"
+#include "rovercosim/transport/transport.hpp"
 
 namespace rovercosim::transport {
 
@@ -31,7 +31,7 @@ class MemoryBus {
 };
 
 /// A participant on a MemoryBus. Writers and readers keep the bus alive.
-class MemoryTransport final : public services::Transport {
+class MemoryTransport final : public Transport {
  public:
   /// Attaches to `bus` (must not be null).
   explicit MemoryTransport(std::shared_ptr<MemoryBus> bus);
@@ -40,8 +40,8 @@ class MemoryTransport final : public services::Transport {
   int domainId() const override { return 0; }
 
 #define ROVERCOSIM_MEMORY_FACTORY(Type)                                                      \
-  std::unique_ptr<services::Writer<services::Type>> createWriter(const services::Type*) override; \
-  std::unique_ptr<services::Reader<services::Type>> createReader(const services::Type*) override;
+  std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) override; \
+  std::unique_ptr<Reader<messages::Type>> createReader(const messages::Type*) override;
   ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_MEMORY_FACTORY)
 #undef ROVERCOSIM_MEMORY_FACTORY
 

@@ -1,0 +1,237 @@
+// The co-simulation's topics: one struct per topic, its field list, its name and QoS class.
+// This is the one schema of the project. Everything else derives from it: the DDS converters
+// (services/transport), the protobuf converters of the recordings (logger/), the sample checks
+// (checks.hpp), and a test checks that idl/rovercosim.idl and idl/telemetry.proto carry exactly
+// these fields (messages/tests). Every step sample carries run_id and step: nothing is matched
+// by arrival order. Frames: the ground (slope) frame, x forward along the slope, y left, z
+// along the ground normal.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "rovercosim/messages/rover.hpp"
+
+namespace rovercosim::messages {
+
+using WheelArray = PerWheel<double>;
+using BogieArray = PerBogie<double>;
+
+/// Roles of the processes in a run.
+enum class Role : std::uint8_t { kCoordinator = 0, kPlant = 1, kTerrain = 2, kController = 3, kLogger = 4 };
+
+/// Life cycle of a node as it reports it on the status topic.
+enum class NodeState : std::uint8_t {
+  kStarting = 0,  ///< process up, waiting for the run configuration
+  kReady = 1,     ///< configured and matched, waiting for start
+  kRunning = 2,
+  kDone = 3,      ///< finished its part of the run cleanly
+  kFailed = 4,    ///< stopped on an error (message says why)
+};
+
+/// Commands of the coordinator to all nodes.
+enum class RunCommand : std::uint8_t { kNone = 0, kStart = 1, kStop = 2, kAbort = 3 };
+
+/// Final outcome of a run.
+enum class RunStatus : std::uint8_t { kCompleted = 0, kAborted = 1 };
+
+/// Largest valid value of each enum (sent as an octet; a receiver rejects anything above).
+template <class Enum> struct EnumTraits;
+template <> struct EnumTraits<Role> { static constexpr std::uint8_t max = 4; };
+template <> struct EnumTraits<NodeState> { static constexpr std::uint8_t max = 4; };
+template <> struct EnumTraits<RunCommand> { static constexpr std::uint8_t max = 3; };
+template <> struct EnumTraits<RunStatus> { static constexpr std::uint8_t max = 1; };
+
+/// Run configuration, published once by the coordinator (durable).
+struct RunConfig {
+  std::uint64_t run_id = 0;
+  std::string scenario_json;  ///< the validated scenario, canonical JSON
+  std::uint64_t total_steps = 0;
+  double dt_s = 0.0;
+};
+
+/// Commands of the coordinator to all nodes (durable, keep last).
+struct RunControl {
+  std::uint64_t run_id = 0;
+  RunCommand command = RunCommand::kNone;
+  std::uint64_t step = 0;  ///< step at which the command was issued
+  std::string reason;      ///< for kAbort: what failed, naming the node
+};
+
+/// Heartbeat and state of one node (published periodically, every 100 ms).
+struct NodeStatus {
+  std::uint64_t run_id = 0;
+  Role role = Role::kCoordinator;
+  std::string node_name;  ///< unique per process, e.g. "terrain@host:pid"
+  NodeState state = NodeState::kStarting;
+  std::uint64_t step = 0;        ///< last step the node handled
+  std::uint64_t sequence = 0;    ///< heartbeat counter
+  std::string vendor;            ///< "fastdds", "cyclonedds" or "memory"
+  std::string message;           ///< the node's report (JSON), or error text when kFailed
+};
+
+/// Plant -> terrain: wheel kinematics for state x_k, in the ground frame.
+struct WheelKinematics {
+  std::uint64_t run_id = 0;
+  std::uint64_t step = 0;
+  double time_s = 0.0;
+  WheelArray position_x_m{};       ///< wheel centre projected on the ground plane
+  WheelArray position_y_m{};
+  WheelArray heading_rad{};        ///< direction of the wheel's longitudinal axis about z
+  WheelArray v_lon_m_s{};          ///< wheel-centre velocity along the wheel's longitudinal axis
+  WheelArray v_lat_m_s{};          ///< contact-patch velocity along the lateral (axle, projected) axis
+  WheelArray omega_rad_s{};        ///< absolute spin rate about the axle, positive forward
+  WheelArray sinkage_m{};          ///< depth of the lowest rim point below the soil surface
+  WheelArray sinkage_rate_m_s{};   ///< d(sinkage)/dt
+};
+
+/// Terrain -> plant: contact wrenches for step k (answer to WheelKinematics of step k).
+struct WheelContacts {
+  std::uint64_t run_id = 0;
+  std::uint64_t step = 0;
+  double time_s = 0.0;
+  WheelArray force_lon_N{};            ///< drawbar pull, along the wheel's longitudinal axis
+  WheelArray force_lat_N{};            ///< lateral force, along the wheel's lateral axis
+  WheelArray force_normal_N{};         ///< along the ground normal
+  WheelArray resisting_torque_Nm{};    ///< about the axle, opposing forward spin
+  WheelArray slip{};                   ///< longitudinal slip used, in [-1, 1]
+  WheelArray sinkage_m{};              ///< echo of the sinkage the forces belong to
+  PerWheel<std::int32_t> passes{};     ///< previous passes on the soil the wheel reads
+  /// Interface Jacobians, wheel after wheel, kInterfaceJacobianSize entries each (rover.hpp).
+  std::array<double, kWheelCount * kInterfaceJacobianSize> jacobian{};
+};
+
+/// Plant -> controller (and logger): sensor readings for state x_k.
+struct SensorReadings {
+  std::uint64_t run_id = 0;
+  std::uint64_t step = 0;
+  double time_s = 0.0;
+  WheelArray leg_normal_N{};       ///< leg force-torque sensors: terrain reaction, normal
+  WheelArray leg_tangential_N{};   ///< ... tangential (drawbar pull direction)
+  WheelArray leg_lateral_N{};      ///< ... lateral
+  WheelArray wheel_speed_rad_s{};  ///< wheel joint rates (relative to their bogie)
+  BogieArray bogie_angle_rad{};
+  BogieArray bogie_torque_Nm{};    ///< actual (lagged) actuator torque
+  std::array<double, 3> body_position_m{};             ///< ground frame
+  std::array<double, 4> body_orientation_wxyz{};       ///< unit quaternion, ground frame
+  std::array<double, 3> body_velocity_m_s{};           ///< ground frame
+  std::array<double, 3> body_angular_velocity_rad_s{}; ///< ground frame
+  double winch_tension_N = 0.0;
+  double payload_position_m = 0.0;  ///< along the body x axis
+};
+
+/// Controller -> plant: commands for step k (applied over [t_k, t_k+1]).
+struct ActuatorCommands {
+  std::uint64_t run_id = 0;
+  std::uint64_t step = 0;
+  WheelArray wheel_speed_rad_s{};
+  BogieArray bogie_torque_Nm{};  ///< starboard, port, rear
+  double payload_position_m = 0.0;
+};
+
+/// Final outcome of a run, published by the coordinator.
+struct RunResult {
+  std::uint64_t run_id = 0;
+  RunStatus status = RunStatus::kCompleted;
+  std::uint64_t steps = 0;
+  std::string failed_node;
+  std::string reason;
+  std::string summary_json;
+};
+
+// ---- field lists ------------------------------------------------------------------------------
+// One list per topic, in declaration order (the order of idl/rovercosim.idl and the field
+// numbers 1, 2, ... of idl/telemetry.proto). Each list calls, per field:
+//   V(field)   scalar (integer or double)
+//   A(field)   fixed-size array
+//   S(field)   string
+//   E(field)   enum, sent as an octet holding its value (EnumTraits<>::max is the largest)
+#define ROVERCOSIM_FIELDS_RunConfig(V, A, S, E) V(run_id) S(scenario_json) V(total_steps) V(dt_s)
+#define ROVERCOSIM_FIELDS_RunControl(V, A, S, E) V(run_id) E(command) V(step) S(reason)
+#define ROVERCOSIM_FIELDS_NodeStatus(V, A, S, E) \
+  V(run_id) E(role) S(node_name) E(state) V(step) V(sequence) S(vendor) S(message)
+#define ROVERCOSIM_FIELDS_WheelKinematics(V, A, S, E)                                              \
+  V(run_id) V(step) V(time_s) A(position_x_m) A(position_y_m) A(heading_rad) A(v_lon_m_s) A(v_lat_m_s) \
+  A(omega_rad_s) A(sinkage_m) A(sinkage_rate_m_s)
+#define ROVERCOSIM_FIELDS_WheelContacts(V, A, S, E)                                                 \
+  V(run_id) V(step) V(time_s) A(force_lon_N) A(force_lat_N) A(force_normal_N) A(resisting_torque_Nm) \
+  A(slip) A(sinkage_m) A(passes) A(jacobian)
+#define ROVERCOSIM_FIELDS_SensorReadings(V, A, S, E)                                                 \
+  V(run_id) V(step) V(time_s) A(leg_normal_N) A(leg_tangential_N) A(leg_lateral_N) A(wheel_speed_rad_s) \
+  A(bogie_angle_rad) A(bogie_torque_Nm) A(body_position_m) A(body_orientation_wxyz) A(body_velocity_m_s) \
+  A(body_angular_velocity_rad_s) V(winch_tension_N) V(payload_position_m)
+#define ROVERCOSIM_FIELDS_ActuatorCommands(V, A, S, E) \
+  V(run_id) V(step) A(wheel_speed_rad_s) A(bogie_torque_Nm) V(payload_position_m)
+#define ROVERCOSIM_FIELDS_RunResult(V, A, S, E) \
+  V(run_id) E(status) V(steps) S(failed_node) S(reason) S(summary_json)
+
+/// Calls X(Type) for every topic type.
+#define ROVERCOSIM_FOR_EACH_TOPIC(X) \
+  X(RunConfig) X(RunControl) X(NodeStatus) X(WheelKinematics) X(WheelContacts) \
+  X(SensorReadings) X(ActuatorCommands) X(RunResult)
+/// Calls X(Type) for the four step topics (one sample per step, recorded by the logger).
+#define ROVERCOSIM_FOR_EACH_STEP_TOPIC(X) X(WheelKinematics) X(WheelContacts) X(SensorReadings) X(ActuatorCommands)
+
+/// Calls visit(name, field) for every field of a topic sample, in list order. `field` is a
+/// reference to the member (const for a const sample): scalars, std::array, std::string, enums.
+#define ROVERCOSIM_VISIT_FIELD_(f) visit(std::string_view(#f), m.f);
+#define ROVERCOSIM_FIELD_VISITOR_(Type)                                                            \
+  template <class Visitor> void forEachField(Type& m, Visitor&& visit) {                           \
+    ROVERCOSIM_FIELDS_##Type(ROVERCOSIM_VISIT_FIELD_, ROVERCOSIM_VISIT_FIELD_, ROVERCOSIM_VISIT_FIELD_, \
+                             ROVERCOSIM_VISIT_FIELD_)                                              \
+  }                                                                                                \
+  template <class Visitor> void forEachField(const Type& m, Visitor&& visit) {                     \
+    ROVERCOSIM_FIELDS_##Type(ROVERCOSIM_VISIT_FIELD_, ROVERCOSIM_VISIT_FIELD_, ROVERCOSIM_VISIT_FIELD_, \
+                             ROVERCOSIM_VISIT_FIELD_)                                              \
+  }
+ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELD_VISITOR_)
+#undef ROVERCOSIM_FIELD_VISITOR_
+#undef ROVERCOSIM_VISIT_FIELD_
+
+// ---- topic names and QoS classes ------------------------------------------------------------
+
+/// Quality of service classes. Each transport backend maps them to vendor QoS in one place.
+enum class QosClass {
+  kConfiguration,  ///< reliable, transient-local (durable), keep-last 1
+  kStepData,       ///< reliable, volatile, keep-all: the logger must not lose a sample
+  kStatus,         ///< reliable, volatile, keep-last 32 (heartbeats)
+};
+
+/// Compile-time description of a topic: its type name, topic name and QoS class.
+template <class T> struct TopicTraits;
+#define ROVERCOSIM_TOPIC_(Type, Name, Qos)                 \
+  template <> struct TopicTraits<Type> {                    \
+    static constexpr std::string_view type_name = #Type;    \
+    static constexpr std::string_view name = Name;          \
+    static constexpr QosClass qos = QosClass::Qos;          \
+  };
+ROVERCOSIM_TOPIC_(RunConfig, "rovercosim/run_config", kConfiguration)
+ROVERCOSIM_TOPIC_(RunControl, "rovercosim/run_control", kConfiguration)
+ROVERCOSIM_TOPIC_(NodeStatus, "rovercosim/node_status", kStatus)
+ROVERCOSIM_TOPIC_(WheelKinematics, "rovercosim/wheel_kinematics", kStepData)
+ROVERCOSIM_TOPIC_(WheelContacts, "rovercosim/wheel_contacts", kStepData)
+ROVERCOSIM_TOPIC_(SensorReadings, "rovercosim/sensor_readings", kStepData)
+ROVERCOSIM_TOPIC_(ActuatorCommands, "rovercosim/actuator_commands", kStepData)
+ROVERCOSIM_TOPIC_(RunResult, "rovercosim/run_result", kConfiguration)
+#undef ROVERCOSIM_TOPIC_
+
+/// The roles in Role order, and their names ("coordinator", "plant", ...).
+inline constexpr std::array<std::string_view, 5> kRoleNames = {"coordinator", "plant", "terrain", "controller",
+                                                               "logger"};
+/// Name of a role, as on the command line (`--role plant`).
+inline std::string roleName(Role role) {
+  const auto i = static_cast<std::size_t>(role);
+  return i < kRoleNames.size() ? std::string(kRoleNames[i]) : "role#" + std::to_string(i);
+}
+/// Inverse of roleName; throws std::invalid_argument naming `field` and the allowed names.
+inline Role roleFromName(std::string_view name, std::string_view field = "role") {
+  for (std::size_t i = 0; i < kRoleNames.size(); ++i) {
+    if (kRoleNames[i] == name) return static_cast<Role>(i);
+  }
+  throw std::invalid_argument(std::string(field) + " = \"" + std::string(name) +
+                              "\", allowed: coordinator, plant, terrain, controller, logger");
+}
+
+}  // namespace rovercosim::messages

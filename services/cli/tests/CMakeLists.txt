@@ -1,0 +1,12 @@
+# Command-line behaviour of the real executable (exit codes, messages, outputs).
+add_test(NAME cli.wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_wheel_test.sh $<TARGET_FILE:rovercosim>)
+set_tests_properties(cli.wheel PROPERTIES LABELS "cli")
+
+# `rovercosim optimize-load`: the study's Tables 9 and 10, and bad input -> exit 2.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(cli_optimize_load_tests optimize_load_cli_test.cpp)
+target_compile_definitions(cli_optimize_load_tests PRIVATE ROVERCOSIM_SUITE_DIR="${PROJECT_SOURCE_DIR}/scenarios/study")
+target_link_libraries(cli_optimize_load_tests PRIVATE rovercosim::study nlohmann_json::nlohmann_json GTest::gtest
+  rovercosim_warnings)
+add_test(NAME cli.optimize_load COMMAND cli_optimize_load_tests $<TARGET_FILE:rovercosim>)
+set_tests_properties(cli.optimize_load PROPERTIES LABELS "cli")

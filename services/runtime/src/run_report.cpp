@@ -1,0 +1,54 @@
+#include "rovercosim/runtime/run_report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace rovercosim::runtime {
+
+nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::optional<std::uint64_t> failed_step) {
+  nlohmann::json j = logger::summaryToJson(o.summary);
+  j["status"] = o.completed ? "completed" : "aborted";
+  if (!o.completed) {
+    j["failed_node"] = o.failed_node;
+    j["reason"] = o.reason;
+  }
+  j["scenario"] = setup.scenario_name;
+  j["run_id"] = std::to_string(setup.run_id);
+  j["mode"] = o.mode;
+  j["dds"] = o.vendors;
+  j["steps"] = o.steps;
+  j["dt_s"] = setup.dt_s;
+  j["sim_time_s"] = static_cast<double>(o.steps) * setup.dt_s;
+  j["wall_time_s"] = o.wall_time_s;
+  j["steps_per_s"] = o.wall_time_s > 0.0 ? static_cast<double>(o.steps) / o.wall_time_s : 0.0;
+  j["late_commands"] = o.late_commands;
+  j["deadline_misses"] = o.deadline_misses;
+  j["rejected_samples"] = o.rejected_samples;
+  nlohmann::json rej = nlohmann::json::array();
+  for (const auto& r : o.first_rejections) rej.push_back({{"topic", r.topic}, {"step", r.step}, {"reason", r.reason}});
+  j["first_rejections"] = rej;
+  if (!o.completed && failed_step) j["failed_step"] = *failed_step;
+  return j;
+}
+
+void writeJsonAtomic(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(tmp + ": cannot write");
+    out << j.dump(2) << '\n';
+    if (!out) throw std::runtime_error(tmp + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::optional<nlohmann::json> readJsonObject(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) return std::nullopt;
+  return j;
+}
+
+}  // namespace rovercosim::runtime

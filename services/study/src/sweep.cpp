@@ -1,0 +1,215 @@
+// `rovercosim sweep` and the pieces reproduce shares with it: sweep values, dotted keys.
+#include "rovercosim/study/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "rovercosim/messages/rover.hpp"
+#include "rovercosim/runtime/process.hpp"
+#include "rovercosim/runtime/run_report.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/runtime/scenario_json.hpp"
+
+namespace rovercosim::study {
+namespace fs = std::filesystem;
+namespace {
+
+double parseNumber(const std::string& token, const std::string& field, const std::string& whole,
+                   const std::string& expected) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (token.empty() || used != token.size() || !std::isfinite(v)) {
+    throw std::invalid_argument(field + " '" + whole + "': '" + token + "' is not a finite number (expected " +
+                                expected + ")");
+  }
+  return v;
+}
+
+constexpr const char* kSweepForms = "a,b,c or start:stop:step";
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& field, const std::string& expected) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) out.push_back(parseNumber(item, field, text, expected));
+  if (!text.empty() && text.back() == ',') parseNumber("", field, text, expected);
+  return out;
+}
+
+std::vector<double> parseSweepValues(const std::string& text, const std::string& field) {
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    std::vector<double> parts;
+    std::stringstream s(text);
+    for (std::string item; std::getline(s, item, ':');) parts.push_back(parseNumber(item, field, text, kSweepForms));
+    if (parts.size() != 3) throw std::invalid_argument(field + " '" + text + "': expected start:stop:step");
+    const double start = parts[0], stop = parts[1], step = parts[2];
+    if (!(step > 0.0)) throw std::invalid_argument(field + " '" + text + "': step must be > 0");
+    if (!(stop >= start)) throw std::invalid_argument(field + " '" + text + "': stop must be >= start");
+    if ((stop - start) / step > 10000) throw std::invalid_argument(field + " '" + text + "': more than 10000 values");
+    for (int i = 0;; ++i) {
+      const double v = start + i * step;
+      if (v > stop + 1e-9 * step) break;
+      out.push_back(v);
+    }
+  } else {
+    out = parseNumberList(text, field, kSweepForms);
+  }
+  if (out.empty()) throw std::invalid_argument(field + ": give at least one value");
+  return out;
+}
+
+void setDottedKey(nlohmann::json& scenario, const std::string& key, double value) {
+  if (key.empty()) throw std::invalid_argument("--param: empty key");
+  std::vector<std::string> parts;
+  std::stringstream s(key);
+  for (std::string item; std::getline(s, item, '.');) {
+    if (item.empty()) throw std::invalid_argument("--param " + key + ": empty segment in the dotted key");
+    parts.push_back(item);
+  }
+  if (key.back() == '.') throw std::invalid_argument("--param " + key + ": empty segment in the dotted key");
+  nlohmann::json* node = &scenario;
+  std::string path;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    path += (i ? "." : "") + part;
+    const bool last = i + 1 == parts.size();
+    const bool index = std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (node->is_array()) {
+      if (!index) throw std::invalid_argument("--param " + key + ": " + path + " indexes a list; use a number");
+      const std::size_t k = std::stoul(part);
+      if (k >= node->size()) {
+        throw std::invalid_argument("--param " + key + ": " + path + " is out of range (the list has " +
+                                    std::to_string(node->size()) + " entries)");
+      }
+      node = &(*node)[k];
+    } else {
+      if (node->is_null()) *node = nlohmann::json::object();
+      if (!node->is_object()) throw std::invalid_argument("--param " + key + ": " + path + " is not inside an object");
+      node = &(*node)[part];
+    }
+    if (last) *node = value;
+  }
+}
+
+namespace {
+
+/// The scenario to vary, as JSON, with a relative soil file made absolute (the variants live in
+/// the output folder).
+nlohmann::json baseScenario(const SweepOptions& o, const fs::path& base_dir) {
+  nlohmann::json base = nlohmann::json::parse(runtime::readTextFile(o.scenario), nullptr, false);
+  if (base.is_discarded() || !base.is_object()) {
+    runtime::setupFromScenarioFile(o.scenario);  // reports the parse error with its position
+    throw std::invalid_argument("SCENARIO: not a JSON object");
+  }
+  if (base.contains("soil") && base["soil"].is_object() && base["soil"].contains("file") &&
+      base["soil"]["file"].is_string() && fs::path(base["soil"]["file"].get<std::string>()).is_relative()) {
+    base["soil"]["file"] = (base_dir / base["soil"]["file"].get<std::string>()).string();
+  }
+  return base;
+}
+
+/// One worker job per value, every variant validated before anything runs.
+std::vector<runtime::WorkerJob> buildJobs(const SweepOptions& o, const std::vector<double>& values,
+                                          const nlohmann::json& base, const fs::path& base_dir,
+                                          const std::string& name, std::vector<fs::path>& dirs) {
+  std::vector<runtime::WorkerJob> jobs;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    nlohmann::json j = base;
+    try {
+      setDottedKey(j, o.param, values[i]);
+      j["name"] = name + "-" + std::to_string(i);
+      runtime::setupFromScenarioJson(j.dump(), "scenario", base_dir.string());
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--param " + o.param + " = " + number(values[i]) + ": " + e.what());
+    }
+    const fs::path dir = fs::path(o.out) / ("run-" + std::to_string(i));
+    dirs.push_back(dir);
+    runtime::WorkerJob job;
+    job.argv = {o.executable, "run", (dir / "scenario.json").string(), "--mode", "monolithic", "--out", dir.string()};
+    if (!o.csv) job.argv.push_back("--no-csv");
+    job.log_path = (dir / "log.txt").string();
+    job.label = o.param + " = " + number(values[i]);
+    jobs.push_back(job);
+    fs::create_directories(dir);
+    std::ofstream(dir / "scenario.json") << j.dump(2) << '\n';
+  }
+  return jobs;
+}
+
+/// Combined CSV: the key's value, the status and the summary numbers. Returns the failed runs.
+int writeSweepCsv(const SweepOptions& o, const std::vector<double>& values, const std::vector<fs::path>& dirs,
+                  const std::vector<int>& codes) {
+  const fs::path csv_path = fs::path(o.out) / "sweep.csv";
+  std::ofstream csv(csv_path);
+  const char* const keys[] = {"nfd_N", "nfd_sample_N", "mean_slip", "rover_slip", "body_speed_m_s", "drawbar_pull_N",
+                              "winch_tension_N"};
+  csv << o.param << ",status";
+  for (const char* k : keys) csv << ',' << k;
+  for (auto w : kWheelNames) csv << ",normal_" << w << "_N";
+  csv << ",wall_time_s,dir\n";
+  int failed = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const auto s = runtime::readJsonObject((dirs[i] / runtime::kSummaryFileName).string());
+    const bool ok = codes[i] == 0 && s.has_value();
+    failed += ok ? 0 : 1;
+    const auto field = [&](const char* key) {
+      return ok && s->contains(key) && (*s)[key].is_number() ? number((*s)[key].get<double>()) : std::string();
+    };
+    csv << number(values[i]) << ',' << (ok ? s->value("status", "completed") : std::string("failed"));
+    for (const char* k : keys) csv << ',' << field(k);
+    const bool forces = ok && s->contains("wheel_normal_forces_N") && (*s)["wheel_normal_forces_N"].size() == kWheelCount;
+    for (int w = 0; w < kWheelCount; ++w) {
+      csv << ',' << (forces ? number((*s)["wheel_normal_forces_N"][w].get<double>()) : std::string());
+    }
+    csv << ',' << field("wall_time_s") << ',' << dirs[i].string() << '\n';
+  }
+  std::cerr << "sweep: wrote " << csv_path.string() << (failed ? " (" + std::to_string(failed) + " runs failed)" : "") << '\n';
+  return failed;
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) {
+  if (o.jobs < 1 || o.jobs > 64) throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": must be in [1, 64]");
+  if (!fs::is_regular_file(o.scenario)) throw std::invalid_argument("SCENARIO: no such file: " + o.scenario);
+  const std::vector<double> values = parseSweepValues(o.values, "--values");
+  const fs::path base_dir = fs::absolute(fs::path(o.scenario)).parent_path();
+  const nlohmann::json base = baseScenario(o, base_dir);
+  const std::string name = base.value("name", fs::path(o.scenario).stem().string());
+  // Build and validate every variant before starting anything: a bad key is exit 2, nothing runs.
+  std::vector<fs::path> dirs;
+  const std::vector<runtime::WorkerJob> jobs = buildJobs(o, values, base, base_dir, name, dirs);
+  std::cerr << "sweep " << name << ": " << o.param << " over " << values.size() << " values, " << o.jobs
+            << " worker processes, output " << o.out << '\n';
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<int> codes =
+      runtime::runWorkers(jobs, o.jobs, [&](std::size_t i, int code, std::size_t done, std::size_t all) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cerr << "sweep: [" << done << "/" << all << "] " << jobs[i].label
+                  << (code == 0 ? " done" : " FAILED, exit " + std::to_string(code) + ", see " + jobs[i].log_path)
+                  << " (" << static_cast<int>(s) << " s)\n";
+      });
+  return writeSweepCsv(o, values, dirs, codes);
+}
+
+}  // namespace rovercosim::study
