@@ -31,10 +31,11 @@ runtime::RunSetup loadSetup(const std::string& path) {
   return runtime::setupFromScenarioFile(path);
 }
 
-int runDistributed(const RunCliOptions& o, bool external_controller) {
+int runDistributed(const RunCliOptions& o, const runtime::RunSetup& setup) {
   distributed::LaunchOptions l = o.launch;
   l.controller_delay = std::chrono::milliseconds(o.controller_delay_ms);
-  l.external_controller = external_controller;
+  l.external_controller = setup.external_controller;
+  l.external_terrain = setup.external_terrain;
   const int code = distributed::launchDistributed(l);
   const auto report = runtime::readJsonObject((std::filesystem::path(l.out_dir) / runtime::kSummaryFileName).string());
   if (report) {
@@ -56,7 +57,10 @@ int runScenario(const RunCliOptions& o) {
   setup.run_id = runtime::makeRunId();
   transport::validateDomainId(o.launch.domain_id, "--domain");
   if (o.controller_delay_ms < 0) throw UsageError("--controller-delay-ms must be >= 0");
-  if (o.mode == "distributed") return runDistributed(o, setup.external_controller);
+  if (o.mode == "distributed") return runDistributed(o, setup);
+  if (setup.external_terrain) {
+    throw UsageError("terrain.mode = \"external\": another process plays the terrain, which needs --mode distributed");
+  }
   std::filesystem::create_directories(o.launch.out_dir);
   runtime::RecorderOptions recording;
   recording.csv = o.launch.csv;

@@ -13,7 +13,9 @@
 
 #include "commands.hpp"
 #include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
+#include "rovercosim/terrain/table_model.hpp"
 #include "rovercosim/study/sweep.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 
@@ -31,6 +33,7 @@ struct WheelOptions {
   double width_m = 0.15;
   double c1 = terrain::ContactModelParams{}.c1;  // the calibrated defaults
   double c2 = terrain::ContactModelParams{}.c2;
+  std::string table_out;  ///< also write the rows as a table for terrain.model "table"
 };
 
 /// Values of a list or range option (study/sweep.hpp's syntax), each checked with `valid`.
@@ -87,6 +90,27 @@ void printTable(const std::string& soil, const terrain::WheelParams& wheel, cons
   }
 }
 
+/// The rows as a table of the `table` soil model (terrain/table_model.hpp, docs/terrain.md).
+void writeTable(const WheelOptions& o, const std::string& soil, const terrain::WheelParams& wheel,
+                const terrain::ContactModelParams& model, const std::vector<Row>& rows) {
+  std::vector<terrain::WheelTableRow> table;
+  for (const auto& r : rows) {
+    table.push_back({r.q.slip, r.q.load_N, r.pass, r.q.sinkage_m, r.q.drawbar_pull_N, r.q.resisting_torque_Nm});
+  }
+  std::ostringstream wheel_text;
+  wheel_text << "quasi-static single wheel (rovercosim wheel), soil " << soil << ", wheel r = " << wheel.radius_m
+             << " m, b = " << wheel.width_m << " m, c1 = " << model.c1 << ", c2 = " << model.c2;
+  const std::string text = terrain::writeWheelTable(
+      table, {wheel_text.str(), "pass p: the soil after p - 1 passes at the same slip (multipass update, Table 7)",
+              "driving_torque_Nm: the torque that drives the wheel at this steady state (its resisting torque)"});
+  try {
+    runtime::writeFileAtomic(o.table_out, text);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--table-out: ") + e.what());
+  }
+  std::cerr << "wheel: wrote " << table.size() << " rows to " << o.table_out << '\n';
+}
+
 int runWheel(const WheelOptions& o) {
   terrain::WheelParams wheel{o.radius_m, o.width_m};
   try {
@@ -140,6 +164,7 @@ int runWheel(const WheelOptions& o) {
     }
   }
 
+  if (!o.table_out.empty()) writeTable(o, soil.name, wheel, model, rows);
   if (o.json) {
     printJson(soil.name, rows, fits);
   } else {
@@ -172,6 +197,8 @@ void registerWheel(CLI::App& app, Action& action) {
                   "(coefficients highest power first, N)")
       ->check(CLI::Range(0, 6));
   cmd->add_flag("--json", opts->json, "Print one JSON object {rows, fits} instead of a table");
+  cmd->add_option("--table-out", opts->table_out,
+                  "Also write the rows to FILE as a table for terrain.model \"table\" (CSV, docs/terrain.md)");
   cmd->add_option("--radius", opts->radius_m, "Wheel radius in m")->capture_default_str();
   cmd->add_option("--width", opts->width_m, "Wheel width in m")->capture_default_str();
   cmd->add_option("--c1", opts->c1, "Maximum-stress angle coefficient c1 (theta_m = (c1 + c2 s) theta1)")

@@ -2,11 +2,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 # The example is its own project-built program (examples/external_controller/CMakeLists.txt).
-# Added from here until the top-level CMakeLists.txt adds examples/ itself.
-if(NOT TARGET rovercosim_external_controller)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/external_controller
-                   ${PROJECT_BINARY_DIR}/examples/external_controller)
-endif()
 
 add_executable(external_controller_logic_tests external_controller_logic_test.cpp)
 target_link_libraries(external_controller_logic_tests PRIVATE

@@ -67,3 +67,38 @@ no_orphans() {
   left="$(pgrep -af -- "node --role [a-z]+ --domain $1 " || true)"
   [ -z "$left" ] || fail "processes left on domain $1: $left"
 }
+
+# Processes a test starts in the background: `track PID` records one; every recorded process
+# is killed when the test exits, whatever happens.
+TRACKED_PIDS=()
+track() { TRACKED_PIDS+=("$1"); }
+kill_tracked() {
+  local p
+  for p in "${TRACKED_PIDS[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  for p in "${TRACKED_PIDS[@]}"; do wait "$p" 2>/dev/null || true; done
+}
+trap kill_tracked EXIT
+
+# wait_bounded PID SECONDS: the exit code of PID, or 124 if still running after SECONDS.
+wait_bounded() {
+  local pid="$1" until=$((SECONDS + $2))
+  while kill -0 "$pid" 2>/dev/null; do
+    [ "$SECONDS" -lt "$until" ] || return 124
+    sleep 0.1
+  done
+  local rc=0
+  wait "$pid" || rc=$?
+  return "$rc"
+}
+
+# never_starts ROLE DOMAIN LAUNCHER_PID WHY: fails if the launcher starts a ROLE node on DOMAIN
+# within 3 s (or before it ends), e.g. a role an external program plays.
+never_starts() {
+  local _
+  for _ in $(seq 1 30); do
+    pgrep -f -- "node --role $1 --domain $2 " >/dev/null && fail "the launcher started a $1 process although $4"
+    kill -0 "$3" 2>/dev/null || break
+    sleep 0.1
+  done
+  return 0
+}

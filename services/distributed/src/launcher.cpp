@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -137,9 +138,11 @@ class Launch {
     const auto vendors = vendorsForRoles(o_.dds);
     const std::string self = runtime::selfExecutable();
     std::vector<Role> roles = {Role::kLogger, Role::kTerrain, Role::kController, Role::kPlant, Role::kCoordinator};
-    // An external controller is another process (a real rover controller) on the same domain:
-    // an in-run controller beside it would answer every step too and the two would fight.
-    if (o_.external_controller) roles.erase(roles.begin() + 2);
+    // An external controller (a real rover controller) or terrain (a test rig, another soil
+    // model) is another process on the same domain: an in-run one beside it would answer every
+    // step too and the two would fight.
+    if (o_.external_controller) std::erase(roles, Role::kController);
+    if (o_.external_terrain) std::erase(roles, Role::kTerrain);
     std::vector<runtime::ChildSpec> specs;  // all built before any fork
     for (Role role : roles) {
       const std::string& vendor = vendors[static_cast<int>(role)];
@@ -353,6 +356,9 @@ int launchDistributed(const LaunchOptions& o) {
             << " processes, output " << o.out_dir << '\n';
   if (o.external_controller) {
     std::cerr << "run: controller.mode external: waiting for the controller on DDS domain " << domain.id() << '\n';
+  }
+  if (o.external_terrain) {
+    std::cerr << "run: terrain.mode external: waiting for the terrain on DDS domain " << domain.id() << '\n';
   }
   const Verdict v = launch.supervise();
   writeSummary(o, v);

@@ -309,7 +309,10 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
   const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
   End end = waitForStart(p, *node, setup.run_id);
   if (end == End::kNone) end = stepLoop(p, *node, fault);
-  if (o.role != Role::kLogger) return finishNode(p, *node, end);
+  if (o.role != Role::kLogger) {
+    node->close();  // e.g. the terrain saves its soil state
+    return finishNode(p, *node, end);
+  }
   end = finishLogger(p, *node, *summary, setup, *results, end);
   return end == End::kStop ? 0 : 1;
 }

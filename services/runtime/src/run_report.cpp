@@ -29,19 +29,22 @@ nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::option
   for (const auto& r : o.first_rejections) rej.push_back({{"topic", r.topic}, {"step", r.step}, {"reason", r.reason}});
   j["first_rejections"] = rej;
   if (!o.completed && failed_step) j["failed_step"] = *failed_step;
+  j["terrain"] = terrainJson(setup);
   return j;
 }
 
-void writeJsonAtomic(const std::string& path, const nlohmann::json& j) {
+void writeFileAtomic(const std::string& path, std::string_view bytes) {
   const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
+    std::ofstream out(tmp, std::ios::binary);
     if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out << j.dump(2) << '\n';
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (!out) throw std::runtime_error(tmp + ": write failed");
   }
   std::filesystem::rename(tmp, path);
 }
+
+void writeJsonAtomic(const std::string& path, const nlohmann::json& j) { writeFileAtomic(path, j.dump(2) + "\n"); }
 
 std::optional<nlohmann::json> readJsonObject(const std::string& path) {
   std::ifstream in(path);

@@ -144,6 +144,57 @@ void controllerParams(const scenario::Scenario& sc, const std::string& label, Ru
   validated(label + ".", [&] { controller::validateControllerParams(cp); });
 }
 
+/// File paths of the terrain block made absolute (against the scenario's folder) and the table's
+/// text read in, before the canonical JSON is taken: every process of a distributed run then
+/// reads the same files, and the table travels with the scenario.
+void resolveTerrainFiles(scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
+  scenario::Terrain& t = *sc.mutable_terrain();
+  const auto absolute = [&](const std::string& f) {
+    return std::filesystem::path(f).is_relative() ? (std::filesystem::path(base_dir) / f).lexically_normal().string() : f;
+  };
+  if (!t.scm().load_state().empty()) t.mutable_scm()->set_load_state(absolute(t.scm().load_state()));
+  if (!t.scm().save_state().empty()) t.mutable_scm()->set_save_state(absolute(t.scm().save_state()));
+  if ((t.model() == "table" || !t.table().file().empty()) && t.table().text().empty()) {
+    if (t.table().file().empty()) throw SchemaError(label + ".terrain.table.file: required key is missing (the table file)");
+    const std::string file = absolute(t.table().file());
+    t.mutable_table()->set_file(file);
+    try {
+      t.mutable_table()->set_text(readTextFile(file));
+    } catch (const std::exception& e) {
+      throw SchemaError(label + ".terrain.table.file: " + e.what());
+    }
+  }
+}
+
+/// The soil model and its own parameters.
+void terrainModelParams(const scenario::Scenario& sc, const std::string& label, RunSetup& s) {
+  const scenario::Terrain& t = sc.terrain();
+  s.terrain_model = terrain::soilModelKind(t.model());
+  s.external_terrain = t.mode() == "external";
+  s.scm.grid_spacing_m = t.scm().grid_spacing_m();
+  s.scm.elastic_modulus_Pa_m = t.scm().elastic_modulus_pa_m();
+  s.scm.damping_Pa_s_m = t.scm().damping_pa_s_m();
+  s.scm_load_state = t.scm().load_state();
+  s.scm_save_state = t.scm().save_state();
+  validated(label + ".", [&] { s.scm.validate(); });
+  if (s.terrain_model == terrain::SoilModelKind::kScm && !s.scm_load_state.empty() &&
+      !std::filesystem::is_regular_file(s.scm_load_state)) {
+    throw SchemaError(label + ".terrain.scm.load_state: no such file: " + s.scm_load_state);
+  }
+  if (s.terrain_model == terrain::SoilModelKind::kScm && !s.scm_save_state.empty() &&
+      !std::filesystem::is_directory(std::filesystem::path(s.scm_save_state).parent_path())) {
+    throw SchemaError(label + ".terrain.scm.save_state: no such folder for " + s.scm_save_state);
+  }
+  if (s.terrain_model != terrain::SoilModelKind::kTable) return;
+  auto table = std::make_shared<terrain::TableModelParams>();
+  const std::string source = t.table().file().empty() ? label + ".terrain.table.text" : t.table().file();
+  validated("", [&] { table->rows = terrain::parseWheelTable(t.table().text(), source); });
+  table->lateral_friction = t.table().lateral_friction();
+  validated(label + ".", [&] { table->validate(); });
+  s.table = table;
+  s.table_file = t.table().file();
+}
+
 /// Steady-state window: by default the last 40 % of the driving time.
 logger::SummaryConfig summaryConfig(const scenario::Scenario& sc, const std::string& label, const RunSetup& s) {
   logger::SummaryConfig c;
@@ -164,6 +215,7 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
                                const std::string& base_dir) {
   scenario::Scenario sc;
   messageFromJsonText(text, sc, label);
+  resolveTerrainFiles(sc, label, base_dir);
   RunSetup s;
   s.scenario_name = sc.name().empty() ? "unnamed" : sc.name();
   s.scenario_json = messageToJson(sc).dump();
@@ -176,10 +228,46 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
   }
   s.total_steps = static_cast<std::uint64_t>(std::llround(s.duration_s / s.dt_s));
   s.terrain = terrainParams(sc, label, base_dir);
+  terrainModelParams(sc, label, s);
   s.plant = plantParams(sc, label);
   controllerParams(sc, label, s);
   s.summary = summaryConfig(sc, label, s);
   return s;
+}
+
+terrain::SoilModelConfig soilModelConfig(const RunSetup& s) {
+  terrain::SoilModelConfig c;
+  c.kind = s.terrain_model;
+  c.terrain = s.terrain;
+  c.scm = s.scm;
+  if (s.table) c.table = *s.table;
+  c.dt_s = s.dt_s;
+  return c;
+}
+
+nlohmann::json terrainJson(const RunSetup& s) {
+  // An external terrain brings its own model: the built-in model's keys did not run.
+  if (s.external_terrain) return {{"model", "external"}, {"mode", "external"}};
+  nlohmann::json j{{"model", std::string(terrain::soilModelName(s.terrain_model))},
+                   {"mode", "builtin"},
+                   {"soil", s.terrain.soil.name}};
+  switch (s.terrain_model) {
+    case terrain::SoilModelKind::kWongReece:
+      j["wong_reece"] = {{"c1", s.terrain.contact.c1}, {"c2", s.terrain.contact.c2},
+                         {"multipass", s.terrain.multipass_enabled}, {"cell_size_m", s.terrain.cell_size_m}};
+      break;
+    case terrain::SoilModelKind::kScm:
+      j["scm"] = {{"grid_spacing_m", s.scm.grid_spacing_m}, {"elastic_modulus_Pa_m", s.scm.elastic_modulus_Pa_m},
+                  {"damping_Pa_s_m", s.scm.damping_Pa_s_m}, {"load_state", s.scm_load_state},
+                  {"save_state", s.scm_save_state}};
+      break;
+    case terrain::SoilModelKind::kTable:
+      j["table"] = {{"file", s.table_file},
+                    {"rows", s.table ? s.table->rows.size() : 0},
+                    {"lateral_friction", s.table ? s.table->lateral_friction : 0.0}};
+      break;
+  }
+  return j;
 }
 
 RunSetup setupFromScenarioFile(const std::string& path) {

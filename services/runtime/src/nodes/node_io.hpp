@@ -2,7 +2,9 @@
 // usable ones on, log the rest (private to the nodes).
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <type_traits>
 
 #include "rovercosim/messages/checks.hpp"
 #include "rovercosim/runtime/step_node.hpp"
@@ -10,15 +12,20 @@
 namespace rovercosim::runtime::detail {
 
 /// Takes every sample waiting in `reader`: a sample of another run or with a non-finite field
-/// is logged as rejected; the others go to `accept`, which returns "" to use the sample or the
+/// is logged as rejected (and shown to `unusable` with the reason, if given: a sample of this run
+/// the node cannot use); the others go to `accept`, which returns "" to use the sample or the
 /// reason it does not. True if any sample arrived.
-template <class T, class Accept>
-bool drain(transport::Reader<T>& reader, std::uint64_t run_id, RejectionLog& log, Accept&& accept) {
+template <class T, class Accept, class Unusable = std::nullptr_t>
+bool drain(transport::Reader<T>& reader, std::uint64_t run_id, RejectionLog& log, Accept&& accept,
+           Unusable&& unusable = nullptr) {
   bool any = false;
   T sample;
   while (reader.take(sample)) {
     any = true;
     std::string reason = messages::checkSample(sample, run_id);
+    if constexpr (!std::is_same_v<std::decay_t<Unusable>, std::nullptr_t>) {
+      if (!reason.empty() && sample.run_id == run_id) unusable(sample, reason);
+    }
     if (reason.empty()) reason = accept(sample);
     if (!reason.empty()) log.add(messages::TopicTraits<T>::name, sample.step, std::move(reason));
   }

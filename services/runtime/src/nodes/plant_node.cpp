@@ -108,13 +108,14 @@ class PlantNode final : public StepNode {
         break;
     }
     const bool progressed = collect();
-    if (!readyToStep()) return progressed;
+    if (!readyToStep()) return failOnUnusableInput() || progressed;
     integrate();
     if (phase_ == Phase::kPublish) publish();  // x_{k+1} out at once: the peers wait for it
     return true;
   }
 
   void waitForInput(std::chrono::nanoseconds timeout) override {
+    if (unusable_since_) timeout = std::min<std::chrono::nanoseconds>(timeout, std::chrono::milliseconds(100));
     if (phase_ == Phase::kPublish && realtime_) {
       std::this_thread::sleep_until(std::min(dueTime(), Clock::now() + timeout));
       return;
@@ -164,17 +165,36 @@ class PlantNode final : public StepNode {
   }
 
   bool collect() {
+    // A sample of this run for the step the plant waits for that it cannot use (a NaN): if no
+    // usable one follows within kUnusableWait, the peer is broken, not a stray writer.
+    const auto unusable = [&](const auto& sample, const std::string& reason) {
+      if (sample.step != k_ || unusable_since_) return;
+      unusable_since_ = Clock::now();
+      unusable_reason_ = std::string(messages::TopicTraits<std::decay_t<decltype(sample)>>::name) + " step " +
+                         std::to_string(sample.step) + ": " + reason;
+    };
     bool any = drain(*contacts_reader_, setup_.run_id, rejections_, [&](const WheelContacts& c) -> std::string {
       if (c.step != k_) return staleReason(c.step, k_);
       contacts_ = c;
       return {};
-    });
+    }, unusable);
     any |= drain(*commands_reader_, setup_.run_id, rejections_, [&](const ActuatorCommands& c) -> std::string {
       if (acceptsLateCommands() ? c.step > k_ : c.step != k_) return staleReason(c.step, k_);
       if (!command_ || c.step >= command_->step) command_ = c;
       return {};
-    });
+    }, unusable);
     return any;
+  }
+
+  /// Fails the step when its input came only unusable for kUnusableWait (clear message instead
+  /// of a stall).
+  bool failOnUnusableInput() {
+    if (!unusable_since_ || Clock::now() - *unusable_since_ < kUnusableWait) return false;
+    error_ = "no usable input for " +
+             std::to_string(std::chrono::duration_cast<std::chrono::seconds>(kUnusableWait).count()) +
+             " s, only " + unusable_reason_;
+    phase_ = Phase::kFailed;
+    return true;
   }
 
   /// Contacts(k) are there, and commands(k) too or, where late ones are allowed, their time is up.
@@ -205,6 +225,7 @@ class PlantNode final : public StepNode {
     if (realtime_ && Clock::now() > commandDeadline()) ++misses_;
     contacts_.reset();
     if (command_ && command_->step == k_) command_.reset();
+    unusable_since_.reset();
     ++k_;
     phase_ = k_ >= setup_.total_steps ? Phase::kDone : Phase::kPublish;
   }
@@ -226,6 +247,9 @@ class PlantNode final : public StepNode {
   RejectionLog rejections_;
   std::string error_;
   std::uint64_t late_ = 0, misses_ = 0;
+  static constexpr auto kUnusableWait = std::chrono::seconds(2);
+  std::optional<Clock::time_point> unusable_since_;  ///< first unusable sample for step k
+  std::string unusable_reason_;
   Clock::time_point t0_{}, published_at_{};
   plant::WheelKinematicsOutput kin_out_;
   plant::SensorOutput sens_out_;

@@ -1,6 +1,7 @@
-// The terrain component: owns the soil-state grid, turns the six wheels' kinematics into contact
-// wrenches (with their interface Jacobian), and records multipass history as wheels roll over
-// cells. Pure library; the terrain node in services/ only converts messages.
+// The Wong–Reece soil model with the multipass update: owns the soil-state grid, turns the six
+// wheels' kinematics into contact wrenches (with their interface Jacobian), and records
+// multipass history as wheels roll over cells. Pure library; the terrain node in services/ only
+// converts messages.
 //
 // Which cells a wheel reads and writes (docs/product.md §2.2): the cell containing the ground projection
 // of the wheel centre (the bottom of the rim, where the soil under the wheel is sheared). When a
@@ -17,6 +18,7 @@
 #include <unordered_map>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/terrain/soil_model.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
 
 namespace rovercosim::terrain {
@@ -64,28 +66,12 @@ struct TerrainParams {
   void validate() const;
 };
 
-/// Kinematics of one wheel relative to the ground (ground frame, see services/messages.hpp).
-struct TerrainWheelInput {
-  double position_x_m = 0.0, position_y_m = 0.0;
-  double v_lon_m_s = 0.0, v_lat_m_s = 0.0, omega_rad_s = 0.0;
-  double sinkage_m = 0.0, sinkage_rate_m_s = 0.0;
-};
-
-/// Contact result of one wheel.
-struct TerrainWheelOutput {
-  double force_lon_N = 0.0, force_lat_N = 0.0, force_normal_N = 0.0, resisting_torque_Nm = 0.0;
-  double slip = 0.0;
-  double sinkage_m = 0.0;
-  int passes = 0;  ///< previous passes on the cell the wheel reads
-  /// Row-major d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate].
-  std::array<double, kInterfaceJacobianSize> jacobian{};
-};
-
 /// Per-wheel tracking of the cell it is in.
 struct WheelTrack {
   bool in_cell = false;
   std::int64_t cell_key = 0;
   int passes_seen = 0;
+  double last_slip_seen = 0.0;  ///< slip of the last pass over this cell
   SoilParams soil_seen;       ///< soil parameters while in this cell
   double slip_sum = 0.0;      ///< over contact samples in this cell
   int contact_samples = 0;
@@ -99,6 +85,27 @@ struct TerrainState {
   std::array<WheelTrack, kWheelCount> tracks{};
 };
 
+/// The pass bookkeeping of one wheel at one step (docs/product.md §2.2, the rule at the top of
+/// this file): follows the wheel into the cell under its centre, recording the pass over the
+/// cell it left. Returns true when the wheel entered a cell (track.passes_seen and
+/// track.last_slip_seen then hold that cell's history, 0 passes if `count_passes` is false).
+bool followWheel(TerrainState& state, WheelTrack& track, double x_m, double y_m, bool count_passes);
+/// Records one contact sample of the wheel in its cell (only samples with sinkage > 0 count).
+void recordContact(WheelTrack& track, double slip, double sinkage_m);
+/// Records the passes of wheels still in a cell.
+void finishPasses(TerrainState& state);
+
+/// How a wheel meets the soil in the contact models that take a slip: which way it rolls, its
+/// slip with derivatives, its lateral slip, and the near-standstill fades (wheel_soil.hpp).
+struct RollingContact {
+  bool backward = false;   ///< solved as the mirror image of forward rolling
+  double dir = 1.0;        ///< -1 when backward
+  SlipWithDerivatives slip;
+  double beta = 0.0;       ///< lateral slip v_lat / v_ref
+  double travel_factor = 1.0, shear_factor = 1.0;
+};
+RollingContact rollingContact(const TerrainWheelInput& w, double radius_m, double slip_velocity_floor_m_s);
+
 /// The terrain component's model: constant parameters plus the quadrature rule.
 class TerrainModel {
  public:
@@ -111,12 +118,25 @@ class TerrainModel {
             std::array<TerrainWheelOutput, kWheelCount>& out) const;
 
   /// Records the passes of wheels still in a cell (call at the end of a run, optional).
-  void finish(TerrainState& state) const;
+  void finish(TerrainState& state) const { finishPasses(state); }
 
  private:
-  void leaveCell(TerrainState& state, WheelTrack& track) const;
   TerrainParams params_;
   GaussLegendreRule rule_;
+};
+
+/// The Wong–Reece model as a SoilModel: a TerrainModel and its state.
+class WongReeceModel final : public SoilModel {
+ public:
+  explicit WongReeceModel(const TerrainParams& params) : model_(params), state_(model_.initialState()) {}
+  std::string_view name() const override { return "wong-reece"; }
+  void step(const WheelInputs& in, WheelOutputs& out) override { model_.step(state_, in, out); }
+  void startRun() override { state_ = model_.initialState(); }
+  std::size_t storedSoilPoints() const override { return state_.grid.touchedCells(); }
+
+ private:
+  TerrainModel model_;
+  TerrainState state_;
 };
 
 }  // namespace rovercosim::terrain

@@ -18,6 +18,7 @@ struct LaunchOptions {
   int domain_id = 0;             ///< 0: pick a free one in [1, 40] (transport::DomainLock)
   std::chrono::milliseconds controller_delay{0};  ///< passed to the controller (tests)
   bool external_controller = false;  ///< controller.mode "external": no controller child, another process plays it
+  bool external_terrain = false;     ///< terrain.mode "external": no terrain child, another process plays it
   double heartbeat_timeout_s = 1.0;
 };
 

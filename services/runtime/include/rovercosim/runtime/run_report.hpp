@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "rovercosim/runtime/run_setup.hpp"
 #include "rovercosim/runtime/runner.hpp"
@@ -19,6 +20,10 @@ inline constexpr const char* kResultFileName = "result.json";  ///< the coordina
 /// FL FR ML MR RL RR. `failed_step`, when given, is the step at which an aborted run failed.
 nlohmann::json runReport(const RunSetup& setup, const RunOutcome& outcome,
                          std::optional<std::uint64_t> failed_step = std::nullopt);
+
+/// Writes `bytes` to `path` through a temporary file and a rename: a reader never sees half a
+/// file. Throws std::runtime_error naming the file when it cannot be written.
+void writeFileAtomic(const std::string& path, std::string_view bytes);
 
 /// Writes `json` to `path` through a temporary file and a rename. Throws std::runtime_error
 /// naming the file when it cannot be written.
