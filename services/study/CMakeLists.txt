@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 rovercosim_library(study
   SOURCES src/paper.cpp src/sweep.cpp src/sections_common.cpp src/section_curves.cpp src/section_runs.cpp
-          src/reproduce.cpp
+          src/section_soil_models.cpp src/reproduce.cpp
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE rovercosim::runtime rovercosim::terrain rovercosim::controller rovercosim::telemetry rovercosim::messages)
 

@@ -146,6 +146,14 @@ TEST(QuickReproduction, ResultsInsideToleranceExceptTheListedKnownMisses) {
                          "single_wheel.soilB.slip50.pass3_above_pass1", "single_wheel.sublinear_B_vs_A.slip50"}) {
     EXPECT_TRUE(ids.count(id)) << "missing check " << id;
   }
+  // The soil-model section: every test ran on every built-in model (numbers, no tolerance).
+  for (const char* test : {"table3-case2-T0", "table3-case2-T20", "table3-case2-T50", "section6-rear", "section6-front"}) {
+    for (const char* model : {"wong-reece", "scm", "table"}) {
+      const auto& row = r.at("soil_models").at(test).at(model);
+      EXPECT_TRUE(row.at("nfd_N").is_number() && row.at("drawbar_pull_N").is_number())
+          << test << " on " << model << ": " << row.dump();
+    }
+  }
   EXPECT_TRUE(fs::exists(dir / "validation.md"));
   if (!HasFailure()) fs::remove_all(dir);
 }

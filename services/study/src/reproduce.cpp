@@ -25,11 +25,12 @@ namespace {
 
 /// The scenario a run of the table uses: the suite's file, or a variant of it under runs/.
 fs::path scenarioOf(const StudyRun& run, const fs::path& suite, const fs::path& runs) {
+  if (run.kind == JobKind::kWheelTable) return {};
   const fs::path p = suite / (run.scenario + ".json");
   if (!fs::is_regular_file(p)) throw std::invalid_argument("suite: missing scenario " + p.string());
-  if (run.key.empty()) return p;
+  if (run.set.empty()) return p;
   nlohmann::json j = nlohmann::json::parse(runtime::readTextFile(p.string()));
-  setDottedKey(j, run.key, run.value);
+  for (const auto& [key, value] : run.set.items()) setDottedKey(j, key, value);
   j["name"] = run.name;
   const fs::path variant = runs / (run.name + ".json");
   std::ofstream(variant) << j.dump(2) << '\n';
@@ -40,7 +41,12 @@ runtime::WorkerJob jobOf(const StudyRun& run, const ReproduceOptions& o, const f
   runtime::WorkerJob j;
   j.label = run.name;
   j.log_path = (dir / "log.txt").string();
-  if (run.kind == JobKind::kMaxSlope) {
+  if (run.kind == JobKind::kWheelTable) {
+    // The quick set's range of slips and loads covers the suite's wheels (docs/terrain.md).
+    j.argv = {o.executable, "wheel", "--soil", run.soil, "--slip", "-1:1:0.05", "--load", "25:700:25", "--passes", "3",
+              "--table-out", (dir / "table.csv").string()};
+    j.stdout_path = (dir / "rows.txt").string();
+  } else if (run.kind == JobKind::kMaxSlope) {
     // 0.1 deg resolution, 90 % slip rule (study Fig. 9).
     j.argv = {o.executable, "max-slope", scenario.string(), "--json", "--low", "0", "--high", "45",
               "--tolerance", "0.1", "--threshold", "0.9"};
@@ -52,35 +58,51 @@ runtime::WorkerJob jobOf(const StudyRun& run, const ReproduceOptions& o, const f
   return j;
 }
 
-/// Runs every simulation of the set on the worker pool and collects what each gave.
+/// What a finished job gave.
+RunResult resultOf(const StudyRun& run, int code, const fs::path& runs) {
+  RunResult r;
+  r.dir = (runs / run.name).string();
+  if (run.kind == JobKind::kWheelTable) {
+    r.ok = code == 0 && fs::is_regular_file(r.dir + "/table.csv");
+    return r;
+  }
+  const bool max_slope = run.kind == JobKind::kMaxSlope;
+  const auto j = runtime::readJsonObject(r.dir + (max_slope ? "/max_slope.json" : "/summary.json"));
+  r.ok = code == 0 && j.has_value() && (!max_slope || j->contains("max_slope_deg"));
+  if (j) r.summary = *j;
+  if (r.ok && max_slope) r.max_slope_deg = (*j)["max_slope_deg"].get<double>();
+  return r;
+}
+
+/// Runs every job of the set on the worker pool and collects what each gave: the soil tables
+/// first (the `table` runs read them), then the simulations.
 std::map<std::string, RunResult> simulate(const ReproduceOptions& o, const fs::path& runs) {
-  std::vector<const StudyRun*> chosen;
-  std::vector<runtime::WorkerJob> jobs;
+  std::vector<const StudyRun*> rounds[2];
+  std::size_t total = 0;
   for (const StudyRun& r : studyRuns()) {
     if (o.quick && !r.quick) continue;
-    const fs::path dir = runs / r.name;
-    fs::create_directories(dir);
-    chosen.push_back(&r);
-    jobs.push_back(jobOf(r, o, scenarioOf(r, o.suite_dir, runs), dir));
+    rounds[r.kind == JobKind::kWheelTable ? 0 : 1].push_back(&r);
+    ++total;
   }
-  std::cerr << "reproduce: " << jobs.size() << " simulation jobs on " << o.jobs << " worker processes ("
-            << (o.quick ? "quick" : "full") << " set)\n";
+  std::cerr << "reproduce: " << total << " jobs on " << o.jobs << " worker processes (" << (o.quick ? "quick" : "full")
+            << " set)\n";
   const auto t0 = std::chrono::steady_clock::now();
-  const auto codes = runtime::runWorkers(jobs, o.jobs, [&](std::size_t i, int code, std::size_t n, std::size_t all) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "reproduce: [" << n << "/" << all << "] " << jobs[i].label << (code == 0 ? " done" : " FAILED (exit ")
-              << (code == 0 ? "" : std::to_string(code) + ")") << " after " << fmt(s, 0) << " s\n";
-  });
+  std::size_t finished = 0;
   std::map<std::string, RunResult> results;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    RunResult r;
-    r.dir = (runs / chosen[i]->name).string();
-    const bool max_slope = chosen[i]->kind == JobKind::kMaxSlope;
-    const auto j = runtime::readJsonObject(r.dir + (max_slope ? "/max_slope.json" : "/summary.json"));
-    r.ok = codes[i] == 0 && j.has_value() && (!max_slope || j->contains("max_slope_deg"));
-    if (j) r.summary = *j;
-    if (r.ok && max_slope) r.max_slope_deg = (*j)["max_slope_deg"].get<double>();
-    results[chosen[i]->name] = r;
+  for (const auto& round : rounds) {
+    std::vector<runtime::WorkerJob> jobs;
+    for (const StudyRun* r : round) {
+      const fs::path dir = runs / r->name;
+      fs::create_directories(dir);
+      jobs.push_back(jobOf(*r, o, scenarioOf(*r, o.suite_dir, runs), dir));
+    }
+    const auto codes = runtime::runWorkers(jobs, o.jobs, [&](std::size_t i, int code, std::size_t, std::size_t) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << "reproduce: [" << ++finished << "/" << total << "] " << jobs[i].label
+                << (code == 0 ? " done" : " FAILED (exit ") << (code == 0 ? "" : std::to_string(code) + ")") << " after "
+                << fmt(s, 0) << " s\n";
+    });
+    for (std::size_t i = 0; i < round.size(); ++i) results[round[i]->name] = resultOf(*round[i], codes[i], runs);
   }
   return results;
 }
@@ -118,7 +140,7 @@ void writeReport(const ReproduceOptions& o, const fs::path& out, const std::vect
   std::ofstream md(out / "validation.md");
   md << "# Validation: reproducing the study\n\n"
      << "Generated by `rovercosim reproduce" << (o.quick ? " --quick" : "") << "` from commit `" << o.commit << "` on " << date
-     << "; " << results.size() << " simulations on " << o.jobs << " worker processes, " << fmt(wall_s, 0)
+     << "; " << results.size() << " jobs on " << o.jobs << " worker processes, " << fmt(wall_s, 0)
      << " s wall time on this machine. Study numbers: scenarios/study/paper.json. One parameter set for all studies "
         "(docs/calibration.md).\n\n"
      << "**" << passed << " of " << checks.size() << " results inside their tolerance"
@@ -168,7 +190,7 @@ std::vector<StudyCheck> reproduceStudy(const ReproduceOptions& o) {
 
   const Inputs in{paper, results, o.suite_dir, plots.string(), o.quick};
   std::vector<Section> sections;
-  for (auto* section : {tables9and10, singleWheelCurves, table3, section6, fig9, timeHistories, otherRuns}) {
+  for (auto* section : {tables9and10, singleWheelCurves, table3, section6, fig9, timeHistories, otherRuns, soilModels}) {
     sections.push_back(section(in));
   }
   for (const Section& s : sections) {

@@ -52,8 +52,9 @@ struct Inputs {
   double num(const std::string& run, const char* key) const;
 };
 
-/// What a simulation job of the suite is.
-enum class JobKind { kRun, kMaxSlope };
+/// What a simulation job of the suite is: a run, a max-slope search, or a `wheel --table-out`
+/// that writes a soil table (runs/NAME/table.csv) for the `table` model's runs.
+enum class JobKind { kRun, kMaxSlope, kWheelTable };
 
 /// One simulation of the suite: the run table's row.
 struct StudyRun {
@@ -62,8 +63,8 @@ struct StudyRun {
   JobKind kind = JobKind::kRun;
   bool quick = false;    ///< also in the reduced set
   bool csv = false;      ///< keep the per-step CSV (time-history plots)
-  std::string key;       ///< a variant: this dotted key set to `value` (empty: the scenario as is)
-  double value = 0.0;
+  nlohmann::json set = nlohmann::json::object();  ///< a variant: dotted key -> value (empty: the scenario as is)
+  std::string soil;      ///< kWheelTable: the soil of the table
 };
 
 /// Every simulation of the study, in the order they are queued.
@@ -77,6 +78,17 @@ Section section6(const Inputs& in);
 Section fig9(const Inputs& in);
 Section timeHistories(const Inputs& in);  ///< section 5, section 6.2 (full set)
 Section otherRuns(const Inputs& in);      ///< numbers without tolerance (full set)
+Section soilModels(const Inputs& in);     ///< the built-in soil models side by side
+
+// ---- the soil-model section's runs (section_soil_models.cpp) ---------------------------------
+/// The built-in soil models, the study's first.
+const std::vector<std::string>& soilModelNames();
+/// The run of a suite test `base` on soil model `model` (the suite's own run for wong-reece).
+std::string soilModelRun(const std::string& model, const std::string& base);
+/// The job that writes the table of `soil`.
+std::string wheelTableJob(const std::string& soil);
+/// Appends the section's table jobs and runs to the run table.
+void addSoilModelRuns(std::vector<StudyRun>& runs);
 
 /// The columns of a run's timeseries.csv the time-history plots read.
 const std::vector<std::string>& historyColumns();

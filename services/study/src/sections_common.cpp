@@ -9,7 +9,7 @@ const std::vector<StudyRun>& studyRuns() {
   static const std::vector<StudyRun> runs = [] {
     std::vector<StudyRun> r;
     const auto run = [&](const std::string& name, bool quick, bool csv = false) {
-      r.push_back({name, name, JobKind::kRun, quick, csv, "", 0.0});
+      r.push_back({name, name, JobKind::kRun, quick, csv, nlohmann::json::object(), ""});
     };
     // Table 3: the three Table 2 slopes at T = 0, 20, 50 N m (case 2 in the reduced set).
     for (int cs : {1, 2, 3}) {
@@ -21,7 +21,7 @@ const std::vector<StudyRun>& studyRuns() {
     // Fig. 9: eta at 10 deg, and the largest slope climbed.
     for (const char* s : {"fig9-default", "fig9-com-forward-60Nm"}) {
       run(s, true);
-      r.push_back({std::string(s) + "-max-slope", s, JobKind::kMaxSlope, false, false, "", 0.0});
+      r.push_back({std::string(s) + "-max-slope", s, JobKind::kMaxSlope, false, false, nlohmann::json::object(), ""});
     }
     // Time histories (section 5, section 6.2) and the runs reported as numbers only.
     run("section5-torque-step", false, true);
@@ -29,13 +29,14 @@ const std::vector<StudyRun>& studyRuns() {
     // Section 3: the 22.5 kg payload slid along the body (x = 0 is fig9-default).
     for (double x : {-0.4, -0.2, 0.2, 0.4, 0.6}) {
       r.push_back({"payload-sweep-x" + fmt(x, 1), "payload-sweep-10deg", JobKind::kRun, false, false,
-                   "rover.payload_position_m", x});
+                   {{"rover.payload_position_m", x}}, ""});
     }
     for (const char* n : {"table6-slope1", "table6-slope2", "table6-slope3", "payload-22.5kg-soilB-7.5deg",
                           "payload-45kg-soilB-7.5deg", "multipass-passive-soilA-slip60", "multipass-optimal-soilA-slip60",
                           "multipass-passive-soilB-slip50", "multipass-optimal-soilB-slip50"}) {
       run(n, false);
     }
+    addSoilModelRuns(r);
     return r;
   }();
   return runs;

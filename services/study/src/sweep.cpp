@@ -78,7 +78,7 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
   return out;
 }
 
-void setDottedKey(nlohmann::json& scenario, const std::string& key, double value) {
+void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value) {
   if (key.empty()) throw std::invalid_argument("--param: empty key");
   std::vector<std::string> parts;
   std::stringstream s(key);

@@ -2,6 +2,7 @@
 // plots read exists in a run's recording, and the run table uses every scenario of the suite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -57,10 +58,24 @@ TEST(Report, EveryColumnThePlotsReadIsInTheRecording) {
 TEST(RunTable, UsesEveryScenarioOfTheSuiteAndNamesEachRunOnce) {
   std::set<std::string> used, names;
   for (const auto& r : detail::studyRuns()) {
-    used.insert(r.scenario);
     EXPECT_TRUE(names.insert(r.name).second) << "two runs named " << r.name;
+    if (r.kind == detail::JobKind::kWheelTable) {  // a `wheel --table-out` job: a soil, no scenario
+      EXPECT_FALSE(r.soil.empty()) << r.name;
+      continue;
+    }
+    used.insert(r.scenario);
     EXPECT_TRUE(std::filesystem::is_regular_file(std::string(ROVERCOSIM_SUITE_DIR) + "/" + r.scenario + ".json"))
         << r.scenario;
+  }
+  // A table run reads the table a wheel-table job of the same table writes (runs/NAME/table.csv).
+  for (const auto& r : detail::studyRuns()) {
+    if (!r.set.contains("terrain.table.file")) continue;
+    const std::string file = r.set["terrain.table.file"].get<std::string>();
+    const std::string job = file.substr(0, file.find('/'));
+    EXPECT_EQ(file, job + "/table.csv") << r.name;
+    EXPECT_TRUE(std::any_of(detail::studyRuns().begin(), detail::studyRuns().end(), [&](const detail::StudyRun& t) {
+      return t.kind == detail::JobKind::kWheelTable && t.name == job && (t.quick || !r.quick);
+    })) << r.name << " reads " << file << ", which no wheel-table job (of its set) writes";
   }
   for (const auto& f : std::filesystem::directory_iterator(ROVERCOSIM_SUITE_DIR)) {
     if (f.path().extension() != ".json" || f.path().stem() == "paper") continue;

@@ -22,7 +22,7 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
 /// JSON object; numeric segments index arrays. Missing objects are created (the schema check
 /// that follows rejects unknown keys). Throws std::invalid_argument naming the key when a
 /// segment crosses a non-object or an array index is out of range.
-void setDottedKey(nlohmann::json& scenario, const std::string& key, double value);
+void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value);
 
 /// Options of `rovercosim sweep`.
 struct SweepOptions {
