@@ -1,5 +1,5 @@
 # Multi-process tests of the distributed shell (label "distributed"). Every test has its own
-# DDS domain ids (41..52 here; the suite's fixed ids are 41..85, below 102 so their ports stay out of
+# DDS domain ids (41..52 and 92 here; the suite's fixed ids are 41..92, below 102 so their ports stay out of
 # the kernel's ephemeral range; automatic picks, with lock files, are 1..40: transport/domain_id.hpp).
 find_program(ROVERCOSIM_NODE_JS node)
 add_executable(distributed_rogue_writer rogue_writer.cpp)
@@ -36,3 +36,4 @@ rovercosim_distributed_test(order_and_parallel ${_d}/order_test.sh ${_exe} ${_sc
 rovercosim_distributed_test(rogue_samples ${_d}/rogue_test.sh ${_exe} ${_scen} ${_work}/rogue
   $<TARGET_FILE:distributed_rogue_writer> mixed 51)
 rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 52)
+rovercosim_distributed_test(rejoin ${_d}/rejoin_test.sh ${_exe} ${_scen} ${_work}/rejoin fastdds 92)

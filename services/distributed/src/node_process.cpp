@@ -31,8 +31,11 @@ std::atomic<bool> g_stop{false};
 
 extern "C" void onStopSignal(int) { g_stop.store(true); }
 
-/// How the step loop of a process ended.
-enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed };
+/// How the step loop of a process ended (kRejoin: not matched in time, join again).
+enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed, kRejoin };
+
+/// runRole's exit code that asks runNodeProcess to join again with a new participant.
+constexpr int kRejoinCode = -1;
 
 /// The control side every node process shares: run control, the coordinator's heartbeat.
 class ControlWatch {
@@ -148,20 +151,31 @@ RunSetup setupOf(const RunConfig& config) {
 }
 
 /// Ready once every step endpoint sees its peers from this side too (transport README: a
-/// volatile sample written before the remote reader matched is lost); then waits for START.
-End waitForStart(Process& p, StepNode& node, std::uint64_t run_id) {
+/// volatile sample written before the remote reader matched is lost); then waits for START,
+/// ready only while that holds (a peer that joins again unmatches and matches anew).
+/// kRejoin when the endpoints did not match within `rejoin_after_s` and `may_rejoin`.
+End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejoin) {
+  const auto matched = [&] { return node.matched() && p.control.controlWriters() > 0; };
+  const auto give_up_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(p.options.rejoin_after_s));
   End end = End::kNone;
-  while (!node.matched() || p.control.controlWriters() == 0) {
+  while (!matched()) {
     end = p.control.check();
     if (end != End::kNone && end != End::kCoordinatorLost) break;
     if (end == End::kCoordinatorLost) end = End::kNone;  // still starting: the coordinator may come later
+    if (may_rejoin && Clock::now() > give_up_at) return End::kRejoin;
     std::this_thread::sleep_for(5ms);
   }
-  if (end == End::kNone) p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
+  bool ready = end == End::kNone;
+  if (ready) p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
   p.control.setRunId(run_id);  // coordinator timeout counts from here
   while (end == End::kNone && !p.control.started()) {
     p.control.wait(50ms);
     end = p.control.check();
+    if (matched() != ready) {
+      ready = !ready;
+      p.heartbeat.setState(ready ? NodeState::kReady : NodeState::kStarting, encodeNodeReport(node.report()));
+    }
   }
   if (end == End::kNone) p.heartbeat.setState(NodeState::kRunning, encodeNodeReport(node.report()));
   return end;
@@ -289,7 +303,7 @@ int finishNode(Process& p, StepNode& node, End end) {
 }
 
 int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* results,
-            std::optional<detail::FaultParams> fault) {
+            std::optional<detail::FaultParams> fault, bool may_rejoin) {
   const NodeProcessOptions& o = p.options;
   runtime::NodeOptions node_options;
   node_options.realtime = o.realtime;
@@ -307,7 +321,8 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
     for (auto& sink : runtime::makeRecorders(setup, o.out_dir, rec)) node_options.sinks.push_back(std::move(sink));
   }
   const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
-  End end = waitForStart(p, *node, setup.run_id);
+  End end = waitForStart(p, *node, setup.run_id, may_rejoin);
+  if (end == End::kRejoin) return kRejoinCode;
   if (end == End::kNone) end = stepLoop(p, *node, fault);
   if (o.role != Role::kLogger) {
     node->close();  // e.g. the terrain saves its soil state
@@ -328,10 +343,11 @@ void installStopHandlers() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
 }
 
-int runNodeProcess(const NodeProcessOptions& o) {
-  if (o.role == Role::kCoordinator) throw std::invalid_argument("role = \"coordinator\": use runCoordinator");
-  installStopHandlers();
-  std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
+namespace {
+
+/// One membership of the run's domain: a participant, the configuration, the role. kRejoinCode
+/// when `may_rejoin` and the endpoints did not match in time.
+int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultParams>& fault, bool may_rejoin) {
   Process p(o);
   auto config_reader = p.transport->reader<RunConfig>();
   std::unique_ptr<transport::Reader<RunResult>> results;
@@ -350,11 +366,26 @@ int runNodeProcess(const NodeProcessOptions& o) {
   p.heartbeat.setRunId(setup.run_id);
   p.control.setRunId(setup.run_id);
   try {
-    return runRole(p, setup, results.get(), fault);
+    return runRole(p, setup, results.get(), fault, may_rejoin);
   } catch (const std::exception& e) {
     p.fail(e.what());  // the coordinator names us with this text instead of a silence
   }
   return 1;
+}
+
+}  // namespace
+
+int runNodeProcess(const NodeProcessOptions& o) {
+  if (o.role == Role::kCoordinator) throw std::invalid_argument("role = \"coordinator\": use runCoordinator");
+  installStopHandlers();
+  const std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
+  for (int rejoin = 0;; ++rejoin) {
+    const int code = joinAndRun(o, fault, rejoin < o.max_rejoins);
+    if (code != kRejoinCode) return code;
+    std::cerr << messages::roleName(o.role) << ": endpoints not matched " << o.rejoin_after_s
+              << " s after the configuration; joining the domain again with a new participant (" << rejoin + 1 << " of "
+              << o.max_rejoins << ")\n";
+  }
 }
 
 }  // namespace rovercosim::distributed

@@ -20,6 +20,12 @@ struct NodeProcessOptions {
   bool realtime = false;                 ///< plant: pace steps to the wall clock
   std::chrono::milliseconds answer_delay{0};  ///< controller: deliberate delay per answer (tests)
   double coordinator_timeout_s = 5.0;    ///< coordinator silent this long after config: give up
+  /// Endpoints still not matched this long after the configuration came: leave the domain and
+  /// join again with a new participant (new handshakes with every peer), at most
+  /// `max_rejoins` times. Works around pairs of participants whose discovery or secure
+  /// handshake never completes (docs/distributed.md).
+  double rejoin_after_s = 30.0;
+  int max_rejoins = 3;
 };
 
 /// Runs one node until the run ends. Exit code: 0 when the run completed, 1 otherwise.
