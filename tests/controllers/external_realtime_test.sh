@@ -11,61 +11,26 @@
 # Fails if the run does not complete, if the example did not take part (no commands of its own
 # applied and recorded), if any of its commands was rejected, if the run was not paced, or if a
 # process is left behind.
-set -euo pipefail
-ROVERCOSIM="$1"; CONTROLLER="$2"; SCENARIOS="$3"; WORK="$4"; DDS="$5"; DOMAIN="$6"; LAUNCH="$7"
+source "$(dirname "$0")/../distributed/lib.sh" "$1" "$3" "$4"
+CONTROLLER="$2"; DDS="$5"; DOMAIN="$6"; LAUNCH="$7"
 
 DURATION_S=2.0      # simulated time of the run [s]
 START_S=0.5         # the example's loop acts from this simulation time [s] (settle is 0.3 s)
 RATE_HZ=200         # the example's own rate; the plant steps at 1 kHz
 RUN_BOUND_S=90      # wall-clock bound on the run (the coordinator waits up to 60 s for roles)
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-json_get() {
-  node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
-           const v = j[process.argv[2]]; console.log(typeof v === "object" ? JSON.stringify(v) : v);' "$1" "$2"
-}
-
 rm -rf "$WORK"
 mkdir -p "$WORK"
 out="$WORK/out"
 scenario="$WORK/external.json"
-node -e '
-  const fs = require("fs");
-  const [src, dst, dur] = process.argv.slice(1);
-  const j = JSON.parse(fs.readFileSync(src, "utf8"));
-  j.duration_s = Number(dur);
-  j.settle_s = 0.3;
-  j.steady_state = {start_s: 0.5, end_s: j.duration_s};
-  j.controller = {mode: "external"};
-  fs.writeFileSync(dst, JSON.stringify(j, null, 1));
-' "$SCENARIOS/slope-climb-case2.json" "$scenario" "$DURATION_S"
+short_scenario "$SCENARIOS/slope-climb-case2.json" "$scenario" "$DURATION_S" 'j.controller = {mode: "external"};'
 
-# Every process we start is recorded here and ended on exit, whatever happens.
-pids=()
-cleanup() {
-  local p
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-}
-trap cleanup EXIT
-
-# wait_bounded PID SECONDS: the exit code of PID, or 124 if still running after SECONDS.
-wait_bounded() {
-  local pid="$1" until=$((SECONDS + $2))
-  while kill -0 "$pid" 2>/dev/null; do
-    [ "$SECONDS" -lt "$until" ] || return 124
-    sleep 0.1
-  done
-  local rc=0
-  wait "$pid" || rc=$?
-  return "$rc"
-}
-
+pids=()  # the run's processes besides the example (LAUNCH nodes)
 # The controller first: it waits for the run's durable RunConfig (and so for the coordinator).
 "$CONTROLLER" --domain "$DOMAIN" --rate "$RATE_HZ" --start-time "$START_S" --timeout "$RUN_BOUND_S" \
   --idle-timeout 3 2>"$WORK/controller.log" &
 ctl=$!
-pids+=("$ctl")
+track "$ctl"
 
 run_rc=0
 case "$LAUNCH" in
@@ -73,15 +38,9 @@ case "$LAUNCH" in
     "$ROVERCOSIM" run "$scenario" --mode distributed --realtime --dds "$DDS" --domain "$DOMAIN" --out "$out" \
       2>"$WORK/run.log" &
     launcher=$!
-    pids+=("$launcher")
+    track "$launcher"
     # The launcher must not start an in-run controller beside ours (they would both answer).
-    for _ in $(seq 1 30); do
-      if pgrep -f -- "node --role controller --domain $DOMAIN " >/dev/null; then
-        fail "the launcher started an in-run controller process although controller.mode is external"
-      fi
-      kill -0 "$launcher" 2>/dev/null || break
-      sleep 0.1
-    done
+    never_starts controller "$DOMAIN" "$launcher" "controller.mode is external"
     wait_bounded "$launcher" "$RUN_BOUND_S" || run_rc=$?
     ;;
   nodes)
@@ -93,16 +52,16 @@ case "$LAUNCH" in
       [ "$role" = plant ] && extra=(--realtime)
       "$ROVERCOSIM" node --role "$role" --domain "$DOMAIN" --dds "$vendor" --coordinator-timeout 1.5 "${extra[@]}" \
         2>"$WORK/$role.log" &
-      pids+=("$!")
+      track $!
+      pids+=($!)
     done
     "$ROVERCOSIM" node --role coordinator --domain "$DOMAIN" --dds "$vendor" --scenario "$scenario" --out "$out" \
       --heartbeat-timeout 1 --ready-timeout 30 2>"$WORK/coordinator.log" &
     coordinator=$!
-    pids+=("$coordinator")
+    track "$coordinator"
     wait_bounded "$coordinator" "$RUN_BOUND_S" || run_rc=$?
     # The nodes leave on STOP; the logger may still be drawing plots.
     for p in "${pids[@]}"; do
-      [ "$p" = "$ctl" ] && continue
       wait_bounded "$p" 60 || [ $? -ne 124 ] || fail "a node process ($p) did not end after the run"
     done
     ;;
