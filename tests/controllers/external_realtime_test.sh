@@ -19,11 +19,7 @@ START_S=0.5         # the example's loop acts from this simulation time [s] (set
 RATE_HZ=200         # the example's own rate; the plant steps at 1 kHz
 RUN_BOUND_S=90      # wall-clock bound on the run (the coordinator waits up to 60 s for roles)
 
-rm -rf "$WORK"
-mkdir -p "$WORK"
-out="$WORK/out"
-scenario="$WORK/external.json"
-short_scenario "$SCENARIOS/slope-climb-case2.json" "$scenario" "$DURATION_S" 'j.controller = {mode: "external"};'
+slope_work external "$DURATION_S" 'j.controller = {mode: "external"};'
 
 pids=()  # the run's processes besides the example (LAUNCH nodes)
 # The controller first: it waits for the run's durable RunConfig (and so for the coordinator).
@@ -70,7 +66,7 @@ esac
 
 ctl_rc=0
 wait_bounded "$ctl" 10 || ctl_rc=$?
-for f in "$WORK"/*.log; do echo "== $(basename "$f")"; tail -n 5 "$f"; done
+show_logs
 [ "$run_rc" -eq 0 ] || fail "run exit $run_rc (124: still running after $RUN_BOUND_S s)"
 [ "$ctl_rc" -eq 0 ] || fail "example controller exit $ctl_rc (124: did not stop within 10 s of the run's end)"
 [ -s "$out/summary.json" ] || fail "$out/summary.json missing"

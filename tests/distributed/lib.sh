@@ -20,7 +20,16 @@ short_scenario() {
 }
 
 # Short copies of the two study scenarios (torque steps moved into the window).
-slope_scenario() { short_scenario "$SCENARIOS/slope-climb-case2.json" "$1" "${2:-1.5}"; }
+slope_scenario() { short_scenario "$SCENARIOS/slope-climb-case2.json" "$1" "${2:-1.5}" "${3:-}"; }
+# slope_work NAME DURATION_S [EXPR]: WORK emptied, scenario=WORK/NAME.json (slope_scenario with
+# EXPR), out=WORK/out.
+slope_work() {
+  rm -rf "$WORK"
+  mkdir -p "$WORK"
+  scenario="$WORK/$1.json"
+  out="$WORK/out"
+  slope_scenario "$scenario" "$2" "${3:-}"
+}
 torque_scenario() {
   short_scenario "$SCENARIOS/torque-step.json" "$1" "${2:-1.5}" \
     'j.controller.schedule = [{time_s: 0, torque_Nm: 0}, {time_s: 0.6, torque_Nm: 20}, {time_s: 1.0, torque_Nm: 50}];'
@@ -101,4 +110,10 @@ never_starts() {
     sleep 0.1
   done
   return 0
+}
+
+# show_logs: the last lines of every WORK/*.log (what a failing check wants next to it).
+show_logs() {
+  local f
+  for f in "$WORK"/*.log; do echo "== $(basename "$f")"; tail -n 5 "$f"; done
 }

@@ -18,11 +18,7 @@ DURATION_S=1.5      # simulated time of the run [s]
 MALFORMED_FROM=200  # first step answered with a NaN (KIND malformed)
 RUN_BOUND_S=90      # wall-clock bound on the run (the coordinator waits up to 60 s for roles)
 
-rm -rf "$WORK"
-mkdir -p "$WORK"
-out="$WORK/out"
-scenario="$WORK/external-terrain.json"
-short_scenario "$SCENARIOS/slope-climb-case2.json" "$scenario" "$DURATION_S" 'j.terrain = {mode: "external"};'
+slope_work external-terrain "$DURATION_S" 'j.terrain = {mode: "external"};'
 
 knobs=()
 [ "$KIND" = malformed ] && knobs=(--malformed-from "$MALFORMED_FROM")
@@ -40,7 +36,7 @@ run_rc=0
 wait_bounded "$launcher" "$RUN_BOUND_S" || run_rc=$?
 ext_rc=0
 wait_bounded "$ext" 10 || ext_rc=$?
-for f in "$WORK"/*.log; do echo "== $(basename "$f")"; tail -n 5 "$f"; done
+show_logs
 [ "$run_rc" -ne 124 ] || fail "the run was still going after $RUN_BOUND_S s"
 [ "$ext_rc" -ne 124 ] || fail "the example terrain did not stop within 10 s of the run's end"
 [ -s "$out/summary.json" ] || fail "$out/summary.json missing"
