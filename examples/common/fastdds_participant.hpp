@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -153,6 +154,17 @@ inline std::int32_t matchedWriters(dds::DataReader* r) {
   dds::SubscriptionMatchedStatus s;
   r->get_subscription_matched_status(s);
   return s.current_count;
+}
+
+/// main()'s body: `run` under a guard that reports a DDS set-up failure as "PROGRAM: what",
+/// exit status 4.
+template <class Run> int guardedMain(const char* program, Run&& run) {
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 4;
+  }
 }
 
 /// NodeStatus.state values (messages::NodeState on the wire, an octet).

@@ -189,10 +189,5 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   const Options options = parse(argc, argv);
-  try {
-    return run(options);
-  } catch (const std::exception& e) {
-    std::cerr << "rovercosim_external_terrain: " << e.what() << '\n';
-    return 4;
-  }
+  return guardedMain("rovercosim_external_terrain", [&] { return run(options); });
 }

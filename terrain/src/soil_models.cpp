@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rovercosim::terrain {
 
@@ -9,18 +10,21 @@ void SoilModel::loadSoil(std::string_view) {
   throw std::invalid_argument("terrain.model = \"" + std::string(name()) + "\" keeps no soil state to load");
 }
 
+namespace {
+constexpr std::pair<SoilModelKind, std::string_view> kModelNames[] = {
+    {SoilModelKind::kWongReece, "wong-reece"}, {SoilModelKind::kScm, "scm"}, {SoilModelKind::kTable, "table"}};
+}  // namespace
+
 std::string_view soilModelName(SoilModelKind kind) {
-  switch (kind) {
-    case SoilModelKind::kWongReece: return "wong-reece";
-    case SoilModelKind::kScm: return "scm";
-    case SoilModelKind::kTable: return "table";
+  for (const auto& [k, name] : kModelNames) {
+    if (k == kind) return name;
   }
   return "?";
 }
 
 SoilModelKind soilModelKind(std::string_view name) {
-  for (SoilModelKind k : {SoilModelKind::kWongReece, SoilModelKind::kScm, SoilModelKind::kTable}) {
-    if (soilModelName(k) == name) return k;
+  for (const auto& [k, n] : kModelNames) {
+    if (n == name) return k;
   }
   throw std::invalid_argument("terrain.model = \"" + std::string(name) + "\", allowed: wong-reece, scm, table");
 }

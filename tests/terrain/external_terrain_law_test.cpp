@@ -1,4 +1,5 @@
 // Unit tests of the example external terrain's DDS-free soil law (examples/external_terrain).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,12 +91,7 @@ TEST(ExternalTerrainLaw, StandstillIsFiniteAndFadesTraction) {
 TEST(ExternalTerrainLaw, ValidateNamesTheOption) {
   et::LawParams p;
   p.s0 = 0.0;
-  try {
-    et::validate(p);
-    FAIL() << "s0 = 0 accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--s0"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { et::validate(p); }, testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("--s0")));
   p = et::LawParams{};
   p.k_c = 0.0;
   p.k_phi = 0.0;
