@@ -99,9 +99,8 @@ TerrainWheelOutput ScmModel::contact(const TerrainWheelInput& w) {
       const double dh = std::sqrt(r * r - dl * dl);  // wheel centre above the rim point
       const double depth = s + dh - r;              // rim point below the undisturbed surface
       if (depth <= 0.0) continue;
-      const std::int64_t k = key(i, j);
-      const auto it = nodes_.find(k);
-      ScmNode n = it == nodes_.end() ? ScmNode{} : it->second;
+      // One lookup: a fresh node here is always loaded (depth > 0, so trial > 0 below).
+      ScmNode& n = nodes_.try_emplace(key(i, j)).first->second;
       const double trial = elastic_k_ * (depth - n.plastic_sinkage_m);
       if (trial <= 0.0) continue;  // the rim is above the rut's elastic surface here
       double sigma = trial;
@@ -164,7 +163,6 @@ TerrainWheelOutput ScmModel::contact(const TerrainWheelInput& w) {
         J[2 * 4 + col] += area * dsig[col] + sin_t * dft;
         J[3 * 4 + col] += r * dft;
       }
-      nodes_[k] = n;
     }
   }
   return o;
