@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -43,9 +44,10 @@ int runCoordinator(const NodeCliOptions& o) {
   c.domain_id = domain;
   c.out_dir = o.node.out_dir;
   const runtime::RunOutcome out = distributed::runCoordinator(setup, c);
-  std::cerr << "coordinator: run " << setup.run_id << " " << (out.completed ? "completed" : "aborted") << ", "
-            << out.steps << " steps in " << out.wall_time_s << " s";
-  if (!out.completed) std::cerr << "; " << out.failed_node << ": " << out.reason;
+  std::cerr << "coordinator: run " << setup.run_id << " "
+            << (out.completed ? "completed" : out.interrupted ? "interrupted" : "aborted") << ", " << out.steps
+            << " steps in " << std::fixed << std::setprecision(2) << out.wall_time_s << " s";
+  if (!out.completed) std::cerr << "; " << (out.failed_node.empty() ? "" : out.failed_node + ": ") << out.reason;
   if (out.rejected_samples > 0) std::cerr << "; " << out.rejected_samples << " samples rejected";
   std::cerr << '\n';
   return out.completed ? kExitOk : kExitFailure;
@@ -80,6 +82,7 @@ void registerNode(CLI::App& app, Action& action) {
   cmd->add_option("--scenario", o->scenario, "coordinator: scenario JSON file (default: built-in defaults)");
   cmd->add_flag("--csv,!--no-csv", n.csv, "logger: write the per-step CSV time series (default on)");
   cmd->add_flag("--realtime", n.realtime, "plant: pace steps to the wall clock, hold late commands");
+  cmd->add_flag("--quiet", n.quiet, "nodes: on stderr only waiting notes (every 5 s) and abnormal ends");
   cmd->add_option("--delay-ms", o->delay_ms, "controller: answer each step this late (tests a slow controller)")
       ->capture_default_str();
   cmd->add_flag("--progress", c.progress, "coordinator: progress on stderr (terminals only)");

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,10 +10,12 @@
 
 #include "commands.hpp"
 #include "rovercosim/distributed/launcher.hpp"
+#include "rovercosim/distributed/node_process.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/runner.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
+#include "rovercosim/study/sweep.hpp"
 #include "rovercosim/transport/dds_options.hpp"
 
 namespace rovercosim::cli {
@@ -22,13 +25,81 @@ namespace {
 struct RunCliOptions {
   std::string mode = "distributed";
   int controller_delay_ms = 0;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, in order
   distributed::LaunchOptions launch;
+  bool out_given = false;
 };
 
+/// --set's VALUE: JSON when it parses as JSON (numbers, true, false, "text", objects), else text.
+nlohmann::json setValue(const std::string& text) {
+  nlohmann::json v = nlohmann::json::parse(text, nullptr, false);
+  return v.is_discarded() ? nlohmann::json(text) : v;
+}
+
+/// The scenario with the --set keys applied, saved as OUT/scenario.input.json: the file the run
+/// (and, distributed, the coordinator) reads. Keys and errors as `sweep --param`.
+std::string applySets(const RunCliOptions& o) {
+  nlohmann::json j = o.launch.scenario_path.empty() ? nlohmann::json{{"name", "defaults"}}
+                                                    : study::loadScenarioForEditing(o.launch.scenario_path);
+  for (const std::string& item : o.sets) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + item + ": expected KEY=VALUE, e.g. --set dt_s=0.002");
+    const std::string key = item.substr(0, eq);
+    try {
+      study::setDottedKey(j, key, setValue(item.substr(eq + 1)), "--set");
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  try {  // once all are set (one may need another), the run's own check, naming the key
+    runtime::setupFromScenarioJson(j.dump(), "scenario");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--set: ") + e.what());
+  }
+  const std::filesystem::path file = std::filesystem::path(o.launch.out_dir) / "scenario.input.json";
+  runtime::writeJsonAtomic(file.string(), j);
+  return file.string();
+}
+
 runtime::RunSetup loadSetup(const std::string& path) {
-  if (path.empty()) return runtime::setupFromScenarioJson("{}", "scenario");
+  if (path.empty()) return runtime::setupFromScenarioJson(R"({"name": "defaults"})", "scenario");
   if (!std::filesystem::is_regular_file(path)) throw UsageError("SCENARIO: no such file: " + path);
   return runtime::setupFromScenarioFile(path);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+/// One window's results, rounded to what they mean: eta and pulls to 0.1 N, slip to 0.1 %.
+std::string windowLine(const nlohmann::json& w) {
+  const nlohmann::json& ss = w.at("steady_state");
+  const std::string span = fixed(ss.value("start_s", 0.0), 2) + "-" + fixed(ss.value("end_s", 0.0), 2) + " s: ";
+  if (!w.contains("nfd_N")) return span + "not reached (no step recorded in the window)";
+  return span + "eta " + fixed(w.value("nfd_N", 0.0), 1) + " N, mean slip " + fixed(100.0 * w.value("mean_slip", 0.0), 1) +
+         " %, drawbar pull " + fixed(w.value("drawbar_pull_N", 0.0), 1) + " N";
+}
+
+/// What a finished run says on stderr: status, steps, speed, the steady-state results, where.
+void reportRun(const nlohmann::json& s, const std::string& how, const std::string& out_dir) {
+  const std::string status = s.value("status", std::string("?"));
+  std::cerr << "run " << s.value("scenario", std::string("?")) << " (" << how << "): " << status;
+  if (s.value("steps", 0) > 0) {
+    std::cerr << ", " << s.value("steps", 0) << " steps in " << fixed(s.value("wall_time_s", 0.0), 2) << " s ("
+              << fixed(s.value("steps_per_s", 0.0), 0) << " steps/s)";
+  }
+  std::cerr << "; wrote " << out_dir << "/summary.json\n";
+  if (s.contains("steady_state")) std::cerr << "  steady state " << windowLine(s) << '\n';
+  for (const auto& w : s.value("windows", nlohmann::json::array())) {
+    std::cerr << "  window " << w.value("name", std::string("?")) << ", " << windowLine(w) << '\n';
+  }
+  if (status != "completed") {
+    const std::string node = s.value("failed_node", std::string());
+    std::cerr << status << ": " << (node.empty() ? "" : node + ": ") << s.value("reason", std::string("no reason given"))
+              << '\n';
+  }
 }
 
 int runDistributed(const RunCliOptions& o, const runtime::RunSetup& setup) {
@@ -38,22 +109,18 @@ int runDistributed(const RunCliOptions& o, const runtime::RunSetup& setup) {
   l.external_terrain = setup.external_terrain;
   const int code = distributed::launchDistributed(l);
   const auto report = runtime::readJsonObject((std::filesystem::path(l.out_dir) / runtime::kSummaryFileName).string());
-  if (report) {
-    const nlohmann::json& s = *report;
-    std::cerr << "run " << s.value("scenario", std::string("?")) << " (distributed, " << s.value("dds", l.dds)
-              << "): " << s.value("status", std::string("?")) << ", " << s.value("steps", 0) << " steps in "
-              << s.value("wall_time_s", 0.0) << " s (" << s.value("steps_per_s", 0.0) << " steps/s)";
-    if (s.contains("nfd_N")) std::cerr << "; eta = " << s["nfd_N"] << " N, mean slip = " << s.value("mean_slip", 0.0);
-    std::cerr << "; wrote " << l.out_dir << "/summary.json\n";
-    if (s.value("status", std::string()) != "completed") {
-      std::cerr << "aborted: " << s.value("failed_node", std::string("?")) << ": " << s.value("reason", std::string("?")) << '\n';
-    }
-  }
+  if (report) reportRun(*report, "distributed, " + report->value("dds", l.dds), l.out_dir);
   return code;
 }
 
-int runScenario(const RunCliOptions& o) {
+int runScenario(RunCliOptions o) {
   runtime::RunSetup setup = loadSetup(o.launch.scenario_path);  // bad scenario: exit 2, nothing started
+  if (!o.out_given) o.launch.out_dir = (std::filesystem::path("out") / setup.scenario_name).string();
+  ensureWritableDir(o.launch.out_dir, "--out");
+  if (!o.sets.empty()) {
+    o.launch.scenario_path = applySets(o);
+    setup = loadSetup(o.launch.scenario_path);
+  }
   setup.run_id = runtime::makeRunId();
   transport::validateDomainId(o.launch.domain_id, "--domain");
   if (o.controller_delay_ms < 0) throw UsageError("--controller-delay-ms must be >= 0");
@@ -61,25 +128,20 @@ int runScenario(const RunCliOptions& o) {
   if (setup.external_terrain) {
     throw UsageError("terrain.mode = \"external\": another process plays the terrain, which needs --mode distributed");
   }
-  std::filesystem::create_directories(o.launch.out_dir);
   runtime::RecorderOptions recording;
   recording.csv = o.launch.csv;
   runtime::RunOptions options;
   options.sinks = runtime::makeRecorders(setup, o.launch.out_dir, recording);
   options.progress = runtime::terminalProgress("run " + setup.scenario_name);
   options.realtime = o.launch.realtime;
+  distributed::installStopHandlers();  // Ctrl-C: the run ends as interrupted, its outputs written
+  options.stop = &distributed::stopRequested();
   const runtime::RunOutcome outcome = runtime::runMonolithic(setup, std::move(options));
   const nlohmann::json summary = runtime::runReport(setup, outcome);
   runtime::writeJsonAtomic((std::filesystem::path(o.launch.out_dir) / runtime::kSummaryFileName).string(), summary);
   runtime::writeRunOutputs(setup, o.launch.out_dir, recording);
-  std::cerr << "run " << setup.scenario_name << ": " << summary["status"].get<std::string>() << ", "
-            << outcome.steps << " steps in " << outcome.wall_time_s << " s; eta = " << outcome.summary.nfd_N
-            << " N, mean slip = " << outcome.summary.mean_slip << "; wrote " << o.launch.out_dir << "/summary.json\n";
-  if (!outcome.completed) {
-    std::cerr << "aborted: " << outcome.failed_node << ": " << outcome.reason << '\n';
-    return kExitFailure;
-  }
-  return kExitOk;
+  reportRun(summary, "monolithic", o.launch.out_dir);
+  return outcome.completed ? kExitOk : outcome.interrupted ? kExitInterrupted : kExitFailure;
 }
 
 struct MaxSlopeOptions {
@@ -140,6 +202,15 @@ int runMaxSlope(const MaxSlopeOptions& o) {
 
 }  // namespace
 
+void ensureWritableDir(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError(option + " " + dir + ": cannot create the folder: " + ec.message());
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".rovercosim-write-test";
+  if (!std::ofstream(probe)) throw UsageError(option + " " + dir + ": cannot write into the folder");
+  std::filesystem::remove(probe, ec);
+}
+
 void registerRun(CLI::App& app, Action& action) {
   auto o = std::make_shared<RunCliOptions>();
   auto* cmd = app.add_subcommand("run", "Run a scenario: writes DIR/summary.json and DIR/timeseries.csv");
@@ -152,7 +223,13 @@ void registerRun(CLI::App& app, Action& action) {
   cmd->add_option("--dds", l.dds, "DDS vendor for distributed runs: fastdds, cyclonedds or mixed")
       ->check(CLI::IsMember({"fastdds", "cyclonedds", "mixed"}))
       ->capture_default_str();
-  cmd->add_option("--out", l.out_dir, "Output directory")->capture_default_str();
+  cmd->add_option("--out", l.out_dir, "Output directory (default: out/<scenario name>)")
+      ->each([o](const std::string&) { o->out_given = true; });
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE: set one scenario key for this run (repeatable; dotted keys as sweep --param, e.g. "
+                  "dt_s=0.002, controller.schedule.1.torque_Nm=30, controller.mode=passive)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--realtime", l.realtime, "Pace steps to the wall clock (hardware in the loop)");
   cmd->add_flag("--csv,!--no-csv", l.csv, "Write the per-step CSV time series (default on)");
   cmd->add_option("--domain", l.domain_id, "Distributed: DDS domain id (0: pick a free one in [1, 40]; ids above 101 put DDS ports in the kernel's ephemeral range)")

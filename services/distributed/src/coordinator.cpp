@@ -78,8 +78,8 @@ class Coordinator {
       }
       watchProgress();
     }
-    if (!ended_) abort(Role::kCoordinator, "coordinator interrupted by a signal at step " + std::to_string(plant().step), plant().step);
     if (started_ && out_.wall_time_s == 0.0) out_.wall_time_s = secondsSince(started_at_);
+    if (!ended_) interrupted();
     if (progress_ && out_.completed) progress_(setup_.total_steps, setup_.total_steps);
     collectOutcome();
     endRun();
@@ -95,6 +95,20 @@ class Coordinator {
     out_.completed = false;
     out_.failed_node = roleName(role);
     out_.reason = std::move(reason);
+    failed_step_ = step;
+    ended_ = true;
+  }
+
+  /// Stopped by a signal (Ctrl-C on the launcher reaches the run here): not a failure of any
+  /// role; the step reached and the time taken, for people.
+  void interrupted() {
+    out_.completed = false;
+    out_.interrupted = true;
+    out_.failed_node.clear();
+    const std::uint64_t step = plant().step;
+    out_.reason = "interrupted by " + signalText(stopSignal()) + " at step " + std::to_string(step) + " of " +
+                  std::to_string(setup_.total_steps) +
+                  (started_ ? ", " + fmt(out_.wall_time_s) + " s after the start" : ", before the run started");
     failed_step_ = step;
     ended_ = true;
   }
@@ -247,7 +261,7 @@ class Coordinator {
     const bool logger_alive = logger().any && secondsSince(logger().last) <= o_.heartbeat_timeout_s;
     if (!out_.completed) {
       c.command = RunCommand::kAbort;
-      c.reason = out_.failed_node + ": " + out_.reason;
+      c.reason = out_.failed_node.empty() ? out_.reason : out_.failed_node + ": " + out_.reason;
       control_writer_->write(c);
     }
     const auto ack_deadline = Clock::now() + (out_.completed ? 10s : 500ms);
@@ -263,7 +277,7 @@ class Coordinator {
     if (!o_.out_dir.empty()) {
       std::filesystem::create_directories(o_.out_dir);
       runtime::writeJsonAtomic((std::filesystem::path(o_.out_dir) / runtime::kResultFileName).string(),
-                               runtime::runReport(setup_, out_, failed_step_));
+                               runtime::runVerdict(setup_, out_, failed_step_));
     }
     // The control sample is durable but lives in this writer: give the nodes a moment to get it
     // (each leaves on it; the launcher reaps the rest).

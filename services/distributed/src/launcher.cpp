@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "names.hpp"
+#include "rovercosim/distributed/node_process.hpp"
 #include "rovercosim/messages/topics.hpp"
 #include "rovercosim/runtime/process.hpp"
 #include "rovercosim/runtime/run_report.hpp"
@@ -93,8 +94,9 @@ std::vector<std::string> childArguments(const LaunchOptions& o, const std::strin
     // then on the loaded 2-core machine, past the default 60 s (docs/NOTES.md).
     if (securityDir()) a.insert(a.end(), {"--ready-timeout", "150"});
   } else {
-    // Nodes give up on a silent coordinator a little after it would give up on them.
-    a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.5)});
+    // Nodes give up on a silent coordinator a little after it would give up on them. The run's
+    // own lines say how it went: the nodes speak up only when waiting long or ending abnormally.
+    a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.5), "--quiet"});
   }
   if (role == Role::kLogger) {
     a.insert(a.end(), {"--out", o.out_dir});
@@ -181,12 +183,7 @@ class Launch {
     while (true) {
       std::this_thread::sleep_for(10ms);
       reap();
-      if (g_interrupted) {
-        v.reason = "interrupted by signal " + std::to_string(static_cast<int>(g_interrupted));
-        endAll(1500ms);
-        v.exit_code = 130;
-        return v;
-      }
+      if (g_interrupted) return interrupted(v, coordinator);
       if (!coordinator.running) return afterCoordinator(v, coordinator);
       // result.json is the coordinator's last act before its (DDS) teardown, which can linger on
       // writers whose readers died: once it is there, the run is over.
@@ -213,6 +210,22 @@ class Launch {
   }
 
  private:
+  /// Ctrl-C (or SIGTERM) on the launcher: the coordinator ends the run as interrupted (the step
+  /// reached, the time taken) and the nodes leave on its abort; whatever lingers is ended.
+  Verdict interrupted(Verdict v, Child& coordinator) {
+    const int sig = static_cast<int>(g_interrupted);
+    v.reason = "interrupted by " + signalText(sig) + " before the coordinator could end the run";
+    v.exit_code = 130;
+    if (coordinator.running) ::kill(coordinator.pid, SIGINT);
+    for (auto until = Clock::now() + 3s; coordinator.running && Clock::now() < until;) {
+      std::this_thread::sleep_for(10ms);
+      reap();
+    }
+    waitForChildren(1s, nullptr, /*even_if_interrupted=*/true);
+    endAll(1500ms);
+    return v;
+  }
+
   /// The coordinator has ended: its exit code is the run's; the nodes get a moment to leave.
   Verdict afterCoordinator(Verdict v, const Child& coordinator) {
     v.exit_code = WIFEXITED(coordinator.status) && WEXITSTATUS(coordinator.status) == 0 ? 0 : 1;
@@ -267,9 +280,11 @@ class Launch {
     return false;
   }
 
-  /// Waits up to `limit` for every child to end on its own (or for `until_ended` to end).
-  void waitForChildren(std::chrono::milliseconds limit, const Child* until_ended) {
-    for (auto until = Clock::now() + limit; anyRunning() && Clock::now() < until && !g_interrupted;) {
+  /// Waits up to `limit` for every child to end on its own (or for `until_ended` to end); a
+  /// Ctrl-C cuts the wait short unless `even_if_interrupted`.
+  void waitForChildren(std::chrono::milliseconds limit, const Child* until_ended, bool even_if_interrupted = false) {
+    for (auto until = Clock::now() + limit;
+         anyRunning() && Clock::now() < until && (even_if_interrupted || !g_interrupted);) {
       std::this_thread::sleep_for(10ms);
       reap();
       if (until_ended && !until_ended->running) return;
@@ -308,6 +323,13 @@ void writeSummary(const LaunchOptions& o, const Verdict& v) {
   if (!found) found = runtime::readJsonObject((out / runtime::kResultFileName).string());
   const bool have = found.has_value();
   nlohmann::json j = have ? *found : nlohmann::json{{"mode", "distributed"}, {"dds", o.dds}, {"steps", 0}};
+  if (v.exit_code == 130) {  // interrupted by the user: nobody failed
+    j["status"] = "interrupted";
+    j.erase("failed_node");
+    if (j.value("reason", std::string()).empty()) j["reason"] = v.reason;
+    runtime::writeJsonAtomic((out / runtime::kSummaryFileName).string(), j);
+    return;
+  }
   const bool coordinator_died = !v.reason.empty() && v.early_role == Role::kCoordinator;
   if (v.exit_code != 0) {
     j["status"] = "aborted";
@@ -322,10 +344,6 @@ void writeSummary(const LaunchOptions& o, const Verdict& v) {
     }
     // The step of the failure: the coordinator's word if it named this node, else the steps done.
     if (!j.contains("failed_step")) j["failed_step"] = j.value("steps", std::uint64_t{0});
-  }
-  if (v.exit_code == 130) {
-    j["failed_node"] = "launcher";
-    j["reason"] = v.reason;
   }
   if (!have || v.exit_code != 0) runtime::writeJsonAtomic((out / runtime::kSummaryFileName).string(), j);
 }

@@ -28,8 +28,21 @@ using messages::RunResult;
 using runtime::StepNode;
 
 std::atomic<bool> g_stop{false};
+std::atomic<int> g_stop_signal{0};
 
-extern "C" void onStopSignal(int) { g_stop.store(true); }
+extern "C" void onStopSignal(int sig) {
+  g_stop_signal.store(sig);
+  g_stop.store(true);
+}
+
+/// How often a waiting node says it is still waiting, and on what.
+constexpr auto kWaitingNote = 5s;
+
+/// A line for people on stderr: "plant: ...".
+void say(Role role, const std::string& text) { std::cerr << messages::roleName(role) << ": " << text << '\n'; }
+
+/// Whole seconds since `t`, for "still waiting after N s".
+std::string wholeSecondsSince(Clock::time_point t) { return std::to_string(static_cast<long>(secondsSince(t))) + " s"; }
 
 /// How the step loop of a process ended (kRejoin: not matched in time, join again).
 enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed, kRejoin };
@@ -127,14 +140,35 @@ struct Process {
   }
 };
 
-/// Waits for the durable RunConfig (any run; the newest wins). Empty when stopped.
-std::optional<RunConfig> waitForConfig(transport::Reader<RunConfig>& reader) {
+/// Why a node leaves, for people.
+std::string endText(End end, const ControlWatch& control, std::uint64_t step) {
+  const std::string at = " at step " + std::to_string(step);
+  switch (end) {
+    case End::kStop: return "run completed" + at + "; leaving";
+    case End::kAbort: return "run aborted by the coordinator" + at + (control.reason().empty() ? "" : ": " + control.reason());
+    case End::kCoordinatorLost: return "coordinator lost (silent)" + at + "; stopping";
+    case End::kSignal: return "interrupted by " + signalText(stopSignal()) + at + "; leaving";
+    default: return "stopped" + at;
+  }
+}
+
+/// Waits for the durable RunConfig (any run; the newest wins), saying every few seconds that it
+/// still waits. Empty when stopped.
+std::optional<RunConfig> waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcessOptions& o) {
   RunConfig config;
   bool have = false;
+  const auto since = Clock::now();
+  auto next_note = since + kWaitingNote;
   while (!g_stop.load()) {
     reader.waitForData(100ms);
     while (reader.take(config)) have = true;
     if (have) return config;
+    if (Clock::now() >= next_note) {
+      next_note += kWaitingNote;
+      say(o.role, "still no run configuration after " + wholeSecondsSince(since) + " on DDS domain " +
+                      std::to_string(o.domain_id) + " (" + o.vendor +
+                      "): is a coordinator running on this domain, reachable from this host?");
+    }
   }
   return std::nullopt;
 }
@@ -156,22 +190,40 @@ RunSetup setupOf(const RunConfig& config) {
 /// kRejoin when the endpoints did not match within `rejoin_after_s` and `may_rejoin`.
 End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejoin) {
   const auto matched = [&] { return node.matched() && p.control.controlWriters() > 0; };
-  const auto give_up_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(p.options.rejoin_after_s));
+  const auto since = Clock::now();
+  const auto give_up_at = since + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(p.options.rejoin_after_s));
+  auto next_note = since + kWaitingNote;
   End end = End::kNone;
   while (!matched()) {
     end = p.control.check();
     if (end != End::kNone && end != End::kCoordinatorLost) break;
     if (end == End::kCoordinatorLost) end = End::kNone;  // still starting: the coordinator may come later
     if (may_rejoin && Clock::now() > give_up_at) return End::kRejoin;
+    if (Clock::now() >= next_note) {
+      next_note += kWaitingNote;
+      say(node.role(), "still waiting for peers after " + wholeSecondsSince(since) + ": " +
+                           runtime::joinNonEmpty({node.unmatched(), p.control.controlWriters() > 0
+                                                               ? std::string()
+                                                               : std::string("rovercosim/run_control: no coordinator")}));
+    }
     std::this_thread::sleep_for(5ms);
   }
   bool ready = end == End::kNone;
-  if (ready) p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
+  if (ready) {
+    p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
+    if (!p.options.quiet) say(node.role(), "every peer matched; ready, waiting for the coordinator's START");
+  }
   p.control.setRunId(run_id);  // coordinator timeout counts from here
+  next_note = Clock::now() + kWaitingNote;
   while (end == End::kNone && !p.control.started()) {
     p.control.wait(50ms);
     end = p.control.check();
+    if (Clock::now() >= next_note) {
+      next_note += kWaitingNote;
+      say(node.role(), "ready, still no START after " + wholeSecondsSince(since) +
+                           " (the coordinator starts when every role is ready; see its output)");
+    }
     if (matched() != ready) {
       ready = !ready;
       p.heartbeat.setState(ready ? NodeState::kReady : NodeState::kStarting, encodeNodeReport(node.report()));
@@ -263,8 +315,10 @@ End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator&
     outcome.completed = false;
     outcome.steps = logger.step();
     outcome.failed_node = end == End::kCoordinatorLost ? "coordinator" : "";
+    outcome.interrupted = end == End::kSignal;
     outcome.reason = !p.control.reason().empty() ? p.control.reason()
-                   : end == End::kSignal ? "logger interrupted by a signal"
+                   : end == End::kSignal ? "logger interrupted by " + signalText(stopSignal()) + " at step " +
+                                               std::to_string(logger.step())
                                          : "no run result from the coordinator";
     outcome.vendors = p.transport->vendor();
     runtime::addReport(outcome, logger.report());
@@ -285,20 +339,21 @@ End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator&
   }
   // Keep the process (and its readers) until the coordinator says so, briefly.
   if (end == End::kNone) end = p.control.waitFor(2s);
+  if (end != End::kStop || !p.options.quiet) say(Role::kLogger, std::string(outcome.completed ? "wrote " : "run not completed; wrote ") + p.options.out_dir + "/" +
+                         runtime::kSummaryFileName + "; " + endText(end, p.control, logger.step()));
   return end;
 }
 
 /// A node other than the logger after its loop: report how it ended.
 int finishNode(Process& p, StepNode& node, End end) {
-  const std::string role = messages::roleName(node.role());
   if (end == End::kFailed) {
-    std::cerr << role << ": " << node.report().error << '\n';
+    say(node.role(), "failed at step " + std::to_string(node.step()) + ": " + node.report().error);
     // Stay until the coordinator reacts, so it reads our reason rather than a silence.
     p.control.waitFor(3s);
     return 1;
   }
   p.heartbeat.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(node.report()));
-  if (end == End::kCoordinatorLost) std::cerr << role << ": coordinator lost, stopping\n";
+  if (end != End::kStop || !p.options.quiet) say(node.role(), endText(end, p.control, node.step()));
   return end == End::kStop ? 0 : 1;
 }
 
@@ -336,6 +391,17 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
 
 std::atomic<bool>& stopRequested() { return g_stop; }
 
+int stopSignal() { return g_stop_signal.load(); }
+
+std::string signalText(int sig) {
+  switch (sig) {
+    case SIGINT: return "the user (SIGINT, Ctrl-C)";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP (terminal closed)";
+    default: return sig == 0 ? "a stop request" : "signal " + std::to_string(sig);
+  }
+}
+
 void installStopHandlers() {
   struct sigaction sa {};
   sa.sa_handler = onStopSignal;
@@ -353,8 +419,13 @@ int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultPar
   std::unique_ptr<transport::Reader<RunResult>> results;
   if (o.role == Role::kLogger) results = p.transport->reader<RunResult>();
 
-  const std::optional<RunConfig> config = waitForConfig(*config_reader);
-  if (!config) return 1;
+  if (!o.quiet) say(o.role, "started (" + o.vendor + ", DDS domain " + std::to_string(o.domain_id) +
+                 "); waiting for the coordinator's run configuration");
+  const std::optional<RunConfig> config = waitForConfig(*config_reader, o);
+  if (!config) {
+    say(o.role, "interrupted by " + signalText(stopSignal()) + " before any run configuration came; leaving");
+    return 1;
+  }
   RunSetup setup;
   try {
     setup = setupOf(*config);
@@ -365,6 +436,8 @@ int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultPar
   }
   p.heartbeat.setRunId(setup.run_id);
   p.control.setRunId(setup.run_id);
+  if (!o.quiet) say(o.role, "run " + std::to_string(setup.run_id) + ": scenario " + setup.scenario_name + ", " +
+                  std::to_string(setup.total_steps) + " steps; matching with the other roles");
   try {
     return runRole(p, setup, results.get(), fault, may_rejoin);
   } catch (const std::exception& e) {

@@ -61,6 +61,7 @@ NodeReport decodeNodeReport(const std::string& text) {
 
 std::string outcomeToJson(const RunOutcome& o) {
   nlohmann::json j{{"completed", o.completed},
+                   {"interrupted", o.interrupted},
                    {"failed_node", o.failed_node},
                    {"reason", o.reason},
                    {"steps", o.steps},
@@ -79,6 +80,7 @@ void outcomeFromJson(const std::string& text, RunOutcome& o) {
   if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("RunResult.summary_json: not a JSON object");
   try {
     o.completed = j.at("completed").get<bool>();
+    o.interrupted = j.value("interrupted", false);
     o.failed_node = j.value("failed_node", std::string{});
     o.reason = j.value("reason", std::string{});
     o.steps = j.value("steps", std::uint64_t{0});

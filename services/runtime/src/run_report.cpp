@@ -6,9 +6,9 @@
 
 namespace rovercosim::runtime {
 
-nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::optional<std::uint64_t> failed_step) {
-  nlohmann::json j = logger::summaryToJson(o.summary);
-  j["status"] = o.completed ? "completed" : "aborted";
+nlohmann::json runVerdict(const RunSetup& setup, const RunOutcome& o, std::optional<std::uint64_t> failed_step) {
+  nlohmann::json j;
+  j["status"] = o.completed ? "completed" : o.interrupted ? "interrupted" : "aborted";
   if (!o.completed) {
     j["failed_node"] = o.failed_node;
     j["reason"] = o.reason;
@@ -29,6 +29,12 @@ nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::option
   for (const auto& r : o.first_rejections) rej.push_back({{"topic", r.topic}, {"step", r.step}, {"reason", r.reason}});
   j["first_rejections"] = rej;
   if (!o.completed && failed_step) j["failed_step"] = *failed_step;
+  return j;
+}
+
+nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::optional<std::uint64_t> failed_step) {
+  nlohmann::json j = logger::summaryToJson(o.summary);
+  j.update(runVerdict(setup, o, failed_step));  // the verdict's steps and sim_time_s: the run's, not the recording's
   j["terrain"] = terrainJson(setup);
   return j;
 }

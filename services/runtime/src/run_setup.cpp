@@ -1,7 +1,9 @@
 #include "rovercosim/runtime/run_setup.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <unistd.h>
@@ -195,16 +197,78 @@ void terrainModelParams(const scenario::Scenario& sc, const std::string& label, 
   s.table_file = t.table().file();
 }
 
-/// Steady-state window: by default the last 40 % of the driving time.
+/// The times at which the scenario changes an input the steady state depends on: the steps of a
+/// torque schedule after its start (key, time), in time order.
+std::vector<std::pair<std::string, double>> inputChanges(const scenario::Scenario& sc, double duration_s) {
+  std::vector<std::pair<std::string, double>> changes;
+  if (sc.controller().mode() != "schedule") return changes;
+  for (int i = 0; i < sc.controller().schedule_size(); ++i) {
+    const double t = sc.controller().schedule(i).time_s();
+    if (t > 0.0 && t < duration_s) changes.emplace_back("controller.schedule." + std::to_string(i), t);
+  }
+  std::sort(changes.begin(), changes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  return changes;
+}
+
+std::string seconds(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", v);
+  return buf;
+}
+
+/// A window measures something: it lies inside the run, holds at least one step and, unless the
+/// scenario says inputs may change, spans no input change. `key` names it in errors.
+void checkWindow(const std::string& key, double start_s, double end_s, const RunSetup& s,
+                 const std::vector<std::pair<std::string, double>>& changes, bool inputs_may_change) {
+  if (!(start_s < end_s)) {
+    throw SchemaError(key + ": start_s (" + seconds(start_s) + ") must be smaller than end_s (" + seconds(end_s) + ")");
+  }
+  if (end_s > s.duration_s + 0.5 * s.dt_s) {
+    throw SchemaError(key + ".end_s: " + seconds(end_s) + " is past the end of the run (duration_s = " +
+                      seconds(s.duration_s) + "): the window would be empty or short");
+  }
+  if (end_s - start_s < s.dt_s) {
+    throw SchemaError(key + ": shorter than one step (dt_s = " + seconds(s.dt_s) + ")");
+  }
+  if (inputs_may_change) return;
+  for (const auto& [what, t] : changes) {
+    if (start_s < t && t < end_s) {
+      throw SchemaError(key + ": spans an input change (" + what + " at " + seconds(t) +
+                        "); split it at the change, or set steady_state.inputs_may_change = true");
+    }
+  }
+}
+
+/// Steady-state windows: the main one (by default the last 40 % of the driving time, not before
+/// the last input change) and the further named ones.
 logger::SummaryConfig summaryConfig(const scenario::Scenario& sc, const std::string& label, const RunSetup& s) {
+  const scenario::SteadyState& ss = sc.steady_state();
+  const auto changes = inputChanges(sc, s.duration_s);
+  const bool may_change = ss.inputs_may_change();
+  const double last_change = changes.empty() ? 0.0 : changes.back().second;
   logger::SummaryConfig c;
   c.dt_s = s.dt_s;
   c.wheel_radius_m = s.terrain.wheel.radius_m;
-  c.steady_end_s = sc.steady_state().has_end_s() ? sc.steady_state().end_s() : s.duration_s;
-  c.steady_start_s = sc.steady_state().has_start_s() ? sc.steady_state().start_s()
-                                                     : s.duration_s - 0.4 * (s.duration_s - s.settle_s);
-  if (!(c.steady_start_s < c.steady_end_s)) {
-    throw SchemaError(label + ".steady_state: start_s must be smaller than end_s");
+  c.steady_end_s = ss.has_end_s() ? ss.end_s() : s.duration_s;
+  c.steady_start_s = ss.has_start_s() ? ss.start_s()
+                                      : std::max(s.duration_s - 0.4 * (s.duration_s - s.settle_s), last_change);
+  const std::string key = label + ".steady_state";
+  if (!may_change && c.steady_start_s < last_change) {
+    throw SchemaError(key + ".start_s: " + seconds(c.steady_start_s) + " is before the last input change (" +
+                      changes.back().first + " at " + seconds(last_change) +
+                      "): the main window measures the final input; put earlier levels under steady_state.windows, "
+                      "or set steady_state.inputs_may_change = true");
+  }
+  checkWindow(key, c.steady_start_s, c.steady_end_s, s, changes, may_change);
+  for (int i = 0; i < ss.windows_size(); ++i) {
+    const scenario::SteadyWindow& w = ss.windows(i);
+    const std::string wkey = key + ".windows[" + std::to_string(i) + "]";
+    if (w.name().empty()) throw SchemaError(wkey + ".name: must not be empty");
+    for (const auto& other : c.windows) {
+      if (other.name == w.name()) throw SchemaError(wkey + ".name: \"" + w.name() + "\" is used twice");
+    }
+    checkWindow(wkey, w.start_s(), w.end_s(), s, changes, may_change);
+    c.windows.push_back({w.name(), w.start_s(), w.end_s()});
   }
   return c;
 }

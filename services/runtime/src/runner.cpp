@@ -81,7 +81,12 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
   const std::uint64_t report_every = std::max<std::uint64_t>(1, setup.total_steps / 200);
   std::uint64_t next_report = 0;
   const StepNode& plant = *nodes.front();
+  bool interrupted = false;
   while (firstUnfinished(nodes) != nullptr && !anyFailed(nodes)) {
+    if (options.stop && options.stop->load()) {
+      interrupted = true;
+      break;
+    }
     if (!pollAll(nodes)) {
       // In one thread every answer is already there; no progress means a node rejected the
       // only sample it could use (fail loudly rather than spin), or, paced, that the next step
@@ -94,13 +99,20 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
       next_report += report_every;
     }
   }
-  while (pollAll(nodes)) {
+  while (!interrupted && pollAll(nodes)) {
   }
   for (const auto& n : nodes) n->close();
 
   RunOutcome out = outcomeOf(nodes);
   out.summary = summary_of_run.finish();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (interrupted && !out.completed) {
+    char when[64];
+    std::snprintf(when, sizeof when, ", %.2f s after the start", out.wall_time_s);
+    out.interrupted = true;
+    out.failed_node.clear();
+    out.reason = "interrupted at step " + std::to_string(out.steps) + " of " + std::to_string(setup.total_steps) + when;
+  }
   if (options.progress) options.progress(out.steps, setup.total_steps);
   return out;
 }

@@ -11,6 +11,21 @@ void RejectionLog::add(std::string_view topic, std::uint64_t step, std::string r
   if (first_.size() < 20) first_.push_back({std::string(topic), step, std::move(reason)});
 }
 
+std::string missingPeers(std::string_view topic, std::size_t have, std::size_t need, const char* end_kind,
+                         std::string_view who) {
+  if (have >= need) return {};
+  return std::string(topic) + ": " + std::to_string(have) + " of " + std::to_string(need) + " " + end_kind + " (" +
+         std::string(who) + ")";
+}
+
+std::string joinNonEmpty(std::initializer_list<std::string> parts) {
+  std::string out;
+  for (const std::string& p : parts) {
+    if (!p.empty()) out += (out.empty() ? "" : "; ") + p;
+  }
+  return out;
+}
+
 std::unique_ptr<StepNode> makeStepNode(Role role, const RunSetup& setup, transport::Transport& transport,
                                        NodeOptions options) {
   switch (role) {

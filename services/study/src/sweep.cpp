@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -78,15 +79,16 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
   return out;
 }
 
-void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value) {
-  if (key.empty()) throw std::invalid_argument("--param: empty key");
+void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value,
+                  const std::string& option) {
+  if (key.empty()) throw std::invalid_argument(option + ": empty key");
   std::vector<std::string> parts;
   std::stringstream s(key);
   for (std::string item; std::getline(s, item, '.');) {
-    if (item.empty()) throw std::invalid_argument("--param " + key + ": empty segment in the dotted key");
+    if (item.empty()) throw std::invalid_argument(option + " " + key + ": empty segment in the dotted key");
     parts.push_back(item);
   }
-  if (key.back() == '.') throw std::invalid_argument("--param " + key + ": empty segment in the dotted key");
+  if (key.back() == '.') throw std::invalid_argument(option + " " + key + ": empty segment in the dotted key");
   nlohmann::json* node = &scenario;
   std::string path;
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -95,44 +97,53 @@ void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohma
     const bool last = i + 1 == parts.size();
     const bool index = std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
     if (node->is_array()) {
-      if (!index) throw std::invalid_argument("--param " + key + ": " + path + " indexes a list; use a number");
+      if (!index) throw std::invalid_argument(option + " " + key + ": " + path + " indexes a list; use a number");
       const std::size_t k = std::stoul(part);
       if (k >= node->size()) {
-        throw std::invalid_argument("--param " + key + ": " + path + " is out of range (the list has " +
+        throw std::invalid_argument(option + " " + key + ": " + path + " is out of range (the list has " +
                                     std::to_string(node->size()) + " entries)");
       }
       node = &(*node)[k];
     } else {
       if (node->is_null()) *node = nlohmann::json::object();
-      if (!node->is_object()) throw std::invalid_argument("--param " + key + ": " + path + " is not inside an object");
+      if (!node->is_object()) throw std::invalid_argument(option + " " + key + ": " + path + " is not inside an object");
       node = &(*node)[part];
     }
     if (last) *node = value;
   }
 }
 
-namespace {
-
-/// The scenario to vary, as JSON, with a relative soil file made absolute (the variants live in
-/// the output folder).
-nlohmann::json baseScenario(const SweepOptions& o, const fs::path& base_dir) {
-  nlohmann::json base = nlohmann::json::parse(runtime::readTextFile(o.scenario), nullptr, false);
+nlohmann::json loadScenarioForEditing(const std::string& path) {
+  nlohmann::json base = nlohmann::json::parse(runtime::readTextFile(path), nullptr, false);
   if (base.is_discarded() || !base.is_object()) {
-    runtime::setupFromScenarioFile(o.scenario);  // reports the parse error with its position
+    runtime::setupFromScenarioFile(path);  // reports the parse error with its position
     throw std::invalid_argument("SCENARIO: not a JSON object");
   }
-  if (base.contains("soil") && base["soil"].is_object() && base["soil"].contains("file") &&
-      base["soil"]["file"].is_string() && fs::path(base["soil"]["file"].get<std::string>()).is_relative()) {
-    base["soil"]["file"] = (base_dir / base["soil"]["file"].get<std::string>()).string();
-  }
+  const fs::path base_dir = fs::absolute(fs::path(path)).parent_path();
+  const auto absolute = [&](std::initializer_list<const char*> keys) {
+    nlohmann::json* node = &base;
+    for (const char* k : keys) {
+      if (!node->is_object() || !node->contains(k)) return;
+      node = &(*node)[k];
+    }
+    if (node->is_string() && !node->get<std::string>().empty() && fs::path(node->get<std::string>()).is_relative()) {
+      *node = (base_dir / node->get<std::string>()).lexically_normal().string();
+    }
+  };
+  absolute({"soil", "file"});
+  absolute({"terrain", "table", "file"});
+  absolute({"terrain", "scm", "load_state"});
+  absolute({"terrain", "scm", "save_state"});
   return base;
 }
+
+namespace {
 
 /// One worker job per value, every variant validated before anything runs.
 std::vector<runtime::WorkerJob> buildJobs(const SweepOptions& o, const std::vector<double>& values,
                                           const nlohmann::json& base, const fs::path& base_dir,
                                           const std::string& name, std::vector<fs::path>& dirs) {
-  std::vector<runtime::WorkerJob> jobs;
+  std::vector<nlohmann::json> variants;
   for (std::size_t i = 0; i < values.size(); ++i) {
     nlohmann::json j = base;
     try {
@@ -142,6 +153,12 @@ std::vector<runtime::WorkerJob> buildJobs(const SweepOptions& o, const std::vect
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("--param " + o.param + " = " + number(values[i]) + ": " + e.what());
     }
+    variants.push_back(std::move(j));
+  }
+  // Only now, with every variant valid, does anything go to disk: a bad value leaves no folders.
+  std::vector<runtime::WorkerJob> jobs;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const nlohmann::json& j = variants[i];
     const fs::path dir = fs::path(o.out) / ("run-" + std::to_string(i));
     dirs.push_back(dir);
     runtime::WorkerJob job;
@@ -157,8 +174,8 @@ std::vector<runtime::WorkerJob> buildJobs(const SweepOptions& o, const std::vect
 }
 
 /// Combined CSV: the key's value, the status and the summary numbers. Returns the failed runs.
-int writeSweepCsv(const SweepOptions& o, const std::vector<double>& values, const std::vector<fs::path>& dirs,
-                  const std::vector<int>& codes) {
+int writeSweepCsv(const SweepOptions& o, const runtime::RunSetup& setup, const std::vector<double>& values,
+                  const std::vector<fs::path>& dirs, const std::vector<int>& codes) {
   const fs::path csv_path = fs::path(o.out) / "sweep.csv";
   std::ofstream csv(csv_path);
   const char* const keys[] = {"nfd_N", "nfd_sample_N", "mean_slip", "rover_slip", "body_speed_m_s", "drawbar_pull_N",
@@ -166,22 +183,42 @@ int writeSweepCsv(const SweepOptions& o, const std::vector<double>& values, cons
   csv << o.param << ",status";
   for (const char* k : keys) csv << ',' << k;
   for (auto w : kWheelNames) csv << ",normal_" << w << "_N";
+  // The further steady windows of the scenario (e.g. one per torque level), a column group each.
+  const char* const window_keys[] = {"nfd_N", "mean_slip", "drawbar_pull_N"};
+  std::vector<std::string> windows;
+  for (const auto& w : setup.summary.windows) {
+    windows.push_back(w.name);
+    for (const char* k : window_keys) csv << ',' << w.name << '.' << k;
+  }
   csv << ",wall_time_s,dir\n";
   int failed = 0;
+  std::set<std::string> main_results;  // the main window's numbers of each completed run
   for (std::size_t i = 0; i < values.size(); ++i) {
     const auto s = runtime::readJsonObject((dirs[i] / runtime::kSummaryFileName).string());
     const bool ok = codes[i] == 0 && s.has_value();
     failed += ok ? 0 : 1;
-    const auto field = [&](const char* key) {
-      return ok && s->contains(key) && (*s)[key].is_number() ? number((*s)[key].get<double>()) : std::string();
+    const auto field = [&](const nlohmann::json* obj, const char* key) {
+      return ok && obj && obj->contains(key) && (*obj)[key].is_number() ? number((*obj)[key].get<double>())
+                                                                       : std::string();
     };
+    const nlohmann::json* top = ok ? &*s : nullptr;
     csv << number(values[i]) << ',' << (ok ? s->value("status", "completed") : std::string("failed"));
-    for (const char* k : keys) csv << ',' << field(k);
+    for (const char* k : keys) csv << ',' << field(top, k);
+    if (ok) main_results.insert(field(top, "nfd_N") + "," + field(top, "mean_slip") + "," + field(top, "drawbar_pull_N"));
     const bool forces = ok && s->contains("wheel_normal_forces_N") && (*s)["wheel_normal_forces_N"].size() == kWheelCount;
     for (int w = 0; w < kWheelCount; ++w) {
       csv << ',' << (forces ? number((*s)["wheel_normal_forces_N"][w].get<double>()) : std::string());
     }
-    csv << ',' << field("wall_time_s") << ',' << dirs[i].string() << '\n';
+    for (std::size_t w = 0; w < windows.size(); ++w) {
+      const bool has = ok && s->contains("windows") && (*s)["windows"].is_array() && (*s)["windows"].size() > w;
+      for (const char* k : window_keys) csv << ',' << field(has ? &(*s)["windows"][w] : nullptr, k);
+    }
+    csv << ',' << field(top, "wall_time_s") << ',' << dirs[i].string() << '\n';
+  }
+  if (values.size() > 1 && main_results.size() == 1 && failed == 0) {
+    std::cerr << "sweep: note: every value gives the same main-window results (nfd_N, mean_slip, drawbar_pull_N): "
+                 "does " << o.param << " act before the steady window of " << setup.summary.steady_start_s << "-"
+              << setup.summary.steady_end_s << " s? (further windows: the name.* columns)\n";
   }
   std::cerr << "sweep: wrote " << csv_path.string() << (failed ? " (" + std::to_string(failed) + " runs failed)" : "") << '\n';
   return failed;
@@ -194,8 +231,9 @@ int runSweep(const SweepOptions& o) {
   if (!fs::is_regular_file(o.scenario)) throw std::invalid_argument("SCENARIO: no such file: " + o.scenario);
   const std::vector<double> values = parseSweepValues(o.values, "--values");
   const fs::path base_dir = fs::absolute(fs::path(o.scenario)).parent_path();
-  const nlohmann::json base = baseScenario(o, base_dir);
+  const nlohmann::json base = loadScenarioForEditing(o.scenario);
   const std::string name = base.value("name", fs::path(o.scenario).stem().string());
+  const runtime::RunSetup setup = runtime::setupFromScenarioJson(base.dump(), "scenario", base_dir.string());
   // Build and validate every variant before starting anything: a bad key is exit 2, nothing runs.
   std::vector<fs::path> dirs;
   const std::vector<runtime::WorkerJob> jobs = buildJobs(o, values, base, base_dir, name, dirs);
@@ -209,7 +247,7 @@ int runSweep(const SweepOptions& o) {
                   << (code == 0 ? " done" : " FAILED, exit " + std::to_string(code) + ", see " + jobs[i].log_path)
                   << " (" << static_cast<int>(s) << " s)\n";
       });
-  return writeSweepCsv(o, values, dirs, codes);
+  return writeSweepCsv(o, setup, values, dirs, codes);
 }
 
 }  // namespace rovercosim::study

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -41,11 +42,39 @@ std::string ephemeralPortWarning(int domain_id) {
          " avoid it";
 }
 
+namespace {
+
+std::string lockPath(int id) { return "/tmp/rovercosim-domain-" + std::to_string(id) + ".lock"; }
+
+/// flock on an open file of `path`, and the path still names that file: a lock taken on a file
+/// another process unlinked meanwhile is no lock (it removes its file on exit, see below).
+bool lockHeld(int fd, const std::string& path) {
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) return false;
+  struct stat by_fd {}, by_path {};
+  return ::fstat(fd, &by_fd) == 0 && ::stat(path.c_str(), &by_path) == 0 && by_fd.st_ino == by_path.st_ino &&
+         by_fd.st_dev == by_path.st_dev;
+}
+
+/// Removes the lock files nobody holds (left by a process that was killed).
+void removeStaleLocks(int own_id) {
+  for (int id = 0; id <= kMaxDomainId; ++id) {
+    if (id == own_id) continue;
+    const std::string path = lockPath(id);
+    const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (lockHeld(fd, path)) ::unlink(path.c_str());  // unlinked while held: a racing opener re-checks
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
 DomainLock::DomainLock(int requested) {
   if (requested != 0) {
     validateDomainId(requested);
     id_ = requested;
     tryLock(requested);  // best effort: an explicit id is used even if another run holds it
+    removeStaleLocks(requested);
     return;
   }
   using Clock = std::chrono::steady_clock;
@@ -55,6 +84,7 @@ DomainLock::DomainLock(int requested) {
     const int id = pick(rng);
     if (tryLock(id)) {
       id_ = id;
+      removeStaleLocks(id);
       return;
     }
   }
@@ -63,14 +93,17 @@ DomainLock::DomainLock(int requested) {
 }
 
 DomainLock::~DomainLock() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  // Remove the file while still holding it, so no run finds it locked-but-gone (lockHeld).
+  ::unlink(lockPath(id_).c_str());
+  ::close(fd_);
 }
 
 bool DomainLock::tryLock(int id) {
-  const std::string path = "/tmp/rovercosim-domain-" + std::to_string(id) + ".lock";
+  const std::string path = lockPath(id);
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
   if (fd < 0) return false;
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+  if (!lockHeld(fd, path)) {
     ::close(fd);
     return false;
   }

@@ -5,23 +5,30 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "rovercosim/logger/step_record.hpp"
 
 namespace rovercosim::logger {
 
+/// A further steady-state window, named (e.g. one per torque level of a schedule).
+struct SteadyWindow {
+  std::string name;
+  double start_s = 0.0, end_s = 0.0;  ///< [start, end] in simulation time
+};
+
 /// What the summary needs to know about the run besides the samples.
 struct SummaryConfig {
   double dt_s = 0.001;
-  double steady_start_s = 0.0;  ///< steady-state window [start, end] in simulation time
+  double steady_start_s = 0.0;  ///< main steady-state window [start, end] in simulation time
   double steady_end_s = 0.0;
   double wheel_radius_m = 0.175;
+  std::vector<SteadyWindow> windows;  ///< further windows, reported beside the main one
 };
 
-/// Steady-state statistics. Wheel order FL FR ML MR RL RR.
-struct RunSummary {
-  std::uint64_t steps = 0;            ///< steps recorded
-  double sim_time_s = 0.0;            ///< simulation time covered
+/// Statistics over one steady-state window. Wheel order FL FR ML MR RL RR.
+struct SteadyStats {
   double steady_start_s = 0.0, steady_end_s = 0.0;
   std::uint64_t steady_samples = 0;
   double mean_slip = 0.0;             ///< mean of the six wheel slips over the window
@@ -39,23 +46,44 @@ struct RunSummary {
   PerBogie<double> bogie_torque_Nm{};  ///< mean actual bogie torque
 };
 
+/// The statistics of one named window.
+struct WindowSummary {
+  std::string name;
+  SteadyStats stats;
+};
+
+/// Steady-state statistics of a run: the main window's, and the further windows'.
+struct RunSummary : SteadyStats {
+  std::uint64_t steps = 0;            ///< steps recorded
+  double sim_time_s = 0.0;            ///< simulation time covered
+  std::vector<WindowSummary> windows;  ///< in the order of SummaryConfig::windows
+};
+
 /// Streaming accumulator over StepRecords (order of steps as recorded).
 class SummaryAccumulator final : public StepSink {
  public:
-  explicit SummaryAccumulator(const SummaryConfig& config) : config_(config) {}
+  explicit SummaryAccumulator(const SummaryConfig& config);
   void onStep(const StepRecord& record) override;
   /// The statistics of the steps so far.
   RunSummary finish() const;
 
  private:
+  /// Sums over one window.
+  struct Window {
+    double start_s = 0.0, end_s = 0.0;
+    std::uint64_t n = 0;
+    double slip = 0.0, speed = 0.0, wheel_speed_cmd = 0.0, drawbar = 0.0, tension = 0.0;
+    PerWheel<double> normal{}, wheel_slip{}, sinkage{}, wheel_drawbar{};
+    PerWheel<int> passes{};
+    PerBogie<double> torque{};
+    void add(const StepRecord& r, double margin_s);
+    SteadyStats stats(double wheel_radius_m) const;
+  };
+
   SummaryConfig config_;
   std::uint64_t steps_ = 0;
   double last_time_s_ = 0.0;
-  std::uint64_t n_ = 0;
-  double slip_ = 0.0, speed_ = 0.0, wheel_speed_cmd_ = 0.0, drawbar_ = 0.0, tension_ = 0.0;
-  PerWheel<double> normal_{}, wheel_slip_{}, sinkage_{}, wheel_drawbar_{};
-  PerWheel<int> passes_{};
-  PerBogie<double> torque_{};
+  std::vector<Window> windows_;  ///< the main window first, then config_.windows
 };
 
 /// Summary as JSON: the keys of summary.json (docs/telemetry.md), per-wheel detail included.

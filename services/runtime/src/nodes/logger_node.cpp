@@ -58,9 +58,10 @@ class LoggerNode final : public StepNode {
   std::uint64_t step() const override { return r_; }
   bool finished() const override { return r_ >= setup_.total_steps; }
   NodeReport report() const override { return rejectionReport(rejections_); }
-  bool matched() const override {
-    return kin_.reader->matchedWriters() >= 1 && contacts_.reader->matchedWriters() >= 1 &&
-           sensors_.reader->matchedWriters() >= 1 && commands_.reader->matchedWriters() >= 1;
+  std::string unmatched() const override {
+    return joinNonEmpty({missingWriters(*kin_.reader, 1, "plant"), missingWriters(*contacts_.reader, 1, "terrain"),
+                         missingWriters(*sensors_.reader, 1, "plant"),
+                         missingWriters(*commands_.reader, 1, "controller")});
   }
 
   void close() override {

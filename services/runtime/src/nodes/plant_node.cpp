@@ -91,10 +91,10 @@ class PlantNode final : public StepNode {
     return r;
   }
 
-  bool matched() const override {
-    // Kinematics go to terrain and logger, sensors to controller and logger.
-    return kin_writer_->matchedReaders() >= 2 && sens_writer_->matchedReaders() >= 2 &&
-           contacts_reader_->matchedWriters() >= 1 && commands_reader_->matchedWriters() >= 1;
+  std::string unmatched() const override {
+    return joinNonEmpty({missingReaders(*kin_writer_, 2, "terrain, logger"),
+                         missingReaders(*sens_writer_, 2, "controller, logger"),
+                         missingWriters(*contacts_reader_, 1, "terrain"), missingWriters(*commands_reader_, 1, "controller")});
   }
 
   bool poll() override {

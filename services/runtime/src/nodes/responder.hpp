@@ -18,7 +18,9 @@ class Responder : public StepNode {
   bool finished() const override { return k_ >= setup_.total_steps; }
   NodeReport report() const override { return rejectionReport(rejections_); }
   /// Reader sees the plant's writer, writer sees the plant and logger readers.
-  bool matched() const override { return reader_->matchedWriters() >= 1 && writer_->matchedReaders() >= 2; }
+  std::string unmatched() const override {
+    return joinNonEmpty({missingWriters(*reader_, 1, "plant"), missingReaders(*writer_, 2, "plant, logger")});
+  }
   void waitForInput(std::chrono::nanoseconds timeout) override { reader_->waitForData(timeout); }
 
   bool poll() override {

@@ -18,6 +18,7 @@ struct NodeProcessOptions {
   std::string out_dir = "out";           ///< logger: where recordings and summary.json go
   bool csv = true;                       ///< logger: write DIR/timeseries.csv
   bool realtime = false;                 ///< plant: pace steps to the wall clock
+  bool quiet = false;                    ///< stderr: waiting notes and abnormal ends only (the launcher's nodes)
   std::chrono::milliseconds answer_delay{0};  ///< controller: deliberate delay per answer (tests)
   double coordinator_timeout_s = 5.0;    ///< coordinator silent this long after config: give up
   /// Endpoints still not matched this long after the configuration came: leave the domain and
@@ -35,5 +36,9 @@ int runNodeProcess(const NodeProcessOptions& options);
 std::atomic<bool>& stopRequested();
 /// Installs the handlers that set stopRequested().
 void installStopHandlers();
+/// The signal that set stopRequested(), 0 if none.
+int stopSignal();
+/// A signal for people: "the user (SIGINT, Ctrl-C)", "SIGTERM", ...
+std::string signalText(int sig);
 
 }  // namespace rovercosim::distributed

@@ -16,7 +16,12 @@ namespace rovercosim::runtime {
 inline constexpr const char* kSummaryFileName = "summary.json";
 inline constexpr const char* kResultFileName = "result.json";  ///< the coordinator's, distributed runs
 
-/// The report of a run: the steady-state summary and how the run went. Wheel order
+/// How a run went, and nothing of its results: status, the failed node, step and reason,
+/// timing, counters (result.json, the coordinator's verdict; the results are in summary.json).
+nlohmann::json runVerdict(const RunSetup& setup, const RunOutcome& outcome,
+                          std::optional<std::uint64_t> failed_step = std::nullopt);
+
+/// The report of a run (summary.json): the steady-state summary and the verdict. Wheel order
 /// FL FR ML MR RL RR. `failed_step`, when given, is the step at which an aborted run failed.
 nlohmann::json runReport(const RunSetup& setup, const RunOutcome& outcome,
                          std::optional<std::uint64_t> failed_step = std::nullopt);

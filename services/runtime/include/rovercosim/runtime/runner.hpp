@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@ namespace rovercosim::runtime {
 /// How a run ended and what it measured.
 struct RunOutcome {
   bool completed = false;
+  bool interrupted = false;    ///< ended by the user (Ctrl-C, SIGTERM), not by a failure
   std::string failed_node;     ///< role that failed, when aborted
   std::string reason;          ///< what went wrong, when aborted
   std::uint64_t steps = 0;     ///< steps integrated
@@ -40,6 +42,7 @@ struct RunOptions {
   ProgressFn progress;         ///< may be empty
   std::vector<std::unique_ptr<logger::StepSink>> sinks;  ///< recorders the logger feeds (recorders.hpp)
   bool realtime = false;       ///< pace the plant to the wall clock
+  const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by a signal handler): the run ends as interrupted
 };
 
 /// Runs the scenario with all components in this process. Deterministic: the same setup gives

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -73,11 +74,33 @@ class StepNode {
   virtual bool failed() const { return false; }
   /// Counters and the error, for the coordinator and the run's outcome.
   virtual NodeReport report() const = 0;
+  /// The step endpoints that do not see their peers yet, for people ("" when all do), e.g.
+  /// "rovercosim/wheel_contacts: 0 of 1 writers (terrain)".
+  virtual std::string unmatched() const = 0;
   /// Every step endpoint of this node sees its peers; before that, volatile samples may be lost.
-  virtual bool matched() const = 0;
+  bool matched() const { return unmatched().empty(); }
   /// The run is over: flush and close what the node writes. Idempotent.
   virtual void close() {}
 };
+
+/// "" when `have >= need`; else the topic, the count and who should be there.
+std::string missingPeers(std::string_view topic, std::size_t have, std::size_t need, const char* end_kind,
+                         std::string_view who);
+
+/// A writer's missing readers (missingPeers).
+template <class T>
+std::string missingReaders(const transport::Writer<T>& w, std::size_t need, std::string_view who) {
+  return missingPeers(messages::TopicTraits<T>::name, w.matchedReaders(), need, "readers", who);
+}
+
+/// A reader's missing writers (missingPeers).
+template <class T>
+std::string missingWriters(const transport::Reader<T>& r, std::size_t need, std::string_view who) {
+  return missingPeers(messages::TopicTraits<T>::name, r.matchedWriters(), need, "writers", who);
+}
+
+/// The non-empty parts joined with "; ".
+std::string joinNonEmpty(std::initializer_list<std::string> parts);
 
 /// The order in which one process polls the nodes it holds so that one pass is one step:
 /// the plant publishes x_k, terrain and controller answer, the logger records step k.

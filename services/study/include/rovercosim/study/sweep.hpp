@@ -22,7 +22,13 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
 /// JSON object; numeric segments index arrays. Missing objects are created (the schema check
 /// that follows rejects unknown keys). Throws std::invalid_argument naming the key when a
 /// segment crosses a non-object or an array index is out of range.
-void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value);
+void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value,
+                  const std::string& option = "--param");
+
+/// A scenario file as JSON to edit and save elsewhere: its relative file names (soil.file,
+/// terrain.table.file, terrain.scm.load_state / save_state) made absolute. Throws
+/// std::invalid_argument (SchemaError for malformed JSON) naming the file.
+nlohmann::json loadScenarioForEditing(const std::string& path);
 
 /// Options of `rovercosim sweep`.
 struct SweepOptions {
