@@ -32,7 +32,7 @@ slope_work() {
 }
 torque_scenario() {
   short_scenario "$SCENARIOS/torque-step.json" "$1" "${2:-1.5}" \
-    'j.controller.schedule = [{time_s: 0, torque_Nm: 0}, {time_s: 0.6, torque_Nm: 20}, {time_s: 1.0, torque_Nm: 50}];'
+    'j.controller.schedule = [{time_s: 0, torque_Nm: 0}, {time_s: 0.6, torque_Nm: 20}, {time_s: 1.0, torque_Nm: 50}]; j.steady_state = {start_s: 1.0, end_s: j.duration_s};'
 }
 
 json_get() { node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")); const v = j[process.argv[2]]; console.log(typeof v === "object" ? JSON.stringify(v) : v);' "$1" "$2"; }

@@ -10,3 +10,10 @@ target_link_libraries(cli_optimize_load_tests PRIVATE rovercosim::study nlohmann
   rovercosim_warnings)
 add_test(NAME cli.optimize_load COMMAND cli_optimize_load_tests $<TARGET_FILE:rovercosim>)
 set_tests_properties(cli.optimize_load PROPERTIES LABELS "cli")
+
+# A new user's first hour: steady windows that measure something, sweep rows that differ, --set,
+# --out, result.json, a waiting node that says so, Ctrl-C. DDS domains 95 and 96 (the suite's
+# fixed ids: services/transport/README.md).
+add_test(NAME cli.first_hour
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/first_hour_test.py $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios 95 96)
+set_tests_properties(cli.first_hour PROPERTIES LABELS "cli" TIMEOUT 400)

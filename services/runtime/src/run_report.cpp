@@ -10,7 +10,7 @@ nlohmann::json runVerdict(const RunSetup& setup, const RunOutcome& o, std::optio
   nlohmann::json j;
   j["status"] = o.completed ? "completed" : o.interrupted ? "interrupted" : "aborted";
   if (!o.completed) {
-    j["failed_node"] = o.failed_node;
+    if (!o.interrupted) j["failed_node"] = o.failed_node;  // an interruption is nobody's failure
     j["reason"] = o.reason;
   }
   j["scenario"] = setup.scenario_name;

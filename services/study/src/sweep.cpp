@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -204,7 +205,12 @@ int writeSweepCsv(const SweepOptions& o, const runtime::RunSetup& setup, const s
     const nlohmann::json* top = ok ? &*s : nullptr;
     csv << number(values[i]) << ',' << (ok ? s->value("status", "completed") : std::string("failed"));
     for (const char* k : keys) csv << ',' << field(top, k);
-    if (ok) main_results.insert(field(top, "nfd_N") + "," + field(top, "mean_slip") + "," + field(top, "drawbar_pull_N"));
+    if (ok) {  // to what the numbers mean: 0.1 N, 0.1 % slip
+      char key[96];
+      std::snprintf(key, sizeof key, "%.1f %.3f %.1f", s->value("nfd_N", 0.0), s->value("mean_slip", 0.0),
+                    s->value("drawbar_pull_N", 0.0));
+      main_results.insert(key);
+    }
     const bool forces = ok && s->contains("wheel_normal_forces_N") && (*s)["wheel_normal_forces_N"].size() == kWheelCount;
     for (int w = 0; w < kWheelCount; ++w) {
       csv << ',' << (forces ? number((*s)["wheel_normal_forces_N"][w].get<double>()) : std::string());
