@@ -23,6 +23,12 @@ endif()
 
 include(cmake/RovercosimLibrary.cmake)
 
+# Install layout (`cmake --install BUILD --prefix P`): P/bin/rovercosim and its data in
+# P/share/rovercosim. The executable finds the data relative to itself, through this path.
+include(GNUInstallDirs)
+set(ROVERCOSIM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/rovercosim)
+file(RELATIVE_PATH ROVERCOSIM_DATA_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/rovercosim)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 

@@ -24,6 +24,7 @@ struct ReproduceCliOptions {
   bool quick = false;
   int jobs = 2;
   bool plots = true;
+  bool print_suite = false;
 };
 
 /// First line printed by a shell command, or "" (popen: the report stamp only).
@@ -56,6 +57,10 @@ int runReproduce(const ReproduceCliOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  if (o.print_suite) {
+    std::cout << fs::absolute(r.suite_dir).lexically_normal().string() << '\n';
+    return kExitOk;
+  }
   if (o.jobs < 1 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + ": must be in [1, 64]");
   r.quick = o.quick;
   r.jobs = o.jobs;
@@ -75,7 +80,10 @@ void registerReproduce(CLI::App& app, Action& action) {
   auto o = std::make_shared<ReproduceCliOptions>();
   auto* cmd = app.add_subcommand("reproduce", "Run the study suite and write DIR/validation.md (study vs ours, tolerances, plots)");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("--suite", o->suite, "Study scenario folder (default: scenarios/study in this folder or the nearest one above it)");
+  cmd->add_option("--suite", o->suite,
+                  "Study scenario folder (default: the installed share/rovercosim/scenarios/study beside bin/, "
+                  "else scenarios/study of the source tree it was built from)");
+  cmd->add_flag("--print-suite", o->print_suite, "Print the suite folder that would be used and exit (runs nothing)");
   cmd->add_flag("--quick", o->quick, "Reduced set: Tables 9-10, single wheel, Table 3 case 2, section 6 order, Fig. 9 eta");
   cmd->add_option("--jobs", o->jobs, "Worker processes at a time")->capture_default_str();
   cmd->add_flag("--plots,!--no-plots", o->plots, "Render the gnuplot PNGs (default on)");

@@ -6,6 +6,9 @@ rovercosim_library(study
           src/section_soil_models.cpp src/reproduce.cpp
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE rovercosim::runtime rovercosim::terrain rovercosim::controller rovercosim::telemetry rovercosim::messages)
+# Where findSuite looks without --suite (paper.cpp): the installed data, then this source tree.
+set_source_files_properties(src/paper.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROVERCOSIM_DATA_RELDIR=\"${ROVERCOSIM_DATA_RELDIR}\";ROVERCOSIM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_executable(study_tests tests/study_test.cpp)

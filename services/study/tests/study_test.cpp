@@ -48,6 +48,19 @@ TEST(Paper, MissingFileIsNamed) {
   EXPECT_EQ(findSuite(ROVERCOSIM_SUITE_DIR), ROVERCOSIM_SUITE_DIR);
 }
 
+// Without --suite: the installed data beside bin/ first, then the source tree; this test binary
+// has no share/ beside it, so the source tree's suite is found from any current folder.
+TEST(Paper, SuiteIsFoundWithoutSuiteFromAnyFolder) {
+  const auto dirs = defaultSuiteDirs();
+  ASSERT_EQ(dirs.size(), 2u);
+  EXPECT_NE(dirs[0].find("share/rovercosim/scenarios/study"), std::string::npos) << dirs[0];
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path("/");
+  const std::string found = findSuite();
+  std::filesystem::current_path(cwd);
+  EXPECT_TRUE(std::filesystem::equivalent(found, ROVERCOSIM_SUITE_DIR)) << found;
+}
+
 // The bogie-torque line of the section 5 plot was empty for months: the report asked for a
 // column (sl_torque_Nm) the recording does not have. Every column it asks for must exist.
 TEST(Report, EveryColumnThePlotsReadIsInTheRecording) {

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace rovercosim::study {
 
@@ -13,9 +14,14 @@ std::string paperPath(const std::string& suite_dir);
 /// file when it is missing or not a JSON object.
 nlohmann::json loadPaper(const std::string& suite_dir);
 
-/// The folder of the study suite: `suite_dir` if given, else scenarios/study found from the
-/// current folder upwards (so `reproduce` works from any folder inside the project). Throws
-/// std::invalid_argument when none holds paper.json.
+/// Where the suite is looked for when no folder is given, in order: the installed data
+/// (<exe dir>/../share/rovercosim/scenarios/study, laid out by `cmake --install`), then
+/// scenarios/study of the source tree this binary was built from.
+std::vector<std::string> defaultSuiteDirs();
+
+/// The folder of the study suite: `suite_dir` if given, else the first of defaultSuiteDirs()
+/// holding paper.json (so `reproduce` works from any folder). Throws std::invalid_argument
+/// naming --suite and every place looked in when none does.
 std::string findSuite(const std::string& suite_dir = "");
 
 }  // namespace rovercosim::study
