@@ -52,6 +52,12 @@ add_subdirectory(controller)
 add_subdirectory(logger)
 add_subdirectory(services)
 add_subdirectory(examples)
+
+# What the installed rovercosim reads at run time besides itself (it spawns only itself): the
+# shipped scenarios and the study suite with the study's numbers (`reproduce`), and the
+# credentials script of secure runs (docs/security.md).
+install(DIRECTORY scenarios DESTINATION ${ROVERCOSIM_INSTALL_DATADIR} FILES_MATCHING PATTERN "*.json")
+install(PROGRAMS security/make_pki.sh DESTINATION ${ROVERCOSIM_INSTALL_DATADIR}/security)
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,9 +1,24 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages rovercosim needs (only the missing ones) and builds it.
-# Usage: scripts/setup.sh [--no-build]     Environment: BUILD_DIR (default: build), JOBS.
+# Installs the Debian 12 packages rovercosim needs (only the missing ones) and builds it;
+# with --prefix also installs it there (DIR/bin/rovercosim, data in DIR/share/rovercosim).
+# Usage: scripts/setup.sh [--no-build | --prefix DIR]     Environment: BUILD_DIR (default: build), JOBS.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
+
+usage() { echo "usage: scripts/setup.sh [--no-build | --prefix DIR]" >&2; exit 2; }
+no_build=0 prefix=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-build) no_build=1 ;;
+    --prefix) [ $# -ge 2 ] && [ -n "$2" ] || { echo "setup: --prefix needs a folder" >&2; usage; }; prefix="$2"; shift ;;
+    --prefix=*) prefix="${1#--prefix=}"; [ -n "$prefix" ] || { echo "setup: --prefix needs a folder" >&2; usage; } ;;
+    -h|--help) sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup: unknown option $1" >&2; usage ;;
+  esac
+  shift
+done
+if ((no_build)) && [ -n "$prefix" ]; then echo "setup: --prefix installs the build: not with --no-build" >&2; usage; fi
 
 # What each package is for is listed in README.md ("Dependencies").
 packages=(
@@ -42,7 +57,16 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-[ "${1:-}" = "--no-build" ] && exit 0
+((no_build)) && exit 0
 jobs="${JOBS:-$(nproc)}"
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
+[ -n "$prefix" ] || exit 0
+mkdir -p "$prefix"
+prefix="$(cd "$prefix" && pwd)"
+cmake --install "$build_dir" --prefix "$prefix" >/dev/null
+echo "setup: installed $prefix/bin/rovercosim (scenarios and study suite in $prefix/share/rovercosim)"
+case ":$PATH:" in
+  *":$prefix/bin:"*) ;;
+  *) echo "setup: $prefix/bin is not on PATH; add it with: export PATH=\"$prefix/bin:\$PATH\"" ;;
+esac

@@ -19,6 +19,7 @@ target_link_libraries(rovercosim PRIVATE
   rovercosim::study rovercosim::distributed rovercosim::runtime rovercosim::transport rovercosim::telemetry
   rovercosim::terrain rovercosim::controller rovercosim::messages
   nlohmann_json::nlohmann_json CLI11::CLI11 rovercosim_warnings)
+install(TARGETS rovercosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
