@@ -144,14 +144,18 @@ void controllerParams(const scenario::Scenario& sc, const std::string& label, Ru
   validated(label + ".", [&] { controller::validateControllerParams(cp); });
 }
 
-/// File paths of the terrain block made absolute (against the scenario's folder) and the table's
-/// text read in, before the canonical JSON is taken: every process of a distributed run then
-/// reads the same files, and the table travels with the scenario.
+/// File paths of the soil and terrain blocks made absolute (against the scenario's folder) and
+/// the table's text read in, before the canonical JSON is taken: every process of a distributed
+/// run then reads the same files, the table travels with the scenario, and the scenario a
+/// recording carries (`telemetry scenario`) runs again from any folder.
 void resolveTerrainFiles(scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
-  scenario::Terrain& t = *sc.mutable_terrain();
   const auto absolute = [&](const std::string& f) {
-    return std::filesystem::path(f).is_relative() ? (std::filesystem::path(base_dir) / f).lexically_normal().string() : f;
+    return std::filesystem::path(f).is_relative()
+               ? std::filesystem::absolute(std::filesystem::path(base_dir) / f).lexically_normal().string()
+               : f;
   };
+  if (!sc.soil().file().empty()) sc.mutable_soil()->set_file(absolute(sc.soil().file()));
+  scenario::Terrain& t = *sc.mutable_terrain();
   if (!t.scm().load_state().empty()) t.mutable_scm()->set_load_state(absolute(t.scm().load_state()));
   if (!t.scm().save_state().empty()) t.mutable_scm()->set_save_state(absolute(t.scm().save_state()));
   if ((t.model() == "table" || !t.table().file().empty()) && t.table().text().empty()) {
