@@ -164,6 +164,11 @@ Recording readRecording(const std::string& path) {
     if (it == kind.end() || it->second == kNone) continue;
     any_known = true;
     ++rec.messages_per_topic[rec.file.channels.at(m.channel_id).topic];
+    if (m.publish_time_ns != 0) {
+      rec.first_publish_time_ns = rec.first_publish_time_ns == 0 ? m.publish_time_ns
+                                                                 : std::min(rec.first_publish_time_ns, m.publish_time_ns);
+      rec.last_publish_time_ns = std::max(rec.last_publish_time_ns, m.publish_time_ns);
+    }
     const auto fail = [&](const std::string& why) {
       rec.file.problems.push_back("message on " + rec.file.channels.at(m.channel_id).topic + " (sequence " +
                                   std::to_string(m.sequence) + "): " + why);
@@ -222,6 +227,18 @@ SummaryConfig summaryConfigOf(const Recording& recording) {
   c.steady_start_s = recording.steps.empty() ? 0.0 : recording.steps.front().kinematics.time_s;
   c.steady_end_s = recording.steps.empty() ? 0.0 : recording.steps.back().kinematics.time_s;
   return c;
+}
+
+RecordingSpan recordingSpan(const Recording& recording) {
+  RecordingSpan span;
+  if (recording.steps.empty()) return span;
+  span.steps = recording.steps.size();
+  span.first_step_s = recording.steps.front().kinematics.time_s;
+  span.last_step_s = recording.steps.back().kinematics.time_s;
+  span.dt_s = summaryConfigOf(recording).dt_s;
+  span.start_s = span.first_step_s;
+  span.end_s = span.last_step_s + span.dt_s;
+  return span;
 }
 
 RunSummary summarizeRecording(const Recording& recording, const SummaryConfig& config) {

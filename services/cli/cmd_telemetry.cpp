@@ -1,10 +1,11 @@
-// `rovercosim telemetry info|summary|export|plot|compare` (docs/product.md §4, §5): analysis of MCAP
+// `rovercosim telemetry info|scenario|summary|export|plot|compare` (docs/product.md §4, §5): analysis of MCAP
 // recordings written by `run`. Bad input (missing file, not a recording, bad option) exits 2
 // naming it; `compare` exits 1 when a signal differs by more than the tolerance.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -43,10 +44,37 @@ std::string cutNote(const rl::Recording& rec) {
   return s.str();
 }
 
+/// `seconds` with as many decimals as the step has (dt 0.001 s: "8.000"), so a time that is a
+/// whole number of steps reads as one and not as 7.999 or 8.0000000001.
+std::string stepSeconds(double seconds, double dt_s) {
+  int decimals = 3;
+  if (dt_s > 0.0 && std::isfinite(dt_s)) decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(dt_s) - 1e-9)), 0, 9);
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << seconds;
+  return s.str();
+}
+
+/// Wall-clock time [ns since 1970] as "2026-12-17 20:10:00.123 UTC".
+std::string utcTime(std::uint64_t unix_ns) {
+  const std::time_t secs = static_cast<std::time_t>(unix_ns / 1'000'000'000ull);
+  std::tm tm{};
+  gmtime_r(&secs, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  std::ostringstream s;
+  s << buf << '.' << std::setw(3) << std::setfill('0') << (unix_ns / 1'000'000ull) % 1000 << " UTC";
+  return s.str();
+}
+
 // ---- info ---------------------------------------------------------------------------------
-int runInfo(const std::string& file, bool json) {
-  const rl::Recording rec = load(file, "FILE");
-  const double duration_s = static_cast<double>(rec.last_log_time_ns - rec.first_log_time_ns) * 1e-9;
+/// Messages per simulated second of a step channel; null for the run header (one message) or
+/// a recording without a complete step.
+nlohmann::json channelRate(const std::string& topic, std::uint64_t messages, const rl::RecordingSpan& span) {
+  if (topic == rl::kTopicRunHeader || !(span.duration_s() > 0.0)) return nullptr;
+  return static_cast<double>(messages) / span.duration_s();
+}
+
+nlohmann::json infoJson(const std::string& file, const rl::Recording& rec, const rl::RecordingSpan& span) {
   nlohmann::json j;
   j["file"] = file;
   j["file_size_bytes"] = fs::file_size(file);
@@ -54,7 +82,15 @@ int runInfo(const std::string& file, bool json) {
   j["readable_up_to_byte"] = rec.file.stop_offset;
   j["complete_steps"] = rec.steps.size();
   j["partial_steps"] = rec.partial_steps;
-  j["duration_s"] = duration_s;
+  j["duration_s"] = span.duration_s();
+  j["sim_time_s"] = {{"start", span.start_s}, {"end", span.end_s}, {"first_step", span.first_step_s},
+                     {"last_step", span.last_step_s}, {"dt", span.dt_s}};
+  // Wall clock as the writer stored it (MCAP publish_time); null when it stored none.
+  j["wall_clock"] = nullptr;
+  if (rec.last_publish_time_ns != 0) {
+    j["wall_clock"] = {{"start_unix_ns", rec.first_publish_time_ns}, {"end_unix_ns", rec.last_publish_time_ns},
+                       {"start_utc", utcTime(rec.first_publish_time_ns)}, {"end_utc", utcTime(rec.last_publish_time_ns)}};
+  }
   j["chunks"] = rec.file.chunk_count;
   j["problems"] = rec.file.problems;
   nlohmann::json schemas = nlohmann::json::array();
@@ -71,7 +107,8 @@ int runInfo(const std::string& file, bool json) {
                         {"topic", c.topic},
                         {"encoding", c.message_encoding},
                         {"schema", schema == rec.file.schemas.end() ? "" : schema->second.name},
-                        {"messages", n}});
+                        {"messages", n},
+                        {"rate_per_sim_s", channelRate(c.topic, n, span)}});
   }
   j["channels"] = channels;
   if (rec.has_header) {
@@ -80,10 +117,32 @@ int runInfo(const std::string& file, bool json) {
                 {"mode", rec.header.mode}, {"start_time_unix_ns", rec.header.start_time_unix_ns},
                 {"total_steps", rec.header.total_steps}, {"dt_s", rec.header.summary.dt_s}};
   }
-  if (json) {
-    std::cout << j.dump(2) << '\n';
-    return kExitOk;
+  return j;
+}
+
+/// The time lines of `info`: simulation time covered, wall clock of the recording.
+void printInfoTimes(const rl::Recording& rec, const rl::RecordingSpan& span) {
+  std::cout << "steps: " << rec.steps.size() << " complete";
+  if (rec.partial_steps) std::cout << ", " << rec.partial_steps << " partial";
+  if (span.steps > 0) {
+    std::cout << "; duration " << stepSeconds(span.duration_s(), span.dt_s) << " s (simulation time "
+              << stepSeconds(span.start_s, span.dt_s) << " .. " << stepSeconds(span.end_s, span.dt_s) << " s, dt "
+              << span.dt_s << " s)";
   }
+  std::cout << '\n';
+  if (rec.messages_per_topic.empty()) {
+    std::cout << "wall clock: - (no message read)\n";
+  } else if (rec.last_publish_time_ns == 0) {
+    std::cout << "wall clock: not recorded (the writer stored simulation time only)\n";
+  } else {
+    std::cout << "wall clock: " << utcTime(rec.first_publish_time_ns) << " .. " << utcTime(rec.last_publish_time_ns)
+              << " (" << std::fixed << std::setprecision(3)
+              << static_cast<double>(rec.last_publish_time_ns - rec.first_publish_time_ns) * 1e-9 << " s)\n"
+              << std::defaultfloat;
+  }
+}
+
+void printInfo(const std::string& file, const rl::Recording& rec, const rl::RecordingSpan& span, const nlohmann::json& j) {
   std::cout << file << ": " << fs::file_size(file) << " bytes, " << rec.file.chunk_count << " chunks\n";
   if (rec.has_header) {
     std::cout << "run " << rec.header.run_id << " scenario '" << rec.header.scenario_name << "' ("
@@ -92,18 +151,20 @@ int runInfo(const std::string& file, bool json) {
   } else {
     std::cout << "no run header\n";
   }
-  std::cout << "steps: " << rec.steps.size() << " complete";
-  if (rec.partial_steps) std::cout << ", " << rec.partial_steps << " partial";
-  std::cout << "; duration " << duration_s << " s (log time " << rec.first_log_time_ns * 1e-9 << " .. "
-            << rec.last_log_time_ns * 1e-9 << " s)\n";
-  std::cout << "channels:\n";
-  for (const auto& c : channels) {
+  printInfoTimes(rec, span);
+  std::cout << "channels:" << std::string(63, ' ') << "messages  per simulated s\n";
+  for (const auto& c : j["channels"]) {
     std::cout << "  " << std::setw(2) << c["id"].get<int>() << "  " << std::left << std::setw(32)
               << c["topic"].get<std::string>() << std::setw(38) << c["schema"].get<std::string>() << std::right
-              << c["messages"].get<std::uint64_t>() << " messages\n";
+              << std::setw(8) << c["messages"].get<std::uint64_t>() << "  ";
+    if (c["rate_per_sim_s"].is_null()) {
+      std::cout << "-\n";
+    } else {
+      std::cout << std::fixed << std::setprecision(1) << c["rate_per_sim_s"].get<double>() << std::defaultfloat << '\n';
+    }
   }
   std::cout << "schemas:\n";
-  for (const auto& s : schemas) {
+  for (const auto& s : j["schemas"]) {
     std::cout << "  " << std::setw(2) << s["id"].get<int>() << "  " << s["name"].get<std::string>() << " ("
               << s["encoding"].get<std::string>() << ", " << s["bytes"].get<std::size_t>() << " bytes)\n";
   }
@@ -113,6 +174,30 @@ int runInfo(const std::string& file, bool json) {
     std::cout << "file is complete (footer and summary present)\n";
   }
   for (const auto& p : rec.file.problems) std::cout << "note: " << p << '\n';
+}
+
+int runInfo(const std::string& file, bool json) {
+  const rl::Recording rec = load(file, "FILE");
+  const rl::RecordingSpan span = rl::recordingSpan(rec);
+  const nlohmann::json j = infoJson(file, rec, span);
+  if (json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    printInfo(file, rec, span, j);
+  }
+  return kExitOk;
+}
+
+// ---- scenario -----------------------------------------------------------------------------
+/// The validated scenario the run header carries, as a scenario file `run` reads back.
+int runScenario(const std::string& file) {
+  const rl::Recording rec = load(file, "FILE");
+  if (!rec.has_header || rec.header.scenario_json.empty()) {
+    throw UsageError("FILE: " + file + ": the recording holds no scenario (no run header with scenario_json)");
+  }
+  const auto j = nlohmann::json::parse(rec.header.scenario_json, nullptr, false);
+  if (!j.is_object()) throw UsageError("FILE: " + file + ": the run header's scenario_json is not a JSON object");
+  std::cout << j.dump(2) << '\n';
   return kExitOk;
 }
 
@@ -286,10 +371,15 @@ void registerTelemetry(CLI::App& app, Action& action) {
 
   auto info_file = std::make_shared<std::string>();
   auto info_json = std::make_shared<bool>(false);
-  auto* info = cmd->add_subcommand("info", "Channels, schemas, message counts, duration; says if the file was cut");
+  auto* info = cmd->add_subcommand("info", "Channels, schemas, message counts and rates, simulated and wall-clock time; says if the file was cut");
   info->add_option("FILE", *info_file, "MCAP recording")->required();
   info->add_flag("--json", *info_json, "Print as JSON");
   info->callback([info_file, info_json, &action] { action = [=] { return runInfo(*info_file, *info_json); }; });
+
+  auto sc_file = std::make_shared<std::string>();
+  auto* scenario = cmd->add_subcommand("scenario", "Print the scenario the recording was run with (JSON, for `run`)");
+  scenario->add_option("FILE", *sc_file, "MCAP recording")->required();
+  scenario->callback([sc_file, &action] { action = [=] { return runScenario(*sc_file); }; });
 
   auto so = std::make_shared<SummaryCliOptions>();
   auto* summary = cmd->add_subcommand("summary", "Steady-state statistics (the numbers of summary.json)");

@@ -1,6 +1,7 @@
 // Telemetry tests on real run recordings (made by the CTest fixture run_fixture.sh): CSV export
 // equals the run's timeseries.csv, cut files read back to their last complete step, compare
-// finds one changed value, summary equals summary.json, plots exist, replay onto DDS.
+// finds one changed value, summary equals summary.json, info's times and rates, the embedded
+// scenario reruns the run, plots exist, replay onto DDS.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -273,6 +274,68 @@ TEST(TelemetrySummary, EqualsTheRunsSummaryJson) {
   EXPECT_NE(other["nfd_N"], run["nfd_N"]);
   const Result bad = runCli("telemetry summary '" + kRunA.string() + "' --start 0.5 --end 0.2");
   EXPECT_EQ(bad.code, 2);
+}
+
+// Issue 16: `info` said "duration 0.999 s" for a 1 s run (last step time minus first).
+TEST(TelemetryInfo, SaysTheSimulatedTimeCoveredWallClockAndRates) {
+  const Result text = runCli("telemetry info '" + kRunA.string() + "'");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("duration 1.000 s (simulation time 0.000 .. 1.000 s"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("wall clock: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" UTC .. "), std::string::npos) << text.out;
+  const Result r = runCli("telemetry info '" + kRunA.string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["sim_time_s"]["end"].get<double>(), 1.0, 1e-9);
+  const rl::Recording rec = rl::readRecording(kRunA.string());
+  const auto& wall = j["wall_clock"];
+  ASSERT_TRUE(wall.is_object()) << r.out;
+  EXPECT_GE(wall["start_unix_ns"].get<std::uint64_t>(), rec.header.start_time_unix_ns);
+  EXPECT_GE(wall["end_unix_ns"].get<std::uint64_t>(), wall["start_unix_ns"].get<std::uint64_t>());
+  std::size_t rated = 0;
+  for (const auto& c : j["channels"]) {
+    if (c["topic"].get<std::string>() == rl::kTopicRunHeader) {
+      EXPECT_TRUE(c["rate_per_sim_s"].is_null()) << c;
+      continue;
+    }
+    EXPECT_NEAR(c["rate_per_sim_s"].get<double>(), 1000.0, 1e-6) << c;  // one per step of 1 ms
+    ++rated;
+  }
+  EXPECT_EQ(rated, 4u);
+}
+
+// `telemetry scenario` gives back a scenario file that reruns the recorded run exactly.
+TEST(TelemetryScenario, ExtractedScenarioRerunsTheRun) {
+  const Result r = runCli("telemetry scenario '" + kRunA.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto extracted = nlohmann::json::parse(r.out);
+  const rl::Recording rec = rl::readRecording(kRunA.string());
+  EXPECT_EQ(extracted, nlohmann::json::parse(rec.header.scenario_json));
+  EXPECT_EQ(extracted["name"], "telemetry-short");
+  const fs::path scenario = tmpPath("extracted.json");
+  std::ofstream(scenario) << r.out;
+  const fs::path rerun = tmpPath("rerun");
+  const Result run = runCli("run '" + scenario.string() + "' --mode monolithic --out '" + rerun.string() + "'");
+  ASSERT_EQ(run.code, 0) << run.out;
+  const Result same = runCli("telemetry compare '" + kRunA.string() + "' '" + (rerun / "telemetry.mcap").string() + "'");
+  EXPECT_EQ(same.code, 0) << same.out;
+  const auto a = nlohmann::json::parse(readFile(kWork / "run_a" / "summary.json"));
+  const auto b = nlohmann::json::parse(readFile(rerun / "summary.json"));
+  for (const char* key : {"steps", "nfd_N", "mean_slip", "drawbar_pull_N", "wheel_normal_forces_N"}) {
+    EXPECT_EQ(a[key], b[key]) << key;
+  }
+}
+
+TEST(TelemetryScenario, RecordingWithoutScenarioExitsTwoNamingTheFile) {
+  // Cut inside the first chunk: a readable recording that holds no run header.
+  const std::string bytes = readFile(kRunA);
+  const fs::path cut = tmpPath("no_header.mcap");
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), 30);
+  const Result r = runCli("telemetry scenario '" + cut.string() + "'");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(cut.string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no scenario"), std::string::npos) << r.out;
 }
 
 TEST(TelemetryPlots, TorqueStepRunHasTheStandardPlots) {

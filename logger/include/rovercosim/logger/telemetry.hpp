@@ -73,11 +73,27 @@ struct Recording {
   McapReadResult file;            ///< schemas, channels, statistics, truncation (messages cleared)
   std::map<std::string, std::uint64_t> messages_per_topic;  ///< messages read per topic
   std::uint64_t first_log_time_ns = 0, last_log_time_ns = 0;  ///< over step messages [ns]
+  /// Wall clock over every rovercosim message, header included [ns since 1970 UTC]; 0 when
+  /// the writer stored none (publish_time 0).
+  std::uint64_t first_publish_time_ns = 0, last_publish_time_ns = 0;
+};
+
+/// Simulation time a recording covers. Step k stands for [t_k, t_k + dt): an 8 s run has steps
+/// at 0 .. 7.999 s and covers 0 .. 8 s.
+struct RecordingSpan {
+  std::uint64_t steps = 0;             ///< complete steps
+  double first_step_s = 0.0, last_step_s = 0.0;  ///< times of the first and last complete step
+  double dt_s = 0.0;                   ///< step (summaryConfigOf)
+  double start_s = 0.0, end_s = 0.0;   ///< covered: first_step_s .. last_step_s + dt_s
+  double duration_s() const { return end_s - start_s; }
 };
 
 /// Reads `path` (tolerates a file cut at any byte). Throws std::invalid_argument naming the
 /// file when it is missing, not MCAP, or holds none of the rovercosim channels.
 Recording readRecording(const std::string& path);
+
+/// Span of the complete steps of `recording` (all zero when it holds none).
+RecordingSpan recordingSpan(const Recording& recording);
 
 /// Steady-state window and constants for the summary of a recording: the header's, or when
 /// the header is missing the whole recording with dt from the step times.
