@@ -208,17 +208,49 @@ struct SummaryCliOptions {
   bool json = false;
 };
 
-int runSummary(const SummaryCliOptions& o) {
-  const rl::Recording rec = load(o.file, "FILE");
-  rl::SummaryConfig config = rl::summaryConfigOf(rec);
-  if (!std::isnan(o.start_s)) config.steady_start_s = o.start_s;
-  if (!std::isnan(o.end_s)) config.steady_end_s = o.end_s;
+/// "steps at t = 0 .. 0.999 s, covering 0 .. 1.000 s": the range a window must lie in.
+std::string rangeText(const rl::RecordingSpan& span) {
+  return "the recording has steps at t = " + stepSeconds(span.first_step_s, span.dt_s) + " .. " +
+         stepSeconds(span.last_step_s, span.dt_s) + " s, covering " + stepSeconds(span.start_s, span.dt_s) + " .. " +
+         stepSeconds(span.end_s, span.dt_s) + " s";
+}
+
+/// A window needs a recording with steps and START < END; a window the user gave must lie inside
+/// the time the recording covers (half a step of margin, as the summary's own window test); any
+/// window must hold a step. A summary of no step would print zeros that read as measured values.
+void checkWindow(const SummaryCliOptions& o, const rl::Recording& rec, const rl::SummaryConfig& config) {
+  const rl::RecordingSpan span = rl::recordingSpan(rec);
+  if (span.steps == 0) throw UsageError("FILE: " + o.file + " holds no complete step");
   if (!std::isfinite(config.steady_start_s) || !std::isfinite(config.steady_end_s) ||
       !(config.steady_start_s < config.steady_end_s)) {
     throw UsageError("--start/--end: need START < END (s), got " + std::to_string(config.steady_start_s) +
                      " .. " + std::to_string(config.steady_end_s));
   }
+  const double margin = 0.5 * span.dt_s;
+  if (!std::isnan(o.start_s) && o.start_s < span.start_s - margin) {
+    throw UsageError("--start " + stepSeconds(o.start_s, span.dt_s) + ": before the start of the recording; " +
+                     rangeText(span));
+  }
+  if (!std::isnan(o.end_s) && o.end_s > span.end_s + margin) {
+    throw UsageError("--end " + stepSeconds(o.end_s, span.dt_s) + ": after the end of the recording; " + rangeText(span));
+  }
+  if (config.steady_start_s > span.last_step_s + margin || config.steady_end_s < span.first_step_s - margin) {
+    throw UsageError("--start/--end: the window " + stepSeconds(config.steady_start_s, span.dt_s) + " .. " +
+                     stepSeconds(config.steady_end_s, span.dt_s) + " s holds no step; " + rangeText(span));
+  }
+}
+
+int runSummary(const SummaryCliOptions& o) {
+  const rl::Recording rec = load(o.file, "FILE");
+  rl::SummaryConfig config = rl::summaryConfigOf(rec);
+  if (!std::isnan(o.start_s)) config.steady_start_s = o.start_s;
+  if (!std::isnan(o.end_s)) config.steady_end_s = o.end_s;
+  checkWindow(o, rec, config);
   const rl::RunSummary s = rl::summarizeRecording(rec, config);
+  // The window check above leaves no empty window; this guards the accumulator's own rule.
+  if (s.steady_samples == 0) {
+    throw UsageError("--start/--end: the window holds no step; " + rangeText(rl::recordingSpan(rec)));
+  }
   nlohmann::json j = rl::summaryToJson(s);
   j["status"] = rec.file.truncated ? "truncated" : "completed";
   if (rec.has_header) {

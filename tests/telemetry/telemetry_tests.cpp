@@ -1,7 +1,7 @@
 // Telemetry tests on real run recordings (made by the CTest fixture run_fixture.sh): CSV export
 // equals the run's timeseries.csv, cut files read back to their last complete step, compare
-// finds one changed value, summary equals summary.json, info's times and rates, the embedded
-// scenario reruns the run, plots exist, replay onto DDS.
+// finds one changed value, summary equals summary.json and refuses windows outside the run,
+// info's times and rates, the embedded scenario reruns the run, plots exist, replay onto DDS.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -274,6 +274,25 @@ TEST(TelemetrySummary, EqualsTheRunsSummaryJson) {
   EXPECT_NE(other["nfd_N"], run["nfd_N"]);
   const Result bad = runCli("telemetry summary '" + kRunA.string() + "' --start 0.5 --end 0.2");
   EXPECT_EQ(bad.code, 2);
+}
+
+// Issue 16: a window outside the recording printed "eta = 0 N ... mean slip = 0" and exit 0.
+TEST(TelemetrySummary, WindowOutsideTheRecordingExitsTwoGivingItsRange) {
+  // run_a: 1 s at dt 0.001, steps at 0 .. 0.999 s, covering 0 .. 1 s.
+  const Result after = runCli("telemetry summary '" + kRunA.string() + "' --start 9 --end 10");
+  EXPECT_EQ(after.code, 2) << after.out;
+  EXPECT_NE(after.out.find("--end"), std::string::npos) << after.out;
+  EXPECT_NE(after.out.find("0.000 .. 1.000 s"), std::string::npos) << after.out;
+  EXPECT_EQ(after.out.find("eta ="), std::string::npos) << after.out;
+  const Result before = runCli("telemetry summary '" + kRunA.string() + "' --start -1 --end 0.5");
+  EXPECT_EQ(before.code, 2) << before.out;
+  EXPECT_NE(before.out.find("--start"), std::string::npos) << before.out;
+  const Result json = runCli("telemetry summary '" + kRunA.string() + "' --json --start 2 --end 3");
+  EXPECT_EQ(json.code, 2) << json.out;
+  // The whole recording, edges given as the run's times, is a window.
+  const Result whole = runCli("telemetry summary '" + kRunA.string() + "' --json --start 0 --end 1");
+  ASSERT_EQ(whole.code, 0) << whole.out;
+  EXPECT_EQ(nlohmann::json::parse(whole.out)["steady_state"]["samples"].get<std::uint64_t>(), 1000u);
 }
 
 // Issue 16: `info` said "duration 0.999 s" for a 1 s run (last step time minus first).
