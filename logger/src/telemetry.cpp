@@ -236,8 +236,11 @@ RecordingSpan recordingSpan(const Recording& recording) {
   span.first_step_s = recording.steps.front().kinematics.time_s;
   span.last_step_s = recording.steps.back().kinematics.time_s;
   span.dt_s = summaryConfigOf(recording).dt_s;
-  span.start_s = span.first_step_s;
-  span.end_s = span.last_step_s + span.dt_s;
+  // To the nanosecond, the resolution of MCAP log times: step times summed from dt drift by
+  // ~1e-12 s, and an 8 s run should cover 8 s, not 8.000000000001.
+  const auto ns = [](double t) { return std::round(t * 1e9) / 1e9; };
+  span.start_s = ns(span.first_step_s);
+  span.end_s = ns(span.last_step_s + span.dt_s);
   return span;
 }
 

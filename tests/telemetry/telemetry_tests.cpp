@@ -305,7 +305,7 @@ TEST(TelemetryInfo, SaysTheSimulatedTimeCoveredWallClockAndRates) {
   const Result r = runCli("telemetry info '" + kRunA.string() + "' --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["duration_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(j["duration_s"].get<double>(), 1.0);  // to the ns, not 1.000000000000001
   EXPECT_NEAR(j["sim_time_s"]["end"].get<double>(), 1.0, 1e-9);
   const rl::Recording rec = rl::readRecording(kRunA.string());
   const auto& wall = j["wall_clock"];
