@@ -23,6 +23,12 @@ endif()
 
 include(cmake/RovercosimLibrary.cmake)
 
+# Install layout (`cmake --install BUILD --prefix P`): P/bin/rovercosim and its data in
+# P/share/rovercosim. The executable finds the data relative to itself, through this path.
+include(GNUInstallDirs)
+set(ROVERCOSIM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/rovercosim)
+file(RELATIVE_PATH ROVERCOSIM_DATA_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/rovercosim)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -46,6 +52,12 @@ add_subdirectory(controller)
 add_subdirectory(logger)
 add_subdirectory(services)
 add_subdirectory(examples)
+
+# What the installed rovercosim reads at run time besides itself (it spawns only itself): the
+# shipped scenarios and the study suite with the study's numbers (`reproduce`), and the
+# credentials script of secure runs (docs/security.md).
+install(DIRECTORY scenarios DESTINATION ${ROVERCOSIM_INSTALL_DATADIR} FILES_MATCHING PATTERN "*.json")
+install(PROGRAMS security/make_pki.sh DESTINATION ${ROVERCOSIM_INSTALL_DATADIR}/security)
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
