@@ -204,6 +204,12 @@ def check_waiting():
         fail("a node without a coordinator does not say it waits: " + text[-400:])
     if code != 1 or "interrupted by the user (SIGINT, Ctrl-C)" not in text:
         fail(f"a waiting node on Ctrl-C: exit {code}: " + text[-300:])
+    # A coordinator without nodes says whom it waits for, then gives up naming them.
+    p = run("node", "--role", "coordinator", "--domain", str(DOMAIN_B), "--ready-timeout", "6",
+            "--scenario", os.path.join(SCEN, "slope-climb-case2.json"), "--out", os.path.join(WORK, "lonely"), timeout=60)
+    if p.returncode != 1 or "waiting 5 s for plant (never heard on this domain)" not in p.stderr \
+            or "not ready after" not in p.stderr:
+        fail(f"a coordinator without nodes: exit {p.returncode}: " + p.stderr[-400:])
 
 
 def free_auto_id():

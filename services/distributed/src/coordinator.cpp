@@ -174,11 +174,19 @@ class Coordinator {
 
   /// Starts the run once every role is ready and heard from lately; gives up after the ready timeout.
   void startWhenReady() {
-    std::string missing;
+    std::string missing, why;
     for (Role role : kRequired) {
       const Seen& r = seen(role);
       const bool ready = r.any && r.state != NodeState::kStarting && secondsSince(r.last) <= o_.heartbeat_timeout_s;
-      if (!ready) missing += (missing.empty() ? "" : ", ") + roleName(role);
+      if (ready) continue;
+      missing += (missing.empty() ? "" : ", ") + roleName(role);
+      why += (why.empty() ? "" : ", ") + roleName(role) +
+             (!r.any ? " (never heard on this domain)" : r.state == NodeState::kStarting ? " (matching its peers)" : " (silent)");
+    }
+    if (!missing.empty() && Clock::now() >= next_waiting_note_) {  // first after 5 s: a usual start takes 1
+      std::cerr << "coordinator: waiting " << static_cast<long>(secondsSince(begin_)) << " s for " << why
+                << " on DDS domain " << o_.domain_id << " (gives up after " << fmt(o_.ready_timeout_s) << " s)\n";
+      next_waiting_note_ = Clock::now() + 5s;
     }
     if (missing.empty()) {
       messages::RunControl c;
@@ -301,6 +309,7 @@ class Coordinator {
   bool started_ = false, ended_ = false;
   const Clock::time_point begin_ = Clock::now();
   Clock::time_point started_at_{}, plant_moved_ = Clock::now(), next_progress_ = Clock::now();
+  Clock::time_point next_waiting_note_ = Clock::now() + 5s;  ///< "waiting for ..." while not all ready
   std::uint64_t last_plant_step_ = 0;
   runtime::ProgressFn progress_;
 };

@@ -202,10 +202,9 @@ End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejo
     if (may_rejoin && Clock::now() > give_up_at) return End::kRejoin;
     if (Clock::now() >= next_note) {
       next_note += kWaitingNote;
+      const std::string control = p.control.controlWriters() > 0 ? "" : "rovercosim/run_control: no coordinator";
       say(node.role(), "still waiting for peers after " + wholeSecondsSince(since) + ": " +
-                           runtime::joinNonEmpty({node.unmatched(), p.control.controlWriters() > 0
-                                                               ? std::string()
-                                                               : std::string("rovercosim/run_control: no coordinator")}));
+                           runtime::joinNonEmpty({node.unmatched(), control}));
     }
     std::this_thread::sleep_for(5ms);
   }
@@ -339,8 +338,10 @@ End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator&
   }
   // Keep the process (and its readers) until the coordinator says so, briefly.
   if (end == End::kNone) end = p.control.waitFor(2s);
-  if (end != End::kStop || !p.options.quiet) say(Role::kLogger, std::string(outcome.completed ? "wrote " : "run not completed; wrote ") + p.options.out_dir + "/" +
-                         runtime::kSummaryFileName + "; " + endText(end, p.control, logger.step()));
+  if (end != End::kStop || !p.options.quiet) {
+    say(Role::kLogger, std::string(outcome.completed ? "wrote " : "run not completed; wrote ") + p.options.out_dir +
+                           "/" + runtime::kSummaryFileName + "; " + endText(end, p.control, logger.step()));
+  }
   return end;
 }
 
