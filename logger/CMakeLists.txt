@@ -9,11 +9,23 @@ find_package(nlohmann_json 3 REQUIRED)
 rovercosim_library(mcap
   SOURCES src/mcap_crc.cpp src/mcap_writer.cpp src/mcap_reader.cpp src/mcap_protobuf.cpp
   PUBLIC protobuf::libprotobuf)
+# The commit the plots' titles name (rovercosim/logger/build_info.hpp): a source generated in the
+# build tree, written at configure time so it exists, and refreshed on every build.
+find_package(Git QUIET)
+set(_build_commit_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_commit.cpp)
+set(_build_commit_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${_build_commit_cpp}
+    -DGIT=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
+execute_process(COMMAND ${_build_commit_cmd})
+add_custom_target(rovercosim_build_commit ALL COMMAND ${_build_commit_cmd} BYPRODUCTS ${_build_commit_cpp}
+                  COMMENT "build commit" VERBATIM)
+
 rovercosim_library(telemetry
-  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp
+  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp ${_build_commit_cpp}
   PUBLIC rovercosim::messages rovercosim::mcap nlohmann_json::nlohmann_json
   PRIVATE rovercosim::telemetry_proto)
 target_compile_definitions(rovercosim_telemetry PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
+add_dependencies(rovercosim_telemetry rovercosim_build_commit)
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
