@@ -1,13 +1,20 @@
 // The standard plots: one data file per recording (the columns the figures ask for, by name),
-// one gnuplot script for every figure, the temporaries removed afterwards.
+// one gnuplot script for every figure, the temporaries removed afterwards. The script is made
+// from the recordings themselves (y ranges after settling, which wheel pairs agree), not only
+// from the decimated data files.
 #include "rovercosim/logger/plots.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "rovercosim/logger/columns.hpp"
 #include "rovercosim/logger/gnuplot.hpp"
@@ -26,6 +33,9 @@ void PlotParams::validate() const {
     throw std::invalid_argument("PlotParams.max_points = " + std::to_string(max_points) + " below 10");
   }
   if (!png && !svg) throw std::invalid_argument("PlotParams: neither png nor svg chosen");
+  if (!(release_s >= 0.0 && release_s <= 60.0)) {
+    throw std::invalid_argument("PlotParams.release_s = " + std::to_string(release_s) + " outside [0, 60]");
+  }
 }
 
 namespace {
@@ -36,6 +46,7 @@ struct Figure {
   const char* title;
   const char* ylabel;
   std::vector<std::pair<std::string, std::string>> lines;  ///< {column, legend}
+  bool wheel_pairs = false;  ///< lines are the wheels FL FR ML MR RL RR: left and right of each axle
 };
 
 std::vector<std::pair<std::string, std::string>> perWheel(const char* suffix) {
@@ -46,19 +57,30 @@ std::vector<std::pair<std::string, std::string>> perWheel(const char* suffix) {
 
 const std::vector<Figure>& figures() {
   static const std::vector<Figure> f = {
-      {"normal_forces", "Wheel normal forces", "Normal force F_N [N]", perWheel("normal_N")},
+      {"normal_forces", "Wheel normal forces", "Normal force F_N [N]", perWheel("normal_N"), true},
       {"nfd", "Normal force dispersion η (population form)", "η [N]", {{"nfd_N", "η"}}},
-      {"slip", "Wheel longitudinal slip", "Slip s [1]", perWheel("slip")},
+      {"slip", "Wheel longitudinal slip", "Slip s [1]", perWheel("slip"), true},
       {"drawbar_pull", "Drawbar pull (sum over the six wheels)", "Drawbar pull F_DP [N]", {{"total_drawbar_N", "total"}}},
   };
   return f;
+}
+
+// kWheelNames holds each axle's left wheel, then its right one.
+constexpr const char* kAxleNames[kWheelCount / 2] = {"front", "middle", "rear"};
+
+/// Indices in stepColumns() of the figure's columns.
+std::vector<std::size_t> columnsOf(const Figure& f) {
+  std::vector<std::size_t> cols;
+  for (const auto& line : f.lines) cols.push_back(requireColumn(line.first, "standard plots"));
+  return cols;
 }
 
 // Columns of a data file: time, then every figure's columns in figure order.
 std::vector<std::size_t> dataColumns() {
   std::vector<std::size_t> cols = {requireColumn("time_s", "standard plots")};
   for (const Figure& f : figures()) {
-    for (const auto& line : f.lines) cols.push_back(requireColumn(line.first, "standard plots"));
+    const std::vector<std::size_t> c = columnsOf(f);
+    cols.insert(cols.end(), c.begin(), c.end());
   }
   return cols;
 }
@@ -77,7 +99,105 @@ void writeData(const fs::path& path, const std::vector<StepRecord>& steps, std::
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
+double timeOf(const StepRecord& r) { return r.kinematics.time_s; }
+
+/// Where the y axes start reading recording `in`: after its settling and the release that
+/// follows it (`release_s`); for a recording that ends sooner, after settling, or from its first step.
+double settledFrom(const PlotInput& in, double release_s) {
+  const double end = timeOf(in.steps->back());
+  if (end >= in.settle_s + release_s) return in.settle_s + release_s;
+  if (end >= in.settle_s) return in.settle_s;
+  return -std::numeric_limits<double>::infinity();
+}
+
+/// The figure's values over every recording once settled: what its y axis shows.
+ValueRange settledRange(const Figure& f, const std::vector<PlotInput>& inputs, double release_s) {
+  const auto& columns = stepColumns();
+  const std::vector<std::size_t> cols = columnsOf(f);
+  ValueRange r;
+  for (const PlotInput& in : inputs) {
+    const double from = settledFrom(in, release_s);
+    for (const StepRecord& step : *in.steps) {
+      if (timeOf(step) < from) continue;
+      for (std::size_t c : cols) r.add(columns[c].value(step));
+    }
+  }
+  return r;
+}
+
+/// Columns `left` and `right` (indices in stepColumns()) within `tolerance` at every step from
+/// `from_s` on (before it they are drawn off the y range anyway).
+bool sidesAgree(const std::vector<StepRecord>& steps, std::size_t left, std::size_t right, double tolerance,
+                double from_s) {
+  const auto& columns = stepColumns();
+  for (const StepRecord& step : steps) {
+    if (timeOf(step) < from_s) continue;
+    if (!(std::fabs(columns[left].value(step) - columns[right].value(step)) <= tolerance)) return false;
+  }
+  return true;
+}
+
+/// The plot clauses of one figure for recording `i`, whose columns start at data column `column`.
+std::string curves(const Figure& f, const std::vector<PlotInput>& inputs, std::size_t i, const std::string& data,
+                   int column, double tolerance, double release_s) {
+  const bool many = inputs.size() > 1;
+  const std::string prefix = many ? inputs[i].label + " " : "";
+  std::ostringstream body;
+  const auto clause = [&](std::size_t l, const std::string& legend, std::size_t colour, int dash) {
+    body << (body.tellp() > 0 ? ", " : "") << data << " using 1:" << column + static_cast<int>(l) << " with lines lw 1.5 "
+         << gnuplotLineStyle(colour, dash) << " title " << gnuplotQuoted(prefix + legend);
+  };
+  if (!f.wheel_pairs) {
+    for (std::size_t l = 0; l < f.lines.size(); ++l) clause(l, f.lines[l].second, i * f.lines.size() + l, 1);
+    return body.str();
+  }
+  // One colour per axle (per recording), left solid and right dashed; one curve when they agree.
+  const std::vector<std::size_t> cols = columnsOf(f);
+  for (std::size_t a = 0; a < f.lines.size() / 2; ++a) {
+    const std::size_t colour = i * (f.lines.size() / 2) + a;
+    if (sidesAgree(*inputs[i].steps, cols[2 * a], cols[2 * a + 1], tolerance, settledFrom(inputs[i], release_s))) {
+      clause(2 * a, std::string(kAxleNames[a]) + " (L=R)", colour, 1);
+    } else {
+      clause(2 * a, f.lines[2 * a].second, colour, 1);
+      clause(2 * a + 1, f.lines[2 * a + 1].second, colour, 2);
+    }
+  }
+  return body.str();
+}
+
+/// What recording `in` shades.
+RunSpans spansOf(const PlotInput& in, double release_s) {
+  return {timeOf(in.steps->front()), in.settle_s, settledFrom(in, release_s), in.summary.steady_start_s,
+          in.summary.steady_end_s};
+}
+
+/// "FIGURE: scenario (commit C)"; several recordings are counted (the legend names them: their
+/// names in the title would run off the image).
+std::string titleOf(const std::string& figure, const std::vector<PlotInput>& inputs, const PlotParams& params) {
+  const std::string what = inputs.size() == 1 ? inputs[0].label : std::to_string(inputs.size()) + " recordings";
+  return figure + ": " + what + " (commit " + params.commit + ")";
+}
+
 }  // namespace
+
+std::string gnuplotRunShading(const std::vector<RunSpans>& runs) {
+  enum Kind { kSettling, kRelease, kSteady };
+  std::set<std::tuple<double, double, Kind>> spans;
+  for (const RunSpans& r : runs) {
+    if (r.settle_s > r.first_s) spans.insert({r.first_s, r.settle_s, kSettling});
+    if (r.settled_s > r.settle_s) spans.insert({std::max(r.settle_s, r.first_s), r.settled_s, kRelease});
+    if (r.steady_end_s > r.steady_start_s) spans.insert({r.steady_start_s, r.steady_end_s, kSteady});
+  }
+  std::string s;
+  std::set<Kind> labelled;
+  for (const auto& [from, to, kind] : spans) {
+    const bool first = labelled.insert(kind).second;
+    if (kind == kSettling) s += gnuplotShade(from, to, "#7f7f7f", first ? "settling" : "");
+    if (kind == kRelease) s += gnuplotShade(from, to, "#bfbfbf", first ? "release" : "", 0.90);
+    if (kind == kSteady) s += gnuplotShade(from, to, "#2ca02c", first ? "steady window" : "");
+  }
+  return s;
+}
 
 std::vector<std::string> standardPlotColumns() {
   std::vector<std::string> names = {"time_s"};
@@ -85,6 +205,53 @@ std::vector<std::string> standardPlotColumns() {
     for (const auto& line : f.lines) names.push_back(line.first);
   }
   return names;
+}
+
+PlotScript standardPlotScript(const std::vector<PlotInput>& inputs, const std::vector<std::string>& data_files,
+                              const std::string& steady_file, const std::string& out_dir, const PlotParams& params) {
+  const fs::path dir(out_dir);
+  PlotScript script;
+  std::ostringstream s;
+  s << "set encoding utf8\nset grid\nset key outside right top\n";
+  const auto emit = [&](const std::string& name, const std::string& title, const std::string& ylabel,
+                        const std::string& prelude, const std::string& body) {
+    for (const bool png : {true, false}) {
+      if ((png && !params.png) || (!png && !params.svg)) continue;
+      const fs::path file = dir / (name + (png ? ".png" : ".svg"));
+      s << (png ? "set terminal pngcairo noenhanced size " : "set terminal svg noenhanced size ") << params.width_px
+        << ',' << params.height_px << "\nset output " << gnuplotQuoted(file.string()) << "\n"
+        << prelude << "set title " << gnuplotQuoted(titleOf(title, inputs, params)) << "\nset ylabel "
+        << gnuplotQuoted(ylabel) << "\n"
+        << "plot " << body << "\nset output\n";
+      script.outputs.push_back(file.string());
+    }
+  };
+  std::vector<RunSpans> spans;
+  for (const PlotInput& in : inputs) spans.push_back(spansOf(in, params.release_s));
+  const std::string shades = gnuplotRunShading(spans);
+  int column = 2;  // column 1 of every data file is the time
+  for (const Figure& f : figures()) {
+    const ValueRange range = settledRange(f, inputs, params.release_s);
+    // Lines closer than 0.3 % of the y span (about a line's width) are one line to the eye.
+    const double tolerance = range.empty() ? 0.0 : 3e-3 * (range.hi - range.lo);
+    std::string body;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      body += (i ? ", " : "") + curves(f, inputs, i, gnuplotQuoted(data_files.at(i)), column, tolerance, params.release_s);
+    }
+    column += static_cast<int>(f.lines.size());
+    emit(f.name, f.title, f.ylabel,
+         "unset object\nunset label\nset xlabel 'Simulation time t [s]'\nset yrange " + gnuplotRange(range) + "\n" + shades,
+         body);
+  }
+  if (inputs.size() > 1) {
+    const std::string q = gnuplotQuoted(steady_file);
+    emit("drawbar_vs_nfd", "Steady-state drawbar pull vs normal force dispersion", "Drawbar pull F_DP [N]",
+         "unset object\nunset label\nset yrange [*:*]\nset xlabel 'Normal force dispersion η [N]'\n",
+         q + " using 1:2 with linespoints pointtype 7 " + gnuplotLineStyle(0) + " title 'recordings', " + q +
+             " using 1:2:3 with labels offset 1,1 notitle");
+  }
+  script.text = s.str();
+  return script;
 }
 
 std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs, const std::string& out_dir,
@@ -106,58 +273,26 @@ std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs
     const fs::path p = dir / (tag + "_" + std::to_string(i) + ".dat");
     temporaries.push_back(p);
     writeData(p, *inputs[i].steps, params.max_points);
-    data.push_back(gnuplotQuoted(p.string()));
+    data.push_back(p.string());
   }
-  const bool many = inputs.size() > 1;
-  std::ostringstream s;
-  s << "set encoding utf8\nset grid\nset key outside right top\n"
-    << "set xlabel 'Simulation time t [s]'\n";
-  std::vector<std::string> written;
-  const auto emit = [&](const std::string& name, const std::string& title, const std::string& ylabel,
-                        const std::string& prelude, const std::string& body) {
-    for (const bool png : {true, false}) {
-      if ((png && !params.png) || (!png && !params.svg)) continue;
-      const fs::path file = dir / (name + (png ? ".png" : ".svg"));
-      s << (png ? "set terminal pngcairo noenhanced size " : "set terminal svg noenhanced size ") << params.width_px
-        << ',' << params.height_px << "\nset output " << gnuplotQuoted(file.string()) << "\n"
-        << prelude << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n"
-        << "plot " << body << "\nset output\n";
-      written.push_back(file.string());
-    }
-  };
-  int column = 2;  // column 1 of every data file is the time
-  for (const Figure& f : figures()) {
-    std::ostringstream body;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      for (std::size_t l = 0; l < f.lines.size(); ++l) {
-        if (i + l > 0) body << ", ";
-        const std::string& legend = f.lines[l].second;
-        body << data[i] << " using 1:" << (column + static_cast<int>(l)) << " with lines title "
-             << gnuplotQuoted(many ? inputs[i].label + " " + legend : legend);
-      }
-    }
-    column += static_cast<int>(f.lines.size());
-    emit(f.name, f.title, f.ylabel, "", body.str());
-  }
-  if (many) {
-    const fs::path p = dir / (tag + "_steady.dat");
-    temporaries.push_back(p);
-    std::ofstream out(p);
+  const fs::path steady = dir / (tag + "_steady.dat");
+  if (inputs.size() > 1) {
+    temporaries.push_back(steady);
+    std::ofstream out(steady);
     out.precision(10);
     for (const auto& in : inputs) {
-      out << in.summary.nfd_N << ' ' << in.summary.drawbar_pull_N << ' ' << gnuplotQuoted(in.label) << '\n';
+      // A data file quotes strings with "; a " inside the label becomes '.
+      std::string label = in.label;
+      std::replace(label.begin(), label.end(), '"', '\'');
+      out << in.summary.nfd_N << ' ' << in.summary.drawbar_pull_N << " \"" << label << "\"\n";
     }
-    out.close();
-    const std::string q = gnuplotQuoted(p.string());
-    emit("drawbar_vs_nfd", "Steady-state drawbar pull vs normal force dispersion", "Drawbar pull F_DP [N]",
-         "set xlabel 'Normal force dispersion η [N]'\n",
-         q + " using 1:2 with linespoints pointtype 7 title 'recordings', " + q + " using 1:2:3 with labels offset 1,1 notitle");
   }
+  const PlotScript plot = standardPlotScript(inputs, data, steady.string(), out_dir, params);
   const fs::path script = dir / (tag + ".gp");
   temporaries.push_back(script);
   {
     std::ofstream out(script);
-    out << s.str();
+    out << plot.text;
     if (!out) throw std::runtime_error(script.string() + ": cannot write gnuplot script");
   }
   std::string failure;
@@ -169,10 +304,10 @@ std::vector<std::string> writeStandardPlots(const std::vector<PlotInput>& inputs
   std::error_code ec;
   for (const auto& t : temporaries) fs::remove(t, ec);
   if (!failure.empty()) throw std::runtime_error(failure);
-  for (const auto& f : written) {
+  for (const auto& f : plot.outputs) {
     if (!fs::exists(f) || fs::file_size(f) == 0) throw std::runtime_error("gnuplot wrote no " + f);
   }
-  return written;
+  return plot.outputs;
 }
 
 }  // namespace rovercosim::logger

@@ -1,4 +1,5 @@
-# Unit tests of the MCAP writer/reader. The test .proto is compiled here (never committed).
+# Unit tests of the MCAP writer/reader, the per-step columns and the plots' gnuplot script. The
+# test .proto is compiled here (never committed).
 set(_proto_dir ${CMAKE_CURRENT_SOURCE_DIR}/proto)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/proto_gen)
 file(MAKE_DIRECTORY ${_gen_dir})
@@ -23,6 +24,6 @@ target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_pr
   rovercosim_warnings)
 gtest_discover_tests(mcap_tests PROPERTIES LABELS logger)
 
-add_executable(telemetry_unit_tests columns_test.cpp)
+add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp)
 target_link_libraries(telemetry_unit_tests PRIVATE rovercosim::telemetry GTest::gtest_main rovercosim_warnings)
 gtest_discover_tests(telemetry_unit_tests TEST_PREFIX "logger." PROPERTIES LABELS "unit;logger")

@@ -59,6 +59,7 @@ void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const Re
     input.label = setup.scenario_name;
     input.steps = &rec.steps;
     input.summary = logger::summarizeRecording(rec, logger::summaryConfigOf(rec));
+    input.settle_s = setup.settle_s;
     const auto files = logger::writeStandardPlots({input}, (fs::path(out_dir) / kPlotsDirName).string());
     std::cerr << "plots: wrote " << files.size() << " files into " << (fs::path(out_dir) / kPlotsDirName).string()
               << '\n';
