@@ -6,6 +6,7 @@
 
 #include "rovercosim/controller/load_optimizer.hpp"
 #include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/messages/rover.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
 #include "rovercosim/terrain/wheel_soil.hpp"
@@ -206,7 +207,8 @@ Section singleWheelCurves(const Inputs& in) {
     data << "# " << c.curves[i].label << "\n";
     for (std::size_t k = 0; k < c.loads.size(); ++k) data << c.loads[k] << ' ' << c.curves[i].fd[k] << '\n';
     data << "\n\n";
-    gp << (i ? ", " : "") << "'" << dat << "' index " << i << " with lines lw 2 title '" << c.curves[i].label << "'";
+    gp << (i ? ", " : "") << "'" << dat << "' index " << i << " with lines lw 2 " << logger::gnuplotLineStyle(i)
+       << " title '" << c.curves[i].label << "'";
   }
   gp << '\n';
   plot.data_files[dat] = data.str();

@@ -2,14 +2,21 @@
 // 5 and 6.2, and the runs reported as numbers only.
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "rovercosim/logger/gnuplot.hpp"
+#include "rovercosim/logger/plots.hpp"
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
 #include "sections.hpp"
 
 namespace rovercosim::study::detail {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::vector<int> table3Cases(const Inputs& in) { return in.quick ? std::vector<int>{2} : std::vector<int>{1, 2, 3}; }
 
@@ -36,10 +43,19 @@ std::pair<std::string, std::string> section6Study(const nlohmann::json& s6, cons
   return {sim_text, exp_text};
 }
 
-/// A time history for plotting, every 20th step of a run's timeseries.csv: time, eta, mean slip
-/// (%), winch tension, bogie torque (starboard actuator). Throws std::invalid_argument naming a
+/// A time history for plotting: the data and the y ranges its curves take after settling.
+struct History {
+  std::string data;
+  double first_time_s = 0.0;
+  logger::ValueRange y1;  ///< eta and bogie torque [N, N m]
+  logger::ValueRange y2;  ///< mean slip [%]
+};
+
+/// Every 20th step of a run's timeseries.csv: time, eta, mean slip (%), winch tension, bogie
+/// torque (starboard actuator); the y ranges from the rows at or after `settled_s` (the settling
+/// transient would set the axes and flatten the rest). Throws std::invalid_argument naming a
 /// column the recording lacks.
-std::string historyData(const std::string& csv_path) {
+History historyData(const std::string& csv_path, double settled_s) {
   std::ifstream in(csv_path);
   if (!in) throw std::invalid_argument(csv_path + ": no time series (the run failed or wrote no CSV)");
   std::string header;
@@ -55,6 +71,7 @@ std::string historyData(const std::string& csv_path) {
     if (it == names.end()) throw std::invalid_argument(csv_path + ": no column " + wanted);
     col.push_back(static_cast<std::size_t>(it - names.begin()));
   }
+  History h;
   std::ostringstream out;
   out << "# time_s eta_N mean_slip_pct winch_tension_N bogie_torque_Nm\n";
   std::vector<double> v;
@@ -70,8 +87,57 @@ std::string historyData(const std::string& csv_path) {
     slip /= kWheelCount;
     out << v[col[0]] << ' ' << v[col[1]] << ' ' << 100.0 * slip << ' ' << v[col[2 + kWheelCount]] << ' '
         << v[col[3 + kWheelCount]] << '\n';
+    if (row == 0) h.first_time_s = v[col[0]];
+    if (v[col[0]] < settled_s) continue;
+    h.y1.add(v[col[1]]);
+    h.y1.add(v[col[3 + kWheelCount]]);
+    h.y2.add(100.0 * slip);
   }
-  return out.str();
+  h.data = out.str();
+  return h;
+}
+
+/// The settle_s of a suite run's scenario (the run's own variant file when it has one); none
+/// when it cannot be read: then nothing is shaded and the axes take in every step.
+std::optional<double> settleOf(const Inputs& in, const std::string& run) {
+  for (const StudyRun& r : studyRuns()) {
+    if (r.name != run) continue;
+    const fs::path scenario = r.set.empty() ? fs::path(in.suite_dir) / (r.scenario + ".json")
+                                            : fs::path(in.run(run).dir).parent_path() / (run + ".json");
+    try {
+      return runtime::setupFromScenarioFile(scenario.string()).settle_s;
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+/// Section 5 / 6.2 figure of a run: eta, slip and bogie torque vs time, the settling, the release
+/// and the steady window of its summary shaded (as in the run's own plots), the y axes set by
+/// the data after them.
+PlotSpec historyPlot(const Inputs& in, const std::string& run) {
+  const std::string path = in.plots_dir + "/" + run + ".dat";
+  logger::RunSpans spans;
+  if (const auto settle_s = settleOf(in, run)) {
+    spans.settle_s = *settle_s;
+    spans.settled_s = *settle_s + logger::kReleaseTransient_s;
+  }
+  const History h = historyData(in.run(run).dir + "/timeseries.csv", spans.settled_s);
+  spans.first_s = h.first_time_s;
+  const nlohmann::json& summary = in.run(run).summary;
+  if (summary.contains("steady_state")) {
+    spans.steady_start_s = summary["steady_state"].value("start_s", 0.0);
+    spans.steady_end_s = summary["steady_state"].value("end_s", 0.0);
+  }
+  const std::string shades = logger::gnuplotRunShading({spans});
+  return PlotSpec{run + "-history", {{path, h.data}},
+                  "set xlabel 'time (s)'\nset ylabel 'eta (N)'\nset y2label 'mean slip (%)'\nset y2tics\nset ytics nomirror\n"
+                  "set yrange " + logger::gnuplotRange(h.y1) + "\nset y2range " + logger::gnuplotRange(h.y2) + "\n" +
+                      shades + "set title '" + run + ": eta and slip'\nplot '" + path + "' using 1:2 with lines lw 2 " +
+                      logger::gnuplotLineStyle(0) + " title 'eta (N)', '' using 1:3 axes x1y2 with lines lw 2 " +
+                      logger::gnuplotLineStyle(1) + " title 'slip (%)', '' using 1:5 with lines " +
+                      logger::gnuplotLineStyle(2, 2) + " title 'bogie torque (N m)'\n"};
 }
 
 }  // namespace
@@ -214,13 +280,8 @@ Section timeHistories(const Inputs& in) {
      << " % / " << fmt(s5.at("slip_pct_T50").get<double>(), 0) << " %, eta " << fmt(s5.at("nfd_N_T0").get<double>(), 0)
      << " N / " << fmt(s5.at("nfd_N_T20").get<double>(), 0) << " N at T = 0 / 20.\n";
   const auto history = [&](const std::string& run) {
-    const std::string path = in.plots_dir + "/" + run + ".dat";
     try {
-      PlotSpec p{run + "-history", {{path, historyData(in.run(run).dir + "/timeseries.csv")}},
-                 "set xlabel 'time (s)'\nset ylabel 'eta (N)'\nset y2label 'mean slip (%)'\nset y2tics\nset ytics nomirror\n"
-                 "set title '" + run + ": eta and slip'\nplot '" + path +
-                     "' using 1:2 with lines lw 2 title 'eta (N)', '' using 1:3 axes x1y2 with lines lw 2 title 'slip (%)', "
-                     "'' using 1:5 with lines dt 2 title 'bogie torque (N m)'\n"};
+      const PlotSpec p = historyPlot(in, run);
       s.plots.push_back(p);
       md << plotImage(p.name);
     } catch (const std::invalid_argument& e) {
