@@ -167,8 +167,12 @@ std::string curves(const Figure& f, const std::vector<PlotInput>& inputs, std::s
 
 /// What recording `in` shades.
 RunSpans spansOf(const PlotInput& in, double release_s) {
-  return {timeOf(in.steps->front()), in.settle_s, settledFrom(in, release_s), in.summary.steady_start_s,
-          in.summary.steady_end_s};
+  RunSpans r{timeOf(in.steps->front()), in.settle_s, settledFrom(in, release_s), in.summary.steady_start_s,
+             in.summary.steady_end_s, {}};
+  for (const WindowSummary& w : in.summary.windows) {
+    r.windows.push_back({w.name, w.stats.steady_start_s, w.stats.steady_end_s});
+  }
+  return r;
 }
 
 /// "FIGURE: scenario (commit C)"; several recordings are counted (the legend names them: their
@@ -196,6 +200,15 @@ std::string gnuplotRunShading(const std::vector<RunSpans>& runs) {
     if (kind == kRelease) s += gnuplotShade(from, to, "#bfbfbf", first ? "release" : "", 0.90);
     if (kind == kSteady) s += gnuplotShade(from, to, "#2ca02c", first ? "steady window" : "");
   }
+  // Further windows (e.g. one per torque level): the same green, each named once.
+  std::set<std::tuple<double, double, std::string>> named;
+  for (const RunSpans& r : runs) {
+    for (const SteadyWindow& w : r.windows) {
+      if (w.end_s > w.start_s) named.insert({w.start_s, w.end_s, w.name});
+    }
+  }
+  std::set<std::string> said;
+  for (const auto& [from, to, name] : named) s += gnuplotShade(from, to, "#2ca02c", said.insert(name).second ? name : "");
   return s;
 }
 

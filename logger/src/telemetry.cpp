@@ -2,6 +2,8 @@
 // idl/telemetry.proto appear only in this file: callers see the domain structs.
 #include "rovercosim/logger/telemetry.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,6 +61,19 @@ pb::RunHeader toProto(const RunHeaderInfo& h) {
   return m;
 }
 
+/// The further steady windows of the scenario a recording carries (the header stores the main
+/// one; the canonical scenario JSON has the rest, validated before the run).
+std::vector<SteadyWindow> windowsOfScenario(const std::string& scenario_json) {
+  std::vector<SteadyWindow> windows;
+  const nlohmann::json j = nlohmann::json::parse(scenario_json, nullptr, false);
+  if (!j.is_object() || !j.contains("steady_state") || !j["steady_state"].is_object()) return windows;
+  for (const auto& w : j["steady_state"].value("windows", nlohmann::json::array())) {
+    if (!w.is_object()) continue;
+    windows.push_back({w.value("name", std::string()), w.value("start_s", 0.0), w.value("end_s", 0.0)});
+  }
+  return windows;
+}
+
 RunHeaderInfo fromProto(const pb::RunHeader& m) {
   RunHeaderInfo h;
   h.run_id = m.run_id();
@@ -73,6 +88,7 @@ RunHeaderInfo fromProto(const pb::RunHeader& m) {
   h.summary.steady_start_s = m.steady_start_s();
   h.summary.steady_end_s = m.steady_end_s();
   h.summary.wheel_radius_m = m.wheel_radius_m();
+  h.summary.windows = windowsOfScenario(h.scenario_json);
   return h;
 }
 

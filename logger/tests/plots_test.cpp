@@ -118,6 +118,18 @@ TEST(Plots, SettlingAndSteadyWindowAreShaded) {
   }
 }
 
+TEST(Plots, FurtherSteadyWindowsAreShadedAndNamed) {
+  const auto steps = syntheticRun();
+  PlotInput in = inputOf(steps, 1.0);
+  in.summary.windows.push_back({"T0", {}});
+  in.summary.windows.back().stats.steady_start_s = 1.5;
+  in.summary.windows.back().stats.steady_end_s = 1.75;
+  const std::string fig = figure(scriptOf({in}), "slip");
+  EXPECT_NE(fig.find("set object rectangle from first 1.5, graph 0 to first 1.75, graph 1"), std::string::npos) << fig;
+  EXPECT_NE(fig.find("set label 'T0' at first 1.5"), std::string::npos) << fig;
+  EXPECT_NE(fig.find("set label 'steady window' at first 2,"), std::string::npos) << fig;
+}
+
 TEST(Plots, TitleNamesTheScenarioAndTheCommit) {
   const auto steps = syntheticRun();
   const std::string fig = figure(scriptOf({inputOf(steps, 1.0)}), "slip");

@@ -47,6 +47,7 @@ struct RunSpans {
   double settle_s = 0.0;    ///< settling ends (the scenario's settle_s)
   double settled_s = 0.0;   ///< the release after it ends; the y ranges start here
   double steady_start_s = 0.0, steady_end_s = 0.0;  ///< the summary's steady window
+  std::vector<SteadyWindow> windows;  ///< its further named windows (shaded and labelled by name)
 };
 
 /// gnuplot commands that shade the settling (grey), the release (light grey) and the steady
