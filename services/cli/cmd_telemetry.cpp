@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -240,11 +241,36 @@ void checkWindow(const SummaryCliOptions& o, const rl::Recording& rec, const rl:
   }
 }
 
+/// One window's statistics for people, rounded to what they mean (0.1 N, 0.1 % slip, 0.1 mm/s);
+/// --json gives every digit.
+void printStats(const std::string& what, const rl::SteadyStats& s, std::uint64_t steps) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%s %.3f .. %.3f s (%llu samples of %llu steps)\n", what.c_str(), s.steady_start_s,
+                s.steady_end_s, static_cast<unsigned long long>(s.steady_samples), static_cast<unsigned long long>(steps));
+  std::cout << line;
+  if (s.steady_samples == 0) {  // a window the recording never reached: no numbers, not zeros
+    std::cout << "  not reached: no step of the recording lies in it\n";
+    return;
+  }
+  std::snprintf(line, sizeof line,
+                "  eta %.1f N (sample form %.1f N); mean slip %.1f %%, rover slip %.1f %%\n"
+                "  drawbar pull %.1f N, winch tension %.1f N, body speed %.4f m/s\n  wheel normal forces (FL FR ML MR RL RR):",
+                s.nfd_N, s.nfd_sample_N, 100.0 * s.mean_slip, 100.0 * s.rover_slip, s.drawbar_pull_N, s.winch_tension_N,
+                s.body_speed_m_s);
+  std::cout << line;
+  for (double f : s.wheel_normal_forces_N) {
+    std::snprintf(line, sizeof line, " %.1f", f);
+    std::cout << line;
+  }
+  std::cout << " N\n";
+}
+
 int runSummary(const SummaryCliOptions& o) {
   const rl::Recording rec = load(o.file, "FILE");
   rl::SummaryConfig config = rl::summaryConfigOf(rec);
   if (!std::isnan(o.start_s)) config.steady_start_s = o.start_s;
   if (!std::isnan(o.end_s)) config.steady_end_s = o.end_s;
+  if (!std::isnan(o.start_s) || !std::isnan(o.end_s)) config.windows.clear();  // the user's window only
   checkWindow(o, rec, config);
   const rl::RunSummary s = rl::summarizeRecording(rec, config);
   // The window check above leaves no empty window; this guards the accumulator's own rule.
@@ -261,15 +287,8 @@ int runSummary(const SummaryCliOptions& o) {
   if (o.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "steady-state window " << s.steady_start_s << " .. " << s.steady_end_s << " s (" << s.steady_samples
-              << " samples of " << s.steps << " steps)\n"
-              << "eta = " << s.nfd_N << " N (sample form " << s.nfd_sample_N << " N)\n"
-              << "mean slip = " << s.mean_slip << ", rover slip = " << s.rover_slip << "\n"
-              << "drawbar pull = " << s.drawbar_pull_N << " N, winch tension = " << s.winch_tension_N << " N\n"
-              << "body speed = " << s.body_speed_m_s << " m/s\n"
-              << "wheel normal forces (FL FR ML MR RL RR) [N]:";
-    for (double f : s.wheel_normal_forces_N) std::cout << ' ' << f;
-    std::cout << '\n';
+    printStats("steady-state window", s, s.steps);
+    for (const rl::WindowSummary& w : s.windows) printStats("window " + w.name, w.stats, s.steps);
     if (rec.file.truncated) std::cout << cutNote(rec) << '\n';
   }
   return kExitOk;

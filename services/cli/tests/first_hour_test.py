@@ -108,6 +108,9 @@ def check_windows():
     for w in ["T0", "T20"]:
         if ("window " + w) not in p.stderr:
             fail(f"run does not print window {w}: {p.stderr[-300:]}")
+    t = run("telemetry", "summary", os.path.join(out, "telemetry.mcap"))
+    if t.returncode != 0 or "window T0" not in t.stdout or "window T20" not in t.stdout:
+        fail("telemetry summary does not list the recorded windows: " + t.stdout[-300:])
     printed = re.findall(r"eta (-?[0-9.]+) N", p.stderr)
     if len(printed) != 3 or any(len(v.split(".")[-1]) != 1 for v in printed):
         fail("run does not print eta to 0.1 N per window: " + p.stderr[-300:])
