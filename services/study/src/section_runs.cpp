@@ -130,9 +130,14 @@ PlotSpec historyPlot(const Inputs& in, const std::string& run) {
     spans.steady_start_s = summary["steady_state"].value("start_s", 0.0);
     spans.steady_end_s = summary["steady_state"].value("end_s", 0.0);
   }
+  for (const auto& w : summary.value("windows", nlohmann::json::array())) {
+    const nlohmann::json ss = w.value("steady_state", nlohmann::json::object());
+    spans.windows.push_back({w.value("name", std::string()), ss.value("start_s", 0.0), ss.value("end_s", 0.0)});
+  }
   const std::string shades = logger::gnuplotRunShading({spans});
   return PlotSpec{run + "-history", {{path, h.data}},
                   "set xlabel 'time (s)'\nset ylabel 'eta (N)'\nset y2label 'mean slip (%)'\nset y2tics\nset ytics nomirror\n"
+                  "set key below horizontal\n"
                   "set yrange " + logger::gnuplotRange(h.y1) + "\nset y2range " + logger::gnuplotRange(h.y2) + "\n" +
                       shades + "set title '" + run + ": eta and slip'\nplot '" + path + "' using 1:2 with lines lw 2 " +
                       logger::gnuplotLineStyle(0) + " title 'eta (N)', '' using 1:3 axes x1y2 with lines lw 2 " +
