@@ -276,19 +276,25 @@ TEST(TelemetrySummary, EqualsTheRunsSummaryJson) {
   EXPECT_EQ(bad.code, 2);
 }
 
+namespace {
+
+/// `telemetry summary` of run_a with `window`: exit 2, the output names `option`, no statistics.
+void expectWindowRefused(const std::string& window, const std::string& option) {
+  const Result r = runCli("telemetry summary '" + kRunA.string() + "' " + window);
+  EXPECT_EQ(r.code, 2) << window << ": " << r.out;
+  EXPECT_NE(r.out.find(option), std::string::npos) << window << ": " << r.out;
+  EXPECT_EQ(r.out.find("eta"), std::string::npos) << window << ": " << r.out;
+}
+
+}  // namespace
+
 // Issue 16: a window outside the recording printed "eta = 0 N ... mean slip = 0" and exit 0.
 TEST(TelemetrySummary, WindowOutsideTheRecordingExitsTwoGivingItsRange) {
   // run_a: 1 s at dt 0.001, steps at 0 .. 0.999 s, covering 0 .. 1 s.
-  const Result after = runCli("telemetry summary '" + kRunA.string() + "' --start 9 --end 10");
-  EXPECT_EQ(after.code, 2) << after.out;
-  EXPECT_NE(after.out.find("--end"), std::string::npos) << after.out;
-  EXPECT_NE(after.out.find("0.000 .. 1.000 s"), std::string::npos) << after.out;
-  EXPECT_EQ(after.out.find("eta ="), std::string::npos) << after.out;
-  const Result before = runCli("telemetry summary '" + kRunA.string() + "' --start -1 --end 0.5");
-  EXPECT_EQ(before.code, 2) << before.out;
-  EXPECT_NE(before.out.find("--start"), std::string::npos) << before.out;
-  const Result json = runCli("telemetry summary '" + kRunA.string() + "' --json --start 2 --end 3");
-  EXPECT_EQ(json.code, 2) << json.out;
+  expectWindowRefused("--start 9 --end 10", "--end");
+  expectWindowRefused("--start 9 --end 10", "0.000 .. 1.000 s");
+  expectWindowRefused("--start -1 --end 0.5", "--start");
+  expectWindowRefused("--json --start 2 --end 3", "--end");
   // The whole recording, edges given as the run's times, is a window.
   const Result whole = runCli("telemetry summary '" + kRunA.string() + "' --json --start 0 --end 1");
   ASSERT_EQ(whole.code, 0) << whole.out;
