@@ -185,12 +185,15 @@ std::string titleOf(const std::string& figure, const std::vector<PlotInput>& inp
 }  // namespace
 
 std::string gnuplotRunShading(const std::vector<RunSpans>& runs) {
-  enum Kind { kSettling, kRelease, kSteady };
+  enum Kind { kSettling, kRelease };
   std::set<std::tuple<double, double, Kind>> spans;
+  // Steady windows, the main one and the further named ones (e.g. one per torque level).
+  std::set<std::tuple<double, double, std::string>> windows;
   for (const RunSpans& r : runs) {
     if (r.settle_s > r.first_s) spans.insert({r.first_s, r.settle_s, kSettling});
     if (r.settled_s > r.settle_s) spans.insert({std::max(r.settle_s, r.first_s), r.settled_s, kRelease});
-    if (r.steady_end_s > r.steady_start_s) spans.insert({r.steady_start_s, r.steady_end_s, kSteady});
+    windows.insert({r.steady_start_s, r.steady_end_s, "steady window"});
+    for (const SteadyWindow& w : r.windows) windows.insert({w.start_s, w.end_s, w.name});
   }
   std::string s;
   std::set<Kind> labelled;
@@ -198,17 +201,11 @@ std::string gnuplotRunShading(const std::vector<RunSpans>& runs) {
     const bool first = labelled.insert(kind).second;
     if (kind == kSettling) s += gnuplotShade(from, to, "#7f7f7f", first ? "settling" : "");
     if (kind == kRelease) s += gnuplotShade(from, to, "#bfbfbf", first ? "release" : "", 0.90);
-    if (kind == kSteady) s += gnuplotShade(from, to, "#2ca02c", first ? "steady window" : "");
   }
-  // Further windows (e.g. one per torque level): the same green, each named once.
-  std::set<std::tuple<double, double, std::string>> named;
-  for (const RunSpans& r : runs) {
-    for (const SteadyWindow& w : r.windows) {
-      if (w.end_s > w.start_s) named.insert({w.start_s, w.end_s, w.name});
-    }
+  std::set<std::string> said;  // each name once: several runs' labels would overprint
+  for (const auto& [from, to, name] : windows) {
+    if (to > from) s += gnuplotShade(from, to, "#2ca02c", said.insert(name).second ? name : "");
   }
-  std::set<std::string> said;
-  for (const auto& [from, to, name] : named) s += gnuplotShade(from, to, "#2ca02c", said.insert(name).second ? name : "");
   return s;
 }
 

@@ -30,6 +30,17 @@ struct RunCliOptions {
   bool out_given = false;
 };
 
+/// Creates `dir` if needed and checks that files can be written into it; UsageError naming
+/// `option` otherwise (exit 2, before anything runs).
+void ensureWritableDir(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError(option + " " + dir + ": cannot create the folder: " + ec.message());
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".rovercosim-write-test";
+  if (!std::ofstream(probe)) throw UsageError(option + " " + dir + ": cannot write into the folder");
+  std::filesystem::remove(probe, ec);
+}
+
 /// --set's VALUE: JSON when it parses as JSON (numbers, true, false, "text", objects), else text.
 nlohmann::json setValue(const std::string& text) {
   nlohmann::json v = nlohmann::json::parse(text, nullptr, false);
@@ -201,15 +212,6 @@ int runMaxSlope(const MaxSlopeOptions& o) {
 }
 
 }  // namespace
-
-void ensureWritableDir(const std::string& dir, const std::string& option) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw UsageError(option + " " + dir + ": cannot create the folder: " + ec.message());
-  const std::filesystem::path probe = std::filesystem::path(dir) / ".rovercosim-write-test";
-  if (!std::ofstream(probe)) throw UsageError(option + " " + dir + ": cannot write into the folder");
-  std::filesystem::remove(probe, ec);
-}
 
 void registerRun(CLI::App& app, Action& action) {
   auto o = std::make_shared<RunCliOptions>();

@@ -25,10 +25,6 @@ inline constexpr int kExitFailure = 1;   ///< a run aborted, a comparison failed
 inline constexpr int kExitUsage = 2;     ///< bad input: nothing was started
 inline constexpr int kExitInterrupted = 130;  ///< stopped by the user (Ctrl-C, SIGTERM): 128 + SIGINT
 
-/// Creates `dir` if needed and checks that files can be written into it; UsageError naming
-/// `option` otherwise (exit 2, before anything runs).
-void ensureWritableDir(const std::string& dir, const std::string& option);
-
 // Each register function adds one sub-command to `app` and, when it is the one parsed,
 // stores its action in `action`.
 void registerWheel(CLI::App& app, Action& action);

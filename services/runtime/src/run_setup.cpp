@@ -53,12 +53,10 @@ template <class Validate> void validated(const std::string& where, Validate&& va
   }
 }
 
-terrain::TerrainParams terrainParams(const scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
+/// The terrain's parameters; a soil file is absolute by now (resolveScenarioFiles).
+terrain::TerrainParams terrainParams(const scenario::Scenario& sc, const std::string& label) {
   terrain::TerrainParams t;
   scenario::SoilChoice choice = sc.soil();
-  if (!choice.file().empty() && std::filesystem::path(choice.file()).is_relative()) {
-    choice.set_file((std::filesystem::path(base_dir) / choice.file()).string());
-  }
   if (choice.builtin().empty() && choice.file().empty() && !choice.has_custom()) choice.set_builtin("A");
   validated(label + ".soil: ", [&] { t.soil = soilFromChoice(choice, label + ".soil"); });
   t.wheel = {0.175, 0.15};
@@ -150,7 +148,7 @@ void controllerParams(const scenario::Scenario& sc, const std::string& label, Ru
 /// the table's text read in, before the canonical JSON is taken: every process of a distributed
 /// run then reads the same files, the table travels with the scenario, and the scenario a
 /// recording carries (`telemetry scenario`) runs again from any folder.
-void resolveTerrainFiles(scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
+void resolveScenarioFiles(scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
   const auto absolute = [&](const std::string& f) {
     return std::filesystem::path(f).is_relative()
                ? std::filesystem::absolute(std::filesystem::path(base_dir) / f).lexically_normal().string()
@@ -202,7 +200,7 @@ void terrainModelParams(const scenario::Scenario& sc, const std::string& label, 
 }
 
 /// The times at which the scenario changes an input the steady state depends on: the steps of a
-/// torque schedule after its start (key, time), in time order.
+/// torque schedule after its start (key, time).
 std::vector<std::pair<std::string, double>> inputChanges(const scenario::Scenario& sc, double duration_s) {
   std::vector<std::pair<std::string, double>> changes;
   if (sc.controller().mode() != "schedule") return changes;
@@ -210,8 +208,7 @@ std::vector<std::pair<std::string, double>> inputChanges(const scenario::Scenari
     const double t = sc.controller().schedule(i).time_s();
     if (t > 0.0 && t < duration_s) changes.emplace_back("controller.schedule." + std::to_string(i), t);
   }
-  std::sort(changes.begin(), changes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  return changes;
+  return changes;  // in time order: the controller's validation requires increasing schedule times
 }
 
 std::string seconds(double v) {
@@ -283,7 +280,7 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
                                const std::string& base_dir) {
   scenario::Scenario sc;
   messageFromJsonText(text, sc, label);
-  resolveTerrainFiles(sc, label, base_dir);
+  resolveScenarioFiles(sc, label, base_dir);
   RunSetup s;
   s.scenario_name = sc.name().empty() ? "unnamed" : sc.name();
   s.scenario_json = messageToJson(sc).dump();
@@ -295,7 +292,7 @@ RunSetup setupFromScenarioJson(const std::string& text, const std::string& label
                       " must be smaller than duration_s = " + std::to_string(s.duration_s));
   }
   s.total_steps = static_cast<std::uint64_t>(std::llround(s.duration_s / s.dt_s));
-  s.terrain = terrainParams(sc, label, base_dir);
+  s.terrain = terrainParams(sc, label);
   terrainModelParams(sc, label, s);
   s.plant = plantParams(sc, label);
   controllerParams(sc, label, s);
