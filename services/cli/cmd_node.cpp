@@ -94,8 +94,8 @@ void registerNode(CLI::App& app, Action& action) {
                   "nodes: give up when the coordinator is silent this long (s)")
       ->capture_default_str();
   cmd->add_option("--rejoin-after", n.rejoin_after_s,
-                  "nodes: endpoints not matched this long after the configuration (s): join again with a new "
-                  "participant, at most 3 times")
+                  "nodes: no run configuration this long after joining, or endpoints not matched this long after "
+                  "the configuration (s): join again with a new participant, at most 3 times")
       ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
   cmd->callback([o, &action] { action = [o] { return runNode(*o); }; });

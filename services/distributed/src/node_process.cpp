@@ -47,8 +47,10 @@ std::string wholeSecondsSince(Clock::time_point t) { return std::to_string(stati
 /// How the step loop of a process ended (kRejoin: not matched in time, join again).
 enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed, kRejoin };
 
-/// runRole's exit code that asks runNodeProcess to join again with a new participant.
+/// Exit codes of one membership that ask runNodeProcess to join again with a new participant:
+/// endpoints not matched in time, or no run configuration in time.
 constexpr int kRejoinCode = -1;
+constexpr int kRejoinWithoutConfigCode = -2;
 
 /// The control side every node process shares: run control, the coordinator's heartbeat.
 class ControlWatch {
@@ -154,15 +156,26 @@ std::string endText(End end, const ControlWatch& control, std::uint64_t step) {
 
 /// Waits for the durable RunConfig (any run; the newest wins), saying every few seconds that it
 /// still waits. Empty when stopped.
-std::optional<RunConfig> waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcessOptions& o) {
+/// What waitForConfig got: the configuration, a stop request, or no configuration within
+/// `rejoin_after_s` while `may_rejoin` (join again: this participant may be the one whose
+/// secure handshakes never finish, docs/distributed.md).
+struct ConfigWait {
+  std::optional<RunConfig> config;
+  bool rejoin = false;
+};
+
+ConfigWait waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcessOptions& o, bool may_rejoin) {
   RunConfig config;
   bool have = false;
   const auto since = Clock::now();
+  const auto give_up_at =
+      since + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.rejoin_after_s));
   auto next_note = since + kWaitingNote;
   while (!g_stop.load()) {
     reader.waitForData(100ms);
     while (reader.take(config)) have = true;
-    if (have) return config;
+    if (have) return {config, false};
+    if (may_rejoin && Clock::now() > give_up_at) return {std::nullopt, true};
     if (Clock::now() >= next_note) {
       next_note += kWaitingNote;
       say(o.role, "still no run configuration after " + wholeSecondsSince(since) + " on DDS domain " +
@@ -170,7 +183,7 @@ std::optional<RunConfig> waitForConfig(transport::Reader<RunConfig>& reader, con
                       "): is a coordinator running on this domain, reachable from this host?");
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 /// The run's setup from the coordinator's configuration (every process derives the same).
@@ -412,8 +425,9 @@ void installStopHandlers() {
 
 namespace {
 
-/// One membership of the run's domain: a participant, the configuration, the role. kRejoinCode
-/// when `may_rejoin` and the endpoints did not match in time.
+/// One membership of the run's domain: a participant, the configuration, the role. When
+/// `may_rejoin`: kRejoinWithoutConfigCode if no configuration came in time, kRejoinCode if the
+/// endpoints did not match in time.
 int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultParams>& fault, bool may_rejoin) {
   Process p(o);
   auto config_reader = p.transport->reader<RunConfig>();
@@ -422,7 +436,9 @@ int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultPar
 
   if (!o.quiet) say(o.role, "started (" + o.vendor + ", DDS domain " + std::to_string(o.domain_id) +
                  "); waiting for the coordinator's run configuration");
-  const std::optional<RunConfig> config = waitForConfig(*config_reader, o);
+  const ConfigWait got = waitForConfig(*config_reader, o, may_rejoin);
+  if (got.rejoin) return kRejoinWithoutConfigCode;
+  const std::optional<RunConfig>& config = got.config;
   if (!config) {
     say(o.role, "interrupted by " + signalText(stopSignal()) + " before any run configuration came; leaving");
     return 1;
@@ -455,10 +471,12 @@ int runNodeProcess(const NodeProcessOptions& o) {
   const std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
   for (int rejoin = 0;; ++rejoin) {
     const int code = joinAndRun(o, fault, rejoin < o.max_rejoins);
-    if (code != kRejoinCode) return code;
-    std::cerr << messages::roleName(o.role) << ": endpoints not matched " << o.rejoin_after_s
-              << " s after the configuration; joining the domain again with a new participant (" << rejoin + 1 << " of "
-              << o.max_rejoins << ")\n";
+    if (code != kRejoinCode && code != kRejoinWithoutConfigCode) return code;
+    std::cerr << messages::roleName(o.role) << ": "
+              << (code == kRejoinCode ? "endpoints not matched " : "no run configuration ") << o.rejoin_after_s
+              << (code == kRejoinCode ? " s after the configuration" : " s after joining")
+              << "; joining the domain again with a new participant (" << rejoin + 1 << " of " << o.max_rejoins
+              << ")\n";
   }
 }
 

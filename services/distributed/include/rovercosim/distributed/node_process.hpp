@@ -21,10 +21,10 @@ struct NodeProcessOptions {
   bool quiet = false;                    ///< stderr: waiting notes and abnormal ends only (the launcher's nodes)
   std::chrono::milliseconds answer_delay{0};  ///< controller: deliberate delay per answer (tests)
   double coordinator_timeout_s = 5.0;    ///< coordinator silent this long after config: give up
-  /// Endpoints still not matched this long after the configuration came: leave the domain and
-  /// join again with a new participant (new handshakes with every peer), at most
-  /// `max_rejoins` times. Works around pairs of participants whose discovery or secure
-  /// handshake never completes (docs/distributed.md).
+  /// No run configuration this long after joining, or endpoints still not matched this long
+  /// after the configuration came: leave the domain and join again with a new participant
+  /// (new handshakes with every peer), at most `max_rejoins` times in all. Works around
+  /// participants whose discovery or secure handshakes never complete (docs/distributed.md).
   double rejoin_after_s = 30.0;
   int max_rejoins = 3;
 };
