@@ -53,7 +53,7 @@ void RoverParams::validate() const {
   requireRange("rover.body_box_length_m", body_box_length_m, 0.01, 5.0);
   requireRange("rover.body_box_width_m", body_box_width_m, 0.01, 5.0);
   requireRange("rover.body_box_height_m", body_box_height_m, 0.01, 5.0);
-  requireRange("rover.total_mass_kg", total_mass_kg, 1.0, 10000.0);
+  requireRange("rover.base_mass_kg", base_mass_kg, 1.0, 10000.0);
   requireRange("rover.com_x_m", com_x_m, -2.0, 2.0);
   requireRange("rover.com_height_m", com_height_m, 0.0, 3.0);
   requireRange("rover.body_origin_height_m", body_origin_height_m, 0.0, 3.0);
@@ -69,12 +69,11 @@ void RoverParams::validate() const {
   requireOrder("rover.middle_wheel_x_m < rover.side_pivot_x_m", middle_wheel_x_m, side_pivot_x_m);
   requireOrder("rover.side_pivot_x_m < rover.front_wheel_x_m", side_pivot_x_m, front_wheel_x_m);
   requireOrder("rover.rear_wheel_x_m < rover.middle_wheel_x_m", rear_wheel_x_m, middle_wheel_x_m);
-  const double fixed_mass = 6.0 * wheel_mass_kg + 2.0 * side_bogie_mass_kg + rear_bogie_mass_kg +
-                            2.0 * movable_mass_kg;
-  if (!(total_mass_kg - fixed_mass > 1.0)) {
+  const double fixed_mass = 6.0 * wheel_mass_kg + 2.0 * side_bogie_mass_kg + rear_bogie_mass_kg;
+  if (!(base_mass_kg - fixed_mass > 1.0)) {
     std::ostringstream msg;
-    msg << "rover.total_mass_kg = " << total_mass_kg << " leaves no main-body mass: it must exceed "
-        << fixed_mass + 1.0 << " kg (wheels, bogies, movable masses + 1 kg)";
+    msg << "rover.base_mass_kg = " << base_mass_kg << " leaves no main-body mass: it must exceed "
+        << fixed_mass + 1.0 << " kg (wheels, bogies + 1 kg)";
     throw std::invalid_argument(msg.str());
   }
 }

@@ -199,11 +199,13 @@ PlantModel::PlantModel(const PlantParams& p) : params(p) {
     others_mass += inertia[i].mass_kg;
     others_moment += inertia[i].mass_kg * (origin + inertia[i].com_m);
   }
-  others_mass += 2.0 * r.movable_mass_kg;
-  others_moment += r.movable_mass_kg * (front_attachment_B_m + rear_attachment_B_m);
-  const double body_mass = r.total_mass_kg - others_mass;
+  // The target CoM is the whole rover's with the reference movable masses in Middle config;
+  // the body is the same whatever masses the scenario carries (they add weight).
+  const double body_mass = r.base_mass_kg - others_mass;
+  const double reference_total = r.base_mass_kg + 2.0 * kReferenceMovableMassKg;
+  others_moment += kReferenceMovableMassKg * (front_attachment_B_m + rear_attachment_B_m);
   const Vec3 target = layoutToBody(r, r.com_x_m, 0.0, r.com_height_m);
-  const Vec3 body_com = (r.total_mass_kg * target - others_moment) / body_mass;
+  const Vec3 body_com = (reference_total * target - others_moment) / body_mass;
   inertia[kBody] = {body_mass, body_com,
                     spatial::boxInertia(body_mass, r.body_box_length_m, r.body_box_width_m, r.body_box_height_m)};
   // A front attachment on the side bogies: its masses of this configuration (the body CoM above

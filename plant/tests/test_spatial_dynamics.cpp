@@ -252,7 +252,7 @@ TEST(Params, InvalidValuesThrowNamingTheField) {
   q.slope_rad = 2.0;
   EXPECT_THROW(PlantModel{q}, std::invalid_argument);
   PlantParams m;
-  m.rover.total_mass_kg = 40.0;
+  m.rover.base_mass_kg = 30.0;  // less than wheels and bogies
   EXPECT_THROW(m.validate(), std::invalid_argument);
   PlantParams o;
   o.rover.side_pivot_x_m = o.rover.front_wheel_x_m + 0.05;  // beyond the front wheel

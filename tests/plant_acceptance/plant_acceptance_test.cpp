@@ -155,13 +155,14 @@ struct AxleLoads {
   double rear_N = 0.0;
 };
 
-/// Layout x of the whole-rover CoM for the configured movable masses (m). com_x_m is the
-/// Middle-config CoM (one mass at the front attachment, one at the rear one = rear pivot);
-/// the other configurations only move those two masses.
+/// Layout x of the whole-rover CoM for the configured movable masses (m each). com_x_m is the
+/// CoM with the two reference masses in Middle config (one at the front attachment, one at the
+/// rear one = rear pivot); the scenario's masses replace those two, wherever they sit.
 double comX(const plant::RoverParams& r, double payload_x_m) {
   const double m = r.movable_mass_kg;
-  const double middle_moment = m * (r.front_attachment_x_m + r.rear_wheel_x_m);
-  double moment = middle_moment;
+  const double m_ref = plant::kReferenceMovableMassKg;
+  const double reference_moment = m_ref * (r.front_attachment_x_m + r.rear_wheel_x_m);
+  double moment = m * (r.front_attachment_x_m + r.rear_wheel_x_m);
   switch (r.mass_config) {
     case plant::MassConfig::kFront: moment = 2.0 * m * r.front_attachment_x_m; break;
     case plant::MassConfig::kMiddle: break;
@@ -170,7 +171,8 @@ double comX(const plant::RoverParams& r, double payload_x_m) {
       moment = 2.0 * m * std::clamp(payload_x_m, r.payload_min_x_m, r.payload_max_x_m);
       break;
   }
-  return r.com_x_m + (moment - middle_moment) / r.total_mass_kg;
+  const double reference_total = r.base_mass_kg + 2.0 * m_ref;
+  return (reference_total * r.com_x_m - reference_moment + moment) / r.totalMassKg();
 }
 
 /// Front-attachment mass one side bogie carries (kg): half of what sits at the front
@@ -200,7 +202,7 @@ double bogieFrontMass(const plant::RoverParams& r) {
 AxleLoads handStatics(const plant::PlantParams& p, double side_torque_Nm, double payload_x_m) {
   const plant::RoverParams& r = p.rover;
   const double g = p.gravity_m_s2;
-  const double W = r.total_mass_kg * g;
+  const double W = r.totalMassKg() * g;
   const double xf = r.front_wheel_x_m, xm = r.middle_wheel_x_m, xr = r.rear_wheel_x_m, xp = r.side_pivot_x_m;
   Eigen::Matrix3d A;
   Eigen::Vector3d b;
@@ -247,7 +249,7 @@ TEST(PlantAcceptance, StaticsHeldOnFlatSoilMatchesWeightAndHandStatics) {
 
   EXPECT_LT(maxBodySpeed(win), 1e-3) << "not at rest in the statics window";
   const Wheels n = meanWheels(win, [](const Sample& s) -> const Wheels& { return s.normal_N; });
-  const double W = setup.plant.rover.total_mass_kg * setup.plant.gravity_m_s2;
+  const double W = setup.plant.rover.totalMassKg() * setup.plant.gravity_m_s2;
   std::printf("statics held: N = FL %.2f FR %.2f ML %.2f MR %.2f RL %.2f RR %.2f, sum %.2f, weight %.2f N\n", n[0],
               n[1], n[2], n[3], n[4], n[5], sum(n), W);
   EXPECT_LE(std::abs(sum(n) - W), 0.005 * W) << "sum of normal forces " << sum(n) << " N vs weight " << W << " N";
@@ -419,6 +421,32 @@ TEST(PlantAcceptance, SlidingPayloadForwardShiftsLoadFromRearToSideBogies) {
     });
   };
   expectShiftMatchesHand("sliding payload back -> forward", at(back), back, at(fwd), fwd, fwd - back);
+}
+
+// A payload is weight added to the rover (study section 7: "extra weight added to the rover
+// chassis"): held at rest on flat soil, the six normal forces carry the base rover plus the
+// payload, for every payload (where it shifts the load: SlidingPayloadForward... below).
+TEST(PlantAcceptance, PayloadAddsItsWeightToTheNormalForces) {
+  double previous_sum = 0.0, previous_kg = 0.0;
+  for (double payload_kg : {0.0, 22.5, 45.0, 90.0}) {
+    const auto setup = heldConfig([=](nlohmann::json& r) {
+      r["mass_config"] = "sliding";
+      r["movable_mass_kg"] = 0.5 * payload_kg;
+    });
+    const std::vector<Sample> samples = runScenario(setup);
+    const auto win = window(samples, setup.duration_s - 0.5, setup.duration_s, setup.dt_s);
+    EXPECT_LT(maxBodySpeed(win), 1e-3);
+    const Wheels n = meanWheels(win, [](const Sample& s) -> const Wheels& { return s.normal_N; });
+    const double g = setup.plant.gravity_m_s2;
+    const double W = (setup.plant.rover.base_mass_kg + payload_kg) * g;
+    std::printf("payload %.1f kg: sum of normal forces %.2f N, weight %.2f N\n", payload_kg, sum(n), W);
+    EXPECT_NEAR(sum(n), W, 0.005 * W) << "payload " << payload_kg << " kg";
+    if (payload_kg > 0.0) {
+      EXPECT_NEAR(sum(n) - previous_sum, (payload_kg - previous_kg) * g, 0.01 * W) << "payload " << payload_kg << " kg";
+    }
+    previous_sum = sum(n);
+    previous_kg = payload_kg;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

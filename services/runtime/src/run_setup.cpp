@@ -139,7 +139,7 @@ void controllerParams(const scenario::Scenario& sc, const std::string& label, Ru
     const double rolling = 0.175 * cp.wheel_speed_rad_s;
     const double slip = p.winch.enabled && rolling > 0.0 ? 1.0 - p.winch.speed_m_s / rolling : 0.5;
     cp.optimal.drawbar_pull_curves = fitGroupCurves(s.terrain, slip);
-    cp.optimal.total_load_N = p.rover.total_mass_kg * p.gravity_m_s2 * std::cos(p.slope_rad);
+    cp.optimal.total_load_N = p.rover.totalMassKg() * p.gravity_m_s2 * std::cos(p.slope_rad);
   }
   validated(label + ".", [&] { controller::validateControllerParams(cp); });
 }

@@ -17,6 +17,10 @@ enum class MassConfig { kFront, kMiddle, kRear, kSlidingPayload };
 /// "Mass mounting"). The rear attachment and the sliding payload are always on the body.
 enum class FrontMount { kBody, kSideBogies };
 
+/// The movable masses the calibrated CoM layout (RoverParams::com_x_m, com_height_m) refers to:
+/// the study's two 11.25 kg masses [kg].
+inline constexpr double kReferenceMovableMassKg = 11.25;
+
 /// Rover geometry, masses and inertias (see docs/plant.md for the table and figure).
 struct RoverParams {
   // Layout calibrated against the study (docs/calibration.md, "Third pass").
@@ -45,11 +49,15 @@ struct RoverParams {
   double body_box_length_m = 1.2;          ///< main body inertia box, x extent
   double body_box_width_m = 0.6;           ///< main body inertia box, y extent
   double body_box_height_m = 0.25;         ///< main body inertia box, z extent
-  double total_mass_kg = 1424.7 / 9.81;    ///< whole rover incl. movable masses (study w_t = 1424.7 N at g = 9.81)
-  double com_x_m = 0.241;                  ///< whole-rover CoM layout x in Middle config (body CoM is solved for it; calibrated)
-  double com_height_m = 0.201;             ///< whole-rover CoM layout height in Middle config (calibrated)
+  /// The rover without its movable masses: w_t/g − 2 × 11.25 kg = 122.73 kg (study: w_t =
+  /// 1424.7 N at g = 9.81 with the two 11.25 kg masses, "nearly 125 kg" without them).
+  double base_mass_kg = 1424.7 / 9.81 - 2.0 * kReferenceMovableMassKg;
+  /// Whole-rover CoM layout x with two kReferenceMovableMassKg masses in Middle config (the
+  /// body CoM is solved for it; calibrated). Heavier movable masses add to it, the body stays.
+  double com_x_m = 0.241;
+  double com_height_m = 0.201;             ///< the same CoM's layout height (calibrated)
   double body_origin_height_m = 0.30;      ///< layout height of the main body frame origin (x = 0, y = 0)
-  double movable_mass_kg = 11.25;          ///< each of the two movable masses
+  double movable_mass_kg = kReferenceMovableMassKg;  ///< each of the two movable masses (a payload adds weight)
   double front_attachment_x_m = 0.646;     ///< layout x of the front attachment (calibrated)
   double front_attachment_height_m = 0.30; ///< layout height of the front attachment
   FrontMount front_attachment_mount = FrontMount::kSideBogies;  ///< what carries the front attachment
@@ -59,6 +67,9 @@ struct RoverParams {
   double payload_max_x_m = 0.60;           ///< highest allowed payload layout x
   double payload_initial_x_m = 0.005;      ///< payload layout x at t = 0
   double payload_rate_limit_m_s = 0.05;    ///< max payload speed along x
+
+  /// Whole rover: base_mass_kg + 2 movable_mass_kg (w_t/g = 145.23 kg with the default masses).
+  double totalMassKg() const { return base_mass_kg + 2.0 * movable_mass_kg; }
 
   /// Throws std::invalid_argument naming the field, value and allowed range.
   void validate() const;
