@@ -27,12 +27,14 @@ struct WheelOptions {
   std::string slips = "0.5";
   std::string loads = "100:600:50";
   int passes = 1;
+  bool fixed_moduli = false;  ///< multipass updates c and K only (MultipassParams::update_moduli)
   int fit_degree = -1;
   bool json = false;
   double radius_m = 0.175;
   double width_m = 0.15;
   double c1 = terrain::ContactModelParams{}.c1;  // the calibrated defaults
   double c2 = terrain::ContactModelParams{}.c2;
+  double theta_m_slip_limit = terrain::ContactModelParams{}.theta_m_slip_limit;
   std::string table_out;  ///< also write the rows as a table for terrain.model "table"
 };
 
@@ -72,8 +74,8 @@ void printJson(const std::string& soil, const std::vector<Row>& rows, const nloh
 
 void printTable(const std::string& soil, const terrain::WheelParams& wheel, const terrain::ContactModelParams& model,
                 const std::vector<Row>& rows, const nlohmann::json& fits) {
-  std::printf("# soil %s, wheel r = %.4g m, b = %.4g m, c1 = %.3g, c2 = %.3g\n", soil.c_str(),
-              wheel.radius_m, wheel.width_m, model.c1, model.c2);
+  std::printf("# soil %s, wheel r = %.4g m, b = %.4g m, c1 = %.3g, c2 = %.3g, theta_m slip limit = %.3g\n",
+              soil.c_str(), wheel.radius_m, wheel.width_m, model.c1, model.c2, model.theta_m_slip_limit);
   std::printf("%4s %7s %9s %10s %15s %14s %19s\n", "pass", "slip", "load_N", "sinkage_m",
               "entry_angle_rad", "drawbar_pull_N", "resisting_torque_Nm");
   for (const auto& r : rows) {
@@ -99,7 +101,8 @@ void writeTable(const WheelOptions& o, const std::string& soil, const terrain::W
   }
   std::ostringstream wheel_text;
   wheel_text << "quasi-static single wheel (rovercosim wheel), soil " << soil << ", wheel r = " << wheel.radius_m
-             << " m, b = " << wheel.width_m << " m, c1 = " << model.c1 << ", c2 = " << model.c2;
+             << " m, b = " << wheel.width_m << " m, c1 = " << model.c1 << ", c2 = " << model.c2
+             << ", theta_m slip limit = " << model.theta_m_slip_limit;
   const std::string text = terrain::writeWheelTable(
       table, {wheel_text.str(), "pass p: the soil after p - 1 passes at the same slip (multipass update, Table 7)",
               "driving_torque_Nm: the torque that drives the wheel at this steady state (its resisting torque)"});
@@ -122,6 +125,7 @@ int runWheel(const WheelOptions& o) {
   terrain::ContactModelParams model;
   model.c1 = o.c1;
   model.c2 = o.c2;
+  model.theta_m_slip_limit = o.theta_m_slip_limit;
   model.validate();
   const terrain::SoilParams soil = [&] {
     try {
@@ -145,7 +149,8 @@ int runWheel(const WheelOptions& o) {
     throw UsageError("--fit: degree " + std::to_string(o.fit_degree) + " needs more than " +
                      std::to_string(o.fit_degree) + " loads");
   }
-  const terrain::MultipassParams multipass;
+  terrain::MultipassParams multipass;
+  multipass.update_moduli = !o.fixed_moduli;
 
   // Compute everything before printing anything: an error never leaves a partial table.
   std::vector<Row> rows;
@@ -192,6 +197,8 @@ void registerWheel(CLI::App& app, Action& action) {
                   "Number of passes; pass i sees the soil after i-1 passes at the same slip")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  cmd->add_flag("--fixed-moduli", opts->fixed_moduli,
+                "Multipass: update c and K only, keep k_c and k_phi (scenario key multipass.update_moduli = false)");
   cmd->add_option("--fit", opts->fit_degree,
                   "Fit F_D(F_n) per pass and slip with a polynomial of this degree "
                   "(coefficients highest power first, N)")
@@ -204,6 +211,10 @@ void registerWheel(CLI::App& app, Action& action) {
   cmd->add_option("--c1", opts->c1, "Maximum-stress angle coefficient c1 (theta_m = (c1 + c2 s) theta1)")
       ->capture_default_str();
   cmd->add_option("--c2", opts->c2, "Maximum-stress angle coefficient c2")->capture_default_str();
+  cmd->add_option("--theta-m-slip-limit", opts->theta_m_slip_limit,
+                  "Slip beyond which theta_m stops moving: theta_m = (c1 + c2 min(s, limit)) theta1")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
   cmd->callback([opts, &action] { action = [opts] { return runWheel(*opts); }; });
 }
 

@@ -77,10 +77,14 @@ SoilParams soilAfterPasses(const SoilParams& fresh, const MultipassParams& mp, i
   if (passes < 0) outOfRange("passes", passes, "[0, inf)");
   if (passes == 0) return fresh;
   const double history = (1.0 - std::exp(-std::abs(last_slip) / mp.k1)) * mp.k2;
+  const double f = history + mp.k3 * passes;
   SoilParams soil = fresh;
-  soil.cohesion_Pa = fresh.cohesion_Pa * (1.0 + history + mp.k3 * passes);
-  const double k_factor = 1.0 - history - mp.k3 * passes;
-  soil.shear_modulus_m = fresh.shear_modulus_m * std::max(k_factor, mp.min_shear_modulus_factor);
+  soil.cohesion_Pa = fresh.cohesion_Pa * (1.0 + f);
+  if (mp.update_moduli) {
+    soil.k_c = fresh.k_c * (1.0 + f);      // k_c = c k'_c b^(1-n)
+    soil.k_phi = fresh.k_phi * (1.0 + f);  // k_phi = gamma k'_phi b^(1-n)
+  }
+  soil.shear_modulus_m = fresh.shear_modulus_m * std::max(1.0 - f, mp.min_shear_modulus_factor);
   return soil;
 }
 

@@ -72,6 +72,9 @@ void ContactModelParams::validate() const {
   if (!(c1 - std::abs(c2) >= 0.0 && c1 + std::abs(c2) < 1.0)) {
     outOfRange("contact.c2", c2, "such that c1 +/- c2 stays in [0, 1)");
   }
+  if (!(theta_m_slip_limit > 0.0 && theta_m_slip_limit <= 1.0)) {
+    outOfRange("contact.theta_m_slip_limit", theta_m_slip_limit, "(0, 1]");
+  }
   if (!(rebound_ratio >= 0.0 && rebound_ratio <= 1.0)) {
     outOfRange("contact.rebound_ratio", rebound_ratio, "[0, 1]");
   }
@@ -107,7 +110,8 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
   const double theta2_rolling =
       model.rebound_ratio > 0.0 ? -std::acos(1.0 - model.rebound_ratio * z / r) : 0.0;
   const double theta2 = travel * theta2_rolling - (1.0 - travel) * theta1;
-  const double theta_m = travel * std::clamp((model.c1 + model.c2 * s) * theta1, theta2_rolling, theta1);
+  const double s_m = std::clamp(s, -model.theta_m_slip_limit, model.theta_m_slip_limit);  // slip theta_m follows
+  const double theta_m = travel * std::clamp((model.c1 + model.c2 * s_m) * theta1, theta2_rolling, theta1);
   out.entry_angle_rad = theta1;
   out.exit_angle_rad = theta2;
   out.max_stress_angle_rad = theta_m;
@@ -160,9 +164,9 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
   // derivatives is taken by a one-sided difference in theta_m (the stresses are smooth in it)
   // so the interface Jacobian has the right sign; without it dF_n/ds came out positive where
   // the true value is strongly negative, and the slope runs chattered.
-  const double dtm_ds = travel * model.c2 * theta1;
-  const bool tm_free = (model.c1 + model.c2 * s) * theta1 > theta2_rolling &&
-                       (model.c1 + model.c2 * s) * theta1 < theta1;
+  const double dtm_ds = std::abs(s) < model.theta_m_slip_limit ? travel * model.c2 * theta1 : 0.0;
+  const bool tm_free = (model.c1 + model.c2 * s_m) * theta1 > theta2_rolling &&
+                       (model.c1 + model.c2 * s_m) * theta1 < theta1;
   if (dtm_ds != 0.0 && tm_free) {
     const double h = 1e-6 * std::max(theta1, 1e-3);
     const double tm_h = theta_m + h <= theta1 ? theta_m + h : theta_m - h;

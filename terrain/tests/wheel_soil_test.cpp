@@ -229,8 +229,50 @@ TEST(Multipass, UpdateFollowsStudyEquations) {
   const double h = (1.0 - std::exp(-0.5 / mp.k1)) * mp.k2;
   EXPECT_NEAR(two.cohesion_Pa, soil.cohesion_Pa * (1.0 + h + 2 * mp.k3), 1e-9);
   EXPECT_NEAR(two.shear_modulus_m, soil.shear_modulus_m * (1.0 - h - 2 * mp.k3), 1e-12);
+  // The density update reaches the moduli: k_c with c, k_phi with gamma (the same factor).
+  EXPECT_NEAR(two.k_c, soil.k_c * (1.0 + h + 2 * mp.k3), 1e-9 * soil.k_c);
+  EXPECT_NEAR(two.k_phi, soil.k_phi * (1.0 + h + 2 * mp.k3), 1e-9 * soil.k_phi);
+  EXPECT_EQ(two.friction_angle_rad, soil.friction_angle_rad);
+  EXPECT_EQ(two.n, soil.n);
   // Many passes never drive K to zero or below.
   EXPECT_GT(soilAfterPasses(soil, mp, 100, 1.0).shear_modulus_m, 0.0);
+}
+
+TEST(Multipass, FixedModuliUpdateCohesionAndShearModulusOnly) {
+  const SoilParams soil = builtinSoil("A");
+  MultipassParams mp;
+  mp.update_moduli = false;
+  const SoilParams two = soilAfterPasses(soil, mp, 2, 0.6);
+  EXPECT_EQ(two.k_c, soil.k_c);
+  EXPECT_EQ(two.k_phi, soil.k_phi);
+  EXPECT_GT(two.cohesion_Pa, soil.cohesion_Pa);
+  EXPECT_LT(two.shear_modulus_m, soil.shear_modulus_m);
+  EXPECT_EQ(two.cohesion_Pa, soilAfterPasses(soil, MultipassParams{}, 2, 0.6).cohesion_Pa);
+}
+
+// Above the slip limit the maximum-stress angle stays where the limit put it; below it, it
+// follows c1 + c2 s. The slip derivatives stay consistent with finite differences on both sides.
+TEST(WheelSoil, MaximumStressAngleStopsMovingAboveTheSlipLimit) {
+  const SoilParams soil = builtinSoil("A");
+  ContactModelParams model;
+  ASSERT_LT(model.theta_m_slip_limit, 0.9);
+  WheelSoilInput in;
+  in.sinkage_m = 0.03;
+  const auto at = [&](double slip) {
+    in.slip = slip;
+    return evaluateWheelSoil(soil, kWheel, model, in);
+  };
+  const double theta1 = at(0.5).entry_angle_rad;
+  EXPECT_NEAR(at(0.5).max_stress_angle_rad, (model.c1 + 0.5 * model.c2) * theta1, 1e-12);
+  const double at_limit = (model.c1 + model.theta_m_slip_limit * model.c2) * theta1;
+  EXPECT_NEAR(at(0.8).max_stress_angle_rad, at_limit, 1e-12);
+  EXPECT_NEAR(at(1.0).max_stress_angle_rad, at_limit, 1e-12);
+  EXPECT_NEAR(at(-0.8).max_stress_angle_rad, (model.c1 - model.theta_m_slip_limit * model.c2) * theta1, 1e-12);
+  for (double s : {0.4, 0.8}) {
+    const double h = 1e-6;
+    const double fd = (at(s + h).drawbar_pull_N - at(s - h).drawbar_pull_N) / (2 * h);
+    EXPECT_NEAR(at(s).d_drawbar_d_slip, fd, 1e-3 * (1.0 + std::abs(fd))) << "slip " << s;
+  }
 }
 
 TEST(Multipass, LaterPassesPullMoreOnSoilB) {

@@ -1,6 +1,11 @@
 # Command-line behaviour of the real executable (exit codes, messages, outputs).
 add_test(NAME cli.wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_wheel_test.sh $<TARGET_FILE:rovercosim>)
 set_tests_properties(cli.wheel PROPERTIES LABELS "cli")
+# `rovercosim wheel --passes 3` against the study's eq. 14 / eq. 16 pass curves (issue 20).
+add_test(NAME cli.wheel_passes
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/wheel_passes_test.py $<TARGET_FILE:rovercosim>
+          ${PROJECT_SOURCE_DIR}/scenarios/study/paper.json)
+set_tests_properties(cli.wheel_passes PROPERTIES LABELS "cli")
 
 # `rovercosim optimize-load`: the study's Tables 9 and 10, and bad input -> exit 2.
 find_package(nlohmann_json 3 REQUIRED)

@@ -62,6 +62,7 @@ terrain::TerrainParams terrainParams(const scenario::Scenario& sc, const std::st
   t.wheel = {0.175, 0.15};
   t.contact.c1 = sc.contact().c1();
   t.contact.c2 = sc.contact().c2();
+  t.contact.theta_m_slip_limit = sc.contact().theta_m_slip_limit();
   t.contact.rebound_ratio = sc.contact().rebound_ratio();
   t.contact.sinkage_damping_Ns_m = sc.contact().sinkage_damping_ns_m();
   t.contact.quadrature_points = sc.contact().quadrature_points();
@@ -70,6 +71,7 @@ terrain::TerrainParams terrainParams(const scenario::Scenario& sc, const std::st
   t.multipass.k1 = sc.multipass().k1();
   t.multipass.k2 = sc.multipass().k2();
   t.multipass.k3 = sc.multipass().k3();
+  t.multipass.update_moduli = !sc.multipass().has_update_moduli() || sc.multipass().update_moduli();
   t.cell_size_m = sc.multipass().cell_size_m();
   validated(label + ".", [&] { t.validate(); });
   return t;

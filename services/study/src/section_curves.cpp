@@ -177,13 +177,15 @@ Section singleWheelCurves(const Inputs& in) {
   Section s;
   const terrain::WheelParams wheel{in.paper.at("wheel").at("radius_m").get<double>(),
                                    in.paper.at("wheel").at("width_m").get<double>()};
-  const terrain::ContactModelParams model;  // c1, c2 defaults (idl/scenario.proto)
+  const terrain::ContactModelParams model;  // c1, c2, theta_m slip limit defaults (idl/scenario.proto)
   const terrain::MultipassParams mp;
   const CurveSet c = computeCurves(wheel, model, mp);
   std::ostringstream md;
   md << "\n## Single-wheel F_D vs F_n curves (quasi-static, `terrain::solveQuasiStatic`)\n\n"
         "Wheel r = " << fmt(wheel.radius_m, 3) << " m, b = " << fmt(wheel.width_m, 2) << " m, c1 = " << fmt(model.c1, 2)
-     << ", c2 = " << fmt(model.c2, 2) << ". Pass i sees the soil after i - 1 passes at the same slip (eqs. 10–12, Table 7).\n"
+     << ", c2 = " << fmt(model.c2, 2) << ", θm slip limit " << fmt(model.theta_m_slip_limit, 2)
+     << ". Pass i sees the soil after i - 1 passes at the same slip (eqs. 10–12, Table 7; k_c and k_φ scale with c and "
+        "the density).\n"
      << "\n| curve | F_D at 100 N | F_D at 300 N | F_D at 600 N | fit a (1/N) | fit b | fit c (N) |\n"
         "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& cv : c.curves) {

@@ -40,16 +40,22 @@ struct MultipassParams {
   double k3 = 0.0348;  ///< weight per previous pass [-], >= 0
   /// Lower bound of the factor that shrinks K, so many passes never give K <= 0 [-], (0, 1].
   double min_shear_modulus_factor = 0.05;
+  /// The density update reaches the pressure–sinkage moduli: k_c scales with the cohesion
+  /// factor and k_phi with the density factor (the same factor, eq. 11). Off: only c and K
+  /// change (the model before issue 20, kept for comparisons).
+  bool update_moduli = true;
 
   void validate() const;
 };
 
 /// Soil a wheel sees on a spot already passed `passes` times, the last pass at slip
-/// `last_slip` (study eqs. 10–12):
-///   c' = c [1 + (1 - exp(-|s0|/k1)) k2 + k3 n_p],   K' = K [1 - (1 - exp(-|s0|/k1)) k2 - k3 n_p].
-/// |s0| is used so a braked pass (s0 < 0) compacts like a driven one. passes == 0 returns the
-/// soil unchanged. Bekker moduli and the friction angle are not changed (the study's "density
-/// likewise" has no counterpart in this model).
+/// `last_slip` (study eqs. 10–12), with f = (1 - exp(-|s0|/k1)) k2 + k3 n_p:
+///   c' = c (1 + f),   gamma' = gamma (1 + f),   K' = K (1 - f).
+/// The study's soils come in Reece's form p = (c k'_c + gamma b k'_phi) (z/b)^n; in Bekker's
+/// form p = (k_c/b + k_phi) z^n that is k_c = c k'_c b^(1-n) and k_phi = gamma k'_phi b^(1-n),
+/// so k_c' = k_c (1 + f) and k_phi' = k_phi (1 + f) (MultipassParams::update_moduli;
+/// docs/terrain.md). |s0| is used so a braked pass (s0 < 0) compacts like a driven one.
+/// passes == 0 returns the soil unchanged; the friction angle never changes.
 SoilParams soilAfterPasses(const SoilParams& fresh, const MultipassParams& mp, int passes,
                            double last_slip);
 

@@ -24,12 +24,17 @@ struct WheelParams {
 
 /// Parameters of the contact model that are not soil properties.
 struct ContactModelParams {
-  /// theta_m = (c1 + c2*s) * theta1 [-], c1 in [0, 1). Calibrated (docs/calibration.md): with
-  /// these the single-wheel curves match the study's eq. 16 (soil A, 60 %) within 0.2 N and
-  /// Table 3 lands; the Wong–Reece literature values 0.43 / 0.32 make F_D fall with slip above
-  /// ~60 % and the rover could not climb the Table 2 slopes at all.
-  double c1 = 0.55;
-  double c2 = 0.05;  ///< [-], c1 + c2*s must stay in [0, 1) for |s| <= 1
+  /// theta_m = (c1 + c2 min(s, theta_m_slip_limit)) * theta1 [-], c1 in [0, 1). Calibrated
+  /// (docs/calibration.md, fourth pass): the study's single-wheel curves at two slips, eq. 14
+  /// (soil B, 50 %) and eq. 16 (soil A, 60 %), fix c1 = 0.40, c2 = 0.30 (every pass within
+  /// 2.5 %; the Wong–Reece literature values are 0.43 / 0.32); the limit keeps theta_m from
+  /// moving on above 63 % slip, where the linear law makes F_D fall with slip and the rover
+  /// could not climb the Table 2 slopes at the study's 84–89 % slip.
+  double c1 = 0.40;
+  double c2 = 0.30;  ///< [-], c1 + c2*s must stay in [0, 1) for |s| <= 1
+  /// Beyond this |s| the maximum-stress angle stops moving with slip: theta_m = (c1 + c2
+  /// clamp(s, -limit, limit)) theta1 [-], (0, 1]; 1 is the linear law.
+  double theta_m_slip_limit = 0.63;
   double rebound_ratio = 0.0;   ///< exit angle theta2 = -acos(1 - ratio*z/r), [0, 1]
   double sinkage_damping_Ns_m = 1000.0;  ///< c_z: F_n += c_z * dz/dt [N s/m], >= 0
   int quadrature_points = 8;    ///< Gauss–Legendre points per region (front, rear), [1, 256]
