@@ -137,12 +137,12 @@ TEST(ControllersRun, Case2NfdFeedbackLowersSteadySlipBelowPassive) {
 // --- multipass, soil B, 50 % slip (winch at 0.175 * 0.4 * 0.5 m/s) --------------------------
 
 // Both with the study's 60 N m side-bogie actuators. "Uniform" is the eta minimum of a
-// constant-torque sweep (43 N m). With the terrain model's pass 1-3 curves the optimum lies at
-// uniform: in the calibrated layout the two tie within 0.03 N of 246 N (docs/controllers.md),
-// so the study's multipass gain is not claimed here, only that the optimal controller finds
-// the most uniform distribution's pull (0.1 %, about 0.25 N; a torque 10 N m off it costs
-// 1.5 N or more) and a distribution about as even.
-TEST(ControllersRun, MultipassOptimalReachesTheMostUniformDrawbarPull) {
+// constant-torque sweep (42 N m). The study's section 8 result: on passed soil the optimal
+// distribution is not the most uniform one and pulls more. With the density update of the
+// moduli (issue 20) the model shows it: the optimum settles near 36 N m, 0.7 N (0.25 %) above
+// the uniform run's 276.8 N and level with the best constant torque (docs/controllers.md).
+// Asked here: more pull than uniform by at least 0.1 %, and a less even distribution.
+TEST(ControllersRun, MultipassOptimalPullsMoreThanTheMostUniformDistribution) {
   const RunResult& opt = runScenario("controllers-multipass-optimal");
   const RunResult& uni = runScenario("controllers-multipass-uniform");
   expectCompleted(opt);
@@ -150,8 +150,8 @@ TEST(ControllersRun, MultipassOptimalReachesTheMostUniformDrawbarPull) {
   const double pull_opt = number(opt, "winch_tension_N");
   const double pull_uni = number(uni, "winch_tension_N");
   EXPECT_GT(pull_uni, 0.0);
-  EXPECT_NEAR(pull_opt, pull_uni, 1e-3 * pull_uni) << "optimal " << pull_opt << " N, uniform " << pull_uni << " N";
-  EXPECT_NEAR(number(opt, "nfd_N"), number(uni, "nfd_N"), 2.0);
+  EXPECT_GT(pull_opt - pull_uni, 1e-3 * pull_uni) << "optimal " << pull_opt << " N, uniform " << pull_uni << " N";
+  EXPECT_GT(number(opt, "nfd_N"), number(uni, "nfd_N")) << "the optimum is not the most uniform distribution";
   // The optimal controller tracks its target within the actuator limit, and the trailing
   // wheels run on passed soil (multipass is what makes the optimum non-uniform).
   ASSERT_TRUE(opt.summary.contains("bogie_torque_Nm")) << opt.output;
