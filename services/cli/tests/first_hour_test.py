@@ -117,7 +117,9 @@ def check_windows():
 
 
 def check_sweep():
-    scen = write("sweep", short_torque_step(start_s=2.5, end_s=3.0,
+    # The main window starts 1.5 s after the last change: the T20 level's transient has died out
+    # there to the printed precision (0.5 s after it, slip still differed by 0.1 %).
+    scen = write("sweep", short_torque_step(duration=4.0, start_s=3.5, end_s=4.0,
                                             windows=[{"name": "T20", "start_s": 1.5, "end_s": 2.0}]))
     out = os.path.join(WORK, "sweep")
     p = run("sweep", scen, "--param", "controller.schedule.1.torque_Nm", "--values", "10,30", "--out", out)
