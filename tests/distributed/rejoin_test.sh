@@ -10,71 +10,55 @@
 # Usage: rejoin_test.sh ROVERCOSIM SCENARIOS WORK DDS DOMAIN
 source "$(dirname "$0")/lib.sh" "$1" "$2" "$3"
 dds="$4"; domain="$5"
-REJOIN_S=1.5        # the plant's --rejoin-after
-TERRAIN_AFTER_S=4   # the terrain starts this late: after at least one rejoin of the plant
+REJOIN_S=1.5        # the rejoining node's --rejoin-after
+TERRAIN_AFTER_S=4   # the late role starts this late: after at least one rejoin
 
 slope_scenario "$WORK/slope.json" 1.0
 run_mono "$WORK/slope.json" "$WORK/mono"
 
-out="$WORK/late-terrain"
-rm -rf "$out"; mkdir -p "$out"
-pids=()
-"$ROVERCOSIM" node --role coordinator --domain "$domain" --dds "$dds" --scenario "$WORK/slope.json" --out "$out" \
-  --ready-timeout 40 2>"$out/coordinator.log" &
-coordinator=$!
-track "$coordinator"
-for role in logger controller plant; do
-  extra=()
-  [ "$role" = plant ] && extra=(--rejoin-after "$REJOIN_S")
-  "$ROVERCOSIM" node --role "$role" --domain "$domain" --dds "$dds" --out "$out" "${extra[@]}" 2>"$out/$role.log" &
-  track $!
-  pids+=($!)
-done
-sleep "$TERRAIN_AFTER_S"
-"$ROVERCOSIM" node --role terrain --domain "$domain" --dds "$dds" --out "$out" 2>"$out/terrain.log" &
-track $!
-pids+=($!)
-set +e
-wait "$coordinator"; code=$?
-set -e
-for p in "${pids[@]}"; do wait_bounded "$p" 30 || [ $? -ne 124 ] || fail "a node ($p) did not end after the run"; done
-rejoins="$(grep -c 'joining the domain again' "$out/plant.log" || true)"
-echo "late terrain: coordinator exit $code, plant rejoined $rejoins times"
-[ "$code" -eq 0 ] || { tail -n 5 "$out"/*.log; fail "run with a late terrain: coordinator exit $code"; }
-[ "$rejoins" -ge 1 ] || { cat "$out/plant.log"; fail "the plant did not rejoin in ${TERRAIN_AFTER_S} s (--rejoin-after ${REJOIN_S})"; }
-expect_status "$out" completed
-same_series "$WORK/mono" "$out"
-no_orphans "$domain"
+# start_role OUT ROLE [EXTRA...]: one role of the run on DOMAIN, stderr to OUT/ROLE.log; sets STARTED.
+start_role() {
+  local out="$1" role="$2"; shift 2
+  local extra=(--out "$out")
+  [ "$role" = coordinator ] && extra+=(--scenario "$WORK/slope.json" --ready-timeout 40)
+  "$ROVERCOSIM" node --role "$role" --domain "$domain" --dds "$dds" "${extra[@]}" "$@" 2>"$out/$role.log" &
+  STARTED=$!
+  track "$STARTED"
+}
 
+# late_run NAME LATE REJOINER PATTERN: every role but LATE starts now (REJOINER with
+# --rejoin-after REJOIN_S), LATE comes TERRAIN_AFTER_S later; the run must complete bit for bit
+# and REJOINER's log must show PATTERN (its rejoin) at least once.
+late_run() {
+  local name="$1" late="$2" rejoiner="$3" pattern="$4"
+  local out="$WORK/$name" coordinator="" pids=() role
+  rm -rf "$out"; mkdir -p "$out"
+  for role in coordinator logger controller plant terrain; do
+    [ "$role" = "$late" ] && continue
+    if [ "$role" = "$rejoiner" ]; then start_role "$out" "$role" --rejoin-after "$REJOIN_S"; else start_role "$out" "$role"; fi
+    if [ "$role" = coordinator ]; then coordinator=$STARTED; else pids+=("$STARTED"); fi
+  done
+  sleep "$TERRAIN_AFTER_S"
+  start_role "$out" "$late"
+  if [ "$late" = coordinator ]; then coordinator=$STARTED; else pids+=("$STARTED"); fi
+  set +e
+  wait "$coordinator"; local code=$?
+  set -e
+  for p in "${pids[@]}"; do wait_bounded "$p" 30 || [ $? -ne 124 ] || fail "$name: a node ($p) did not end after the run"; done
+  local rejoins; rejoins="$(grep -c "$pattern" "$out/$rejoiner.log" || true)"
+  echo "$name: coordinator exit $code, $rejoiner rejoined $rejoins times"
+  [ "$code" -eq 0 ] || { tail -n 5 "$out"/*.log; fail "$name: coordinator exit $code"; }
+  [ "$rejoins" -ge 1 ] || { cat "$out/$rejoiner.log"; fail "$name: the $rejoiner did not rejoin in ${TERRAIN_AFTER_S} s (--rejoin-after ${REJOIN_S})"; }
+  expect_status "$out" completed
+  same_series "$WORK/mono" "$out"
+  no_orphans "$domain"
+}
+
+late_run late-terrain terrain plant "endpoints not matched $REJOIN_S s after the configuration; joining the domain again"
 # The logger starts long before the coordinator: no configuration within REJOIN_S, it joins
 # again (a participant whose secure handshakes never finish heals the same way), and the run
 # completes with the logger's recording.
-out="$WORK/late-coordinator"
-rm -rf "$out"; mkdir -p "$out"
-pids=()
-for role in logger controller plant terrain; do
-  extra=()
-  [ "$role" = logger ] && extra=(--rejoin-after "$REJOIN_S")
-  "$ROVERCOSIM" node --role "$role" --domain "$domain" --dds "$dds" --out "$out" "${extra[@]}" 2>"$out/$role.log" &
-  track $!
-  pids+=($!)
-done
-sleep "$TERRAIN_AFTER_S"
-"$ROVERCOSIM" node --role coordinator --domain "$domain" --dds "$dds" --scenario "$WORK/slope.json" --out "$out" \
-  --ready-timeout 40 2>"$out/coordinator.log" &
-coordinator=$!
-track "$coordinator"
-set +e
-wait "$coordinator"; code=$?
-set -e
-for p in "${pids[@]}"; do wait_bounded "$p" 30 || [ $? -ne 124 ] || fail "a node ($p) did not end after the run"; done
-rejoins="$(grep -c "no run configuration $REJOIN_S s after joining; joining the domain again" "$out/logger.log" || true)"
-echo "late coordinator: coordinator exit $code, logger rejoined $rejoins times without a configuration"
-[ "$code" -eq 0 ] || { tail -n 5 "$out"/*.log; fail "run with a late coordinator: coordinator exit $code"; }
-[ "$rejoins" -ge 1 ] || { cat "$out/logger.log"; fail "the logger did not rejoin without a configuration in ${TERRAIN_AFTER_S} s (--rejoin-after ${REJOIN_S})"; }
-expect_status "$out" completed
-same_series "$WORK/mono" "$out"
-no_orphans "$domain"
+late_run late-coordinator coordinator logger "no run configuration $REJOIN_S s after joining; joining the domain again"
 
 # Without a terrain at all: the plant rejoins 3 times, then waits on until the coordinator's
 # ready timeout names the roles that never got ready.
