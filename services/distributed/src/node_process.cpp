@@ -154,16 +154,16 @@ std::string endText(End end, const ControlWatch& control, std::uint64_t step) {
   }
 }
 
-/// Waits for the durable RunConfig (any run; the newest wins), saying every few seconds that it
-/// still waits. Empty when stopped.
-/// What waitForConfig got: the configuration, a stop request, or no configuration within
-/// `rejoin_after_s` while `may_rejoin` (join again: this participant may be the one whose
+/// What waitForConfig got: the configuration, a stop request (neither set), or no configuration
+/// within `rejoin_after_s` while `may_rejoin` (join again: this participant may be the one whose
 /// secure handshakes never finish, docs/distributed.md).
 struct ConfigWait {
   std::optional<RunConfig> config;
   bool rejoin = false;
 };
 
+/// Waits for the durable RunConfig (any run; the newest wins), saying every few seconds that it
+/// still waits.
 ConfigWait waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcessOptions& o, bool may_rejoin) {
   RunConfig config;
   bool have = false;
