@@ -208,7 +208,7 @@ void registerWheel(CLI::App& app, Action& action) {
                   "Also write the rows to FILE as a table for terrain.model \"table\" (CSV, docs/terrain.md)");
   cmd->add_option("--radius", opts->radius_m, "Wheel radius in m")->capture_default_str();
   cmd->add_option("--width", opts->width_m, "Wheel width in m")->capture_default_str();
-  cmd->add_option("--c1", opts->c1, "Maximum-stress angle coefficient c1 (theta_m = (c1 + c2 s) theta1)")
+  cmd->add_option("--c1", opts->c1, "Maximum-stress angle coefficient c1 (theta_m = (c1 + c2 min(s, limit)) theta1)")
       ->capture_default_str();
   cmd->add_option("--c2", opts->c2, "Maximum-stress angle coefficient c2")->capture_default_str();
   cmd->add_option("--theta-m-slip-limit", opts->theta_m_slip_limit,

@@ -111,7 +111,8 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
       model.rebound_ratio > 0.0 ? -std::acos(1.0 - model.rebound_ratio * z / r) : 0.0;
   const double theta2 = travel * theta2_rolling - (1.0 - travel) * theta1;
   const double s_m = std::clamp(s, -model.theta_m_slip_limit, model.theta_m_slip_limit);  // slip theta_m follows
-  const double theta_m = travel * std::clamp((model.c1 + model.c2 * s_m) * theta1, theta2_rolling, theta1);
+  const double theta_m_law = (model.c1 + model.c2 * s_m) * theta1;  // before the clamp to the contact arc
+  const double theta_m = travel * std::clamp(theta_m_law, theta2_rolling, theta1);
   out.entry_angle_rad = theta1;
   out.exit_angle_rad = theta2;
   out.max_stress_angle_rad = theta_m;
@@ -165,8 +166,7 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
   // so the interface Jacobian has the right sign; without it dF_n/ds came out positive where
   // the true value is strongly negative, and the slope runs chattered.
   const double dtm_ds = std::abs(s) < model.theta_m_slip_limit ? travel * model.c2 * theta1 : 0.0;
-  const bool tm_free = (model.c1 + model.c2 * s_m) * theta1 > theta2_rolling &&
-                       (model.c1 + model.c2 * s_m) * theta1 < theta1;
+  const bool tm_free = theta_m_law > theta2_rolling && theta_m_law < theta1;
   if (dtm_ds != 0.0 && tm_free) {
     const double h = 1e-6 * std::max(theta1, 1e-3);
     const double tm_h = theta_m + h <= theta1 ? theta_m + h : theta_m - h;
