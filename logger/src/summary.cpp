@@ -77,6 +77,38 @@ RunSummary SummaryAccumulator::finish() const {
   return s;
 }
 
+void RecentSteps::add(const StepRecord& r) {
+  ++n_;
+  last_.step = r.kinematics.step;
+  last_.time_s = r.kinematics.time_s;
+  double cmd = 0.0;
+  for (int i = 0; i < kWheelCount; ++i) {
+    normal_[i] += r.contacts.force_normal_N[i];
+    slip_ += r.contacts.slip[i] / kWheelCount;
+    cmd += r.commands.wheel_speed_rad_s[i];
+  }
+  wheel_speed_cmd_ += cmd / kWheelCount;
+  speed_ += r.sensors.body_velocity_m_s[0];
+}
+
+StepGlance RecentSteps::take() {
+  StepGlance g = last_;
+  g.samples = n_;
+  if (n_ > 0) {
+    const double inv = 1.0 / static_cast<double>(n_);
+    PerWheel<double> mean{};
+    for (int i = 0; i < kWheelCount; ++i) mean[i] = normal_[i] * inv;
+    g.nfd_N = normalForceDispersion(mean, false);
+    g.mean_slip = slip_ * inv;
+    const double rolling = wheel_radius_m_ * wheel_speed_cmd_ * inv;
+    g.rover_slip = std::abs(rolling) > 1e-12 ? 1.0 - speed_ * inv / rolling : 0.0;
+  }
+  n_ = 0;
+  normal_ = {};
+  slip_ = speed_ = wheel_speed_cmd_ = 0.0;
+  return g;
+}
+
 namespace {
 
 /// The keys of one window's statistics (summary.json top level for the main window).

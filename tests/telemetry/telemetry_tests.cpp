@@ -425,3 +425,28 @@ TEST(TelemetryReplay, ReaderReceivesEveryRecordedSample) {
     ASSERT_TRUE(sameCommands(got_c[k], rec.steps[k].commands)) << "commands step " << k;
   }
 }
+
+// The glance a progress line or observer shows is the summary's statistics over the steps it
+// covers: the same steps give the same eta and slips.
+TEST(TelemetrySummary, RecentStepsGlanceEqualsTheSummaryOfTheSameSteps) {
+  const rl::Recording rec = rl::readRecording(kRunA.string());
+  ASSERT_GT(rec.steps.size(), 100u);
+  rl::SummaryConfig config = rl::summaryConfigOf(rec);
+  const std::size_t first = rec.steps.size() / 2, last = rec.steps.size() - 1;
+  config.steady_start_s = rec.steps[first].kinematics.time_s;
+  config.steady_end_s = rec.steps[last].kinematics.time_s;
+  config.windows.clear();
+  const rl::RunSummary summary = rl::summarizeRecording(rec, config);
+  rl::RecentSteps recent(config.wheel_radius_m);
+  for (std::size_t i = 0; i < first; ++i) recent.add(rec.steps[i]);
+  EXPECT_EQ(recent.take().samples, first);  // what came before is taken away
+  for (std::size_t i = first; i <= last; ++i) recent.add(rec.steps[i]);
+  const rl::StepGlance g = recent.take();
+  ASSERT_EQ(g.samples, summary.steady_samples);
+  EXPECT_EQ(g.step, rec.steps[last].kinematics.step);
+  EXPECT_NEAR(g.nfd_N, summary.nfd_N, 1e-9 * (1.0 + summary.nfd_N));
+  EXPECT_NEAR(g.rover_slip, summary.rover_slip, 1e-12);
+  EXPECT_NEAR(g.mean_slip, summary.mean_slip, 1e-12);
+  EXPECT_GT(g.nfd_N, 0.0);
+  EXPECT_EQ(recent.take().samples, 0u);
+}

@@ -86,6 +86,33 @@ class SummaryAccumulator final : public StepSink {
   std::vector<Window> windows_;  ///< the main window first, then config_.windows
 };
 
+/// What the latest steps show, for people watching a run (progress lines, live observers): the
+/// means over the steps since the last take(), computed as the summary computes a window's.
+struct StepGlance {
+  std::uint64_t step = 0;    ///< index of the last step added
+  double time_s = 0.0;       ///< its simulation time [s]
+  std::uint64_t samples = 0; ///< steps the means are over (0: nothing since the last take)
+  double nfd_N = 0.0;        ///< eta (population form) of the mean wheel normal forces [N]
+  double rover_slip = 0.0;   ///< 1 - v_body / (r * mean commanded wheel speed)
+  double mean_slip = 0.0;    ///< mean of the six wheel slips
+};
+
+/// Sums over the latest steps; take() returns their means and starts again.
+class RecentSteps {
+ public:
+  explicit RecentSteps(double wheel_radius_m) : wheel_radius_m_(wheel_radius_m) {}
+  void add(const StepRecord& record);
+  /// Means over the steps added since the last take() (samples = 0 when none), then reset.
+  StepGlance take();
+
+ private:
+  double wheel_radius_m_;
+  StepGlance last_;
+  std::uint64_t n_ = 0;
+  PerWheel<double> normal_{};
+  double slip_ = 0.0, speed_ = 0.0, wheel_speed_cmd_ = 0.0;
+};
+
 /// Summary as JSON: the keys of summary.json (docs/telemetry.md), per-wheel detail included.
 nlohmann::json summaryToJson(const RunSummary& summary);
 
