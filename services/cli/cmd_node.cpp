@@ -85,7 +85,8 @@ void registerNode(CLI::App& app, Action& action) {
   cmd->add_flag("--quiet", n.quiet, "nodes: on stderr only waiting notes (every 5 s) and abnormal ends");
   cmd->add_option("--delay-ms", o->delay_ms, "controller: answer each step this late (tests a slow controller)")
       ->capture_default_str();
-  cmd->add_flag("--progress", c.progress, "coordinator: progress on stderr (terminals only)");
+  cmd->add_flag("--progress", n.progress,
+                "logger: the run's status line on stderr, redrawn in place (terminals only; steps, time, ETA, eta, slip)");
   cmd->add_option("--heartbeat-timeout", c.heartbeat_timeout_s, "coordinator: a node silent this long aborts the run (s)")
       ->capture_default_str();
   cmd->add_option("--ready-timeout", c.ready_timeout_s, "coordinator: all roles ready within this (s)")

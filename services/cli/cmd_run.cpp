@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "rovercosim/distributed/launcher.hpp"
 #include "rovercosim/distributed/node_process.hpp"
+#include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/runner.hpp"
@@ -143,7 +144,8 @@ int runScenario(RunCliOptions o) {
   recording.csv = o.launch.csv;
   runtime::RunOptions options;
   options.sinks = runtime::makeRecorders(setup, o.launch.out_dir, recording);
-  options.progress = runtime::terminalProgress("run " + setup.scenario_name);
+  options.sinks.push_back(std::make_unique<runtime::ProgressSink>("run " + setup.scenario_name, setup.total_steps,
+                                                                  setup.summary.dt_s, setup.summary.wheel_radius_m));
   options.realtime = o.launch.realtime;
   distributed::installStopHandlers();  // Ctrl-C: the run ends as interrupted, its outputs written
   options.stop = &distributed::stopRequested();

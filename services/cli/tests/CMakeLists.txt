@@ -22,3 +22,8 @@ set_tests_properties(cli.optimize_load PROPERTIES LABELS "cli")
 add_test(NAME cli.first_hour
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/first_hour_test.py $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios 95 96)
 set_tests_properties(cli.first_hour PROPERTIES LABELS "cli" TIMEOUT 400)
+
+# Progress on the terminal: a status line under a pseudo-terminal, none into a pipe (issue 15).
+add_test(NAME cli.progress
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios 94)
+set_tests_properties(cli.progress PROPERTIES LABELS "cli" TIMEOUT 300)

@@ -65,7 +65,6 @@ class Coordinator {
 
   RunOutcome run() {
     publishConfig();
-    if (o_.progress) progress_ = runtime::terminalProgress("run " + setup_.scenario_name);
     while (!ended_ && !stopRequested().load()) {
       status_reader_->waitForData(20ms);
       drainStatus();
@@ -80,7 +79,6 @@ class Coordinator {
     }
     if (started_ && out_.wall_time_s == 0.0) out_.wall_time_s = secondsSince(started_at_);
     if (!ended_) interrupted();
-    if (progress_ && out_.completed) progress_(setup_.total_steps, setup_.total_steps);
     collectOutcome();
     endRun();
     return out_;
@@ -224,10 +222,6 @@ class Coordinator {
       out_.completed = true;
       ended_ = true;
     }
-    if (progress_ && Clock::now() >= next_progress_) {
-      next_progress_ = Clock::now() + 200ms;
-      progress_(plant().step, setup_.total_steps);
-    }
   }
 
   void collectOutcome() {
@@ -308,10 +302,9 @@ class Coordinator {
   std::uint64_t failed_step_ = 0;  ///< step of the failure: the failed role's last reported step
   bool started_ = false, ended_ = false;
   const Clock::time_point begin_ = Clock::now();
-  Clock::time_point started_at_{}, plant_moved_ = Clock::now(), next_progress_ = Clock::now();
+  Clock::time_point started_at_{}, plant_moved_ = Clock::now();
   Clock::time_point next_waiting_note_ = Clock::now() + 5s;  ///< "waiting for ..." while not all ready
   std::uint64_t last_plant_step_ = 0;
-  runtime::ProgressFn progress_;
 };
 
 }  // namespace

@@ -89,7 +89,7 @@ std::vector<std::string> childArguments(const LaunchOptions& o, const std::strin
   std::vector<std::string> a = {self, "node", "--role", roleName(role), "--domain", std::to_string(domain), "--dds", vendor};
   if (role == Role::kCoordinator) {
     if (!o.scenario_path.empty()) a.insert(a.end(), {"--scenario", o.scenario_path});
-    a.insert(a.end(), {"--out", o.out_dir, "--progress", "--heartbeat-timeout", std::to_string(o.heartbeat_timeout_s)});
+    a.insert(a.end(), {"--out", o.out_dir, "--heartbeat-timeout", std::to_string(o.heartbeat_timeout_s)});
     // Secure Fast DDS discovery (authentication handshakes) took most of a minute now and
     // then on the loaded 2-core machine, past the default 60 s (docs/NOTES.md).
     if (securityDir()) a.insert(a.end(), {"--ready-timeout", "150"});
@@ -99,7 +99,8 @@ std::vector<std::string> childArguments(const LaunchOptions& o, const std::strin
     a.insert(a.end(), {"--coordinator-timeout", std::to_string(o.heartbeat_timeout_s + 0.5), "--quiet"});
   }
   if (role == Role::kLogger) {
-    a.insert(a.end(), {"--out", o.out_dir});
+    // The run's status line comes from the logger, which sees every step (terminals only).
+    a.insert(a.end(), {"--out", o.out_dir, "--progress"});
     if (!o.csv) a.push_back("--no-csv");
   }
   if (role == Role::kPlant && o.realtime) a.push_back("--realtime");

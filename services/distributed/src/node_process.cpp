@@ -15,6 +15,7 @@
 #include "heartbeat.hpp"
 #include "names.hpp"
 #include "rovercosim/distributed/reports.hpp"
+#include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/transport/factory.hpp"
@@ -388,6 +389,10 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
     rec.vendors = p.transport->vendor();
     rec.mode = "distributed";
     for (auto& sink : runtime::makeRecorders(setup, o.out_dir, rec)) node_options.sinks.push_back(std::move(sink));
+    if (o.progress) {
+      node_options.sinks.push_back(std::make_unique<runtime::ProgressSink>(
+          "run " + setup.scenario_name, setup.total_steps, setup.summary.dt_s, setup.summary.wheel_radius_m));
+    }
   }
   const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
   End end = waitForStart(p, *node, setup.run_id, may_rejoin);

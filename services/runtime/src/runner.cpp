@@ -1,6 +1,5 @@
 #include "rovercosim/runtime/runner.hpp"
 
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -78,9 +77,6 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
     nodes.push_back(makeStepNode(role, setup, *transports.back(), std::move(node_options)));
   }
 
-  const std::uint64_t report_every = std::max<std::uint64_t>(1, setup.total_steps / 200);
-  std::uint64_t next_report = 0;
-  const StepNode& plant = *nodes.front();
   bool interrupted = false;
   while (firstUnfinished(nodes) != nullptr && !anyFailed(nodes)) {
     if (options.stop && options.stop->load()) {
@@ -93,10 +89,6 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
       // is not due yet.
       if (!options.realtime) break;
       firstUnfinished(nodes)->waitForInput(std::chrono::milliseconds(1));
-    }
-    if (options.progress && plant.step() >= next_report) {
-      options.progress(plant.step(), setup.total_steps);
-      next_report += report_every;
     }
   }
   while (!interrupted && pollAll(nodes)) {
@@ -113,21 +105,7 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
     out.failed_node.clear();
     out.reason = "interrupted at step " + std::to_string(out.steps) + " of " + std::to_string(setup.total_steps) + when;
   }
-  if (options.progress) options.progress(out.steps, setup.total_steps);
   return out;
-}
-
-ProgressFn terminalProgress(const std::string& label) {
-  if (!::isatty(STDERR_FILENO)) return {};
-  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-  return [label, start](std::uint64_t done, std::uint64_t total) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
-    std::fprintf(stderr, "\r%s: step %llu / %llu (%3.0f %%), %.0f steps/s   ", label.c_str(),
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                 total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
-                 wall > 0 ? static_cast<double>(done) / wall : 0.0);
-    if (done >= total) std::fprintf(stderr, "\n");
-  };
 }
 
 }  // namespace rovercosim::runtime

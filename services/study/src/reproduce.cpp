@@ -11,6 +11,7 @@
 
 #include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/runtime/process.hpp"
+#include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
 #include "rovercosim/study/paper.hpp"
@@ -88,6 +89,8 @@ std::map<std::string, RunResult> simulate(const ReproduceOptions& o, const fs::p
             << " set)\n";
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t finished = 0;
+  runtime::StatusLine status;  // terminals only: jobs done, elapsed, ETA, redrawn in place
+  status.show(runtime::formatPoolProgress("reproduce", 0, total, 0.0));
   std::map<std::string, RunResult> results;
   for (const auto& round : rounds) {
     std::vector<runtime::WorkerJob> jobs;
@@ -98,12 +101,13 @@ std::map<std::string, RunResult> simulate(const ReproduceOptions& o, const fs::p
     }
     const auto codes = runtime::runWorkers(jobs, o.jobs, [&](std::size_t i, int code, std::size_t, std::size_t) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "reproduce: [" << ++finished << "/" << total << "] " << jobs[i].label
-                << (code == 0 ? " done" : " FAILED (exit ") << (code == 0 ? "" : std::to_string(code) + ")") << " after "
-                << fmt(s, 0) << " s\n";
+      status.print("reproduce: [" + std::to_string(++finished) + "/" + std::to_string(total) + "] " + jobs[i].label +
+                   (code == 0 ? " done" : " FAILED (exit " + std::to_string(code) + ")") + " after " + fmt(s, 0) + " s");
+      status.show(runtime::formatPoolProgress("reproduce", finished, total, s));
     });
     for (std::size_t i = 0; i < round.size(); ++i) results[round[i]->name] = resultOf(*round[i], codes[i], runs);
   }
+  status.finish();
   return results;
 }
 

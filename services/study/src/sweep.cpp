@@ -14,6 +14,7 @@
 
 #include "rovercosim/messages/rover.hpp"
 #include "rovercosim/runtime/process.hpp"
+#include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/run_setup.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
@@ -246,13 +247,17 @@ int runSweep(const SweepOptions& o) {
   std::cerr << "sweep " << name << ": " << o.param << " over " << values.size() << " values, " << o.jobs
             << " worker processes, output " << o.out << '\n';
   const auto t0 = std::chrono::steady_clock::now();
+  runtime::StatusLine status;  // terminals only: runs done, elapsed, ETA, redrawn in place
+  status.show(runtime::formatPoolProgress("sweep " + name, 0, jobs.size(), 0.0));
   const std::vector<int> codes =
       runtime::runWorkers(jobs, o.jobs, [&](std::size_t i, int code, std::size_t done, std::size_t all) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::cerr << "sweep: [" << done << "/" << all << "] " << jobs[i].label
-                  << (code == 0 ? " done" : " FAILED, exit " + std::to_string(code) + ", see " + jobs[i].log_path)
-                  << " (" << static_cast<int>(s) << " s)\n";
+        status.print("sweep: [" + std::to_string(done) + "/" + std::to_string(all) + "] " + jobs[i].label +
+                     (code == 0 ? " done" : " FAILED, exit " + std::to_string(code) + ", see " + jobs[i].log_path) +
+                     " (" + std::to_string(static_cast<int>(s)) + " s)");
+        status.show(runtime::formatPoolProgress("sweep " + name, done, all, s));
       });
+  status.finish();
   return writeSweepCsv(o, setup, values, dirs, codes);
 }
 

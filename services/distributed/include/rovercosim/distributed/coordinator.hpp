@@ -19,7 +19,6 @@ struct CoordinatorOptions {
   double heartbeat_timeout_s = 1.0; ///< a role silent this long is lost: the run aborts
   double stall_timeout_s = 20.0;    ///< the plant's step not advancing this long: abort
   std::string out_dir;              ///< writes out_dir/result.json when not empty
-  bool progress = false;            ///< print progress on stderr (terminals only)
 };
 
 /// Runs one distributed run from the coordinator's side and returns how it ended (without the

@@ -18,6 +18,7 @@ struct NodeProcessOptions {
   std::string out_dir = "out";           ///< logger: where recordings and summary.json go
   bool csv = true;                       ///< logger: write DIR/timeseries.csv
   bool realtime = false;                 ///< plant: pace steps to the wall clock
+  bool progress = false;                 ///< logger: the run's status line on stderr (terminals only)
   bool quiet = false;                    ///< stderr: waiting notes and abnormal ends only (the launcher's nodes)
   std::chrono::milliseconds answer_delay{0};  ///< controller: deliberate delay per answer (tests)
   double coordinator_timeout_s = 5.0;    ///< coordinator silent this long after config: give up

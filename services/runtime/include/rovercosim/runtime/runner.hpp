@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <atomic>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,12 +34,9 @@ struct RunOutcome {
 /// Adds a node's report into the outcome (rejections, late commands, deadline misses).
 void addReport(RunOutcome& outcome, const NodeReport& report);
 
-/// Called now and then during a run with (steps done, total steps).
-using ProgressFn = std::function<void(std::uint64_t, std::uint64_t)>;
-
 struct RunOptions {
-  ProgressFn progress;         ///< may be empty
-  std::vector<std::unique_ptr<logger::StepSink>> sinks;  ///< recorders the logger feeds (recorders.hpp)
+  /// What the logger feeds: the recorders (recorders.hpp), a progress line (progress.hpp).
+  std::vector<std::unique_ptr<logger::StepSink>> sinks;
   bool realtime = false;       ///< pace the plant to the wall clock
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by a signal handler): the run ends as interrupted
 };
@@ -48,8 +44,5 @@ struct RunOptions {
 /// Runs the scenario with all components in this process. Deterministic: the same setup gives
 /// the same trajectory bit for bit.
 RunOutcome runMonolithic(const RunSetup& setup, RunOptions options);
-
-/// A progress printer for terminals (carriage-return updates, quiet when not a terminal).
-ProgressFn terminalProgress(const std::string& label);
 
 }  // namespace rovercosim::runtime
