@@ -18,3 +18,7 @@ endfunction()
 rovercosim_proto_library(scenario_proto options.proto scenario.proto)
 # Telemetry schemas of the MCAP recordings (logger/, `rovercosim telemetry`, replay).
 rovercosim_proto_library(telemetry_proto telemetry.proto)
+# Foxglove's published schemas for the 3D scene of a recording or a live view (foxglove.SceneUpdate,
+# foxglove.FrameTransforms and what they import): a copy, see idl/foxglove/README.md.
+file(GLOB _rovercosim_foxglove_protos CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/*.proto)
+rovercosim_proto_library(foxglove_proto ${_rovercosim_foxglove_protos})

@@ -92,50 +92,88 @@ RunHeaderInfo fromProto(const pb::RunHeader& m) {
   return h;
 }
 
-template <class Proto>
-std::uint16_t addChannelFor(McapWriter& w, std::string_view topic) {
-  const auto* d = Proto::descriptor();
-  const auto schema = w.addSchema(d->full_name(), "protobuf", buildFileDescriptorSet(*d));
-  return w.addChannel(schema, std::string(topic), "protobuf");
+template <class Proto> ProtobufSchema schemaOf() {
+  return {Proto::descriptor()->full_name(), buildFileDescriptorSet(*Proto::descriptor())};
 }
 
 }  // namespace
 
 std::string softwareVersion() { return ROVERCOSIM_VERSION; }
 
-McapRecorder::McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params)
-    : writer_(path, "", "rovercosim " + softwareVersion(), params) {
-  const auto ch_header = addChannelFor<pb::RunHeader>(writer_, kTopicRunHeader);
-  ch_kinematics_ = addChannelFor<pb::WheelKinematics>(writer_, kTopicWheelKinematics);
-  ch_contacts_ = addChannelFor<pb::WheelContacts>(writer_, kTopicWheelContacts);
-  ch_sensors_ = addChannelFor<pb::SensorReadings>(writer_, kTopicSensorReadings);
-  ch_commands_ = addChannelFor<pb::ActuatorCommands>(writer_, kTopicActuatorCommands);
+std::vector<TelemetryChannel> telemetryChannels(bool scene) {
+  std::vector<TelemetryChannel> c = {{std::string(kTopicRunHeader), schemaOf<pb::RunHeader>()},
+                                     {std::string(kTopicWheelKinematics), schemaOf<pb::WheelKinematics>()},
+                                     {std::string(kTopicWheelContacts), schemaOf<pb::WheelContacts>()},
+                                     {std::string(kTopicSensorReadings), schemaOf<pb::SensorReadings>()},
+                                     {std::string(kTopicActuatorCommands), schemaOf<pb::ActuatorCommands>()}};
+  if (scene) {
+    c.push_back({std::string(kTopicScene), sceneUpdateSchema()});
+    c.push_back({std::string(kTopicTransforms), frameTransformsSchema()});
+  }
+  return c;
+}
+
+std::string encodeRunHeader(const RunHeaderInfo& header) {
   RunHeaderInfo h = header;
   if (h.start_time_unix_ns == 0) h.start_time_unix_ns = wallNowNs();
   if (h.software_version.empty()) h.software_version = softwareVersion();
-  writer_.write(ch_header, 0, 0, wallNowNs(), toProto(h).SerializeAsString());
-  // The header is what makes a cut file interpretable: commit it at once.
-  writer_.flush();
+  return toProto(h).SerializeAsString();
 }
 
-void McapRecorder::onStep(const StepRecord& r) {
+void encodeStep(const StepRecord& r, std::array<std::string, 4>& out) {
   // Protobuf messages are thread_local scratch: no allocation per step once warmed up.
   thread_local pb::WheelKinematics kin;
   thread_local pb::WheelContacts con;
   thread_local pb::SensorReadings sen;
   thread_local pb::ActuatorCommands cmd;
-  const std::uint64_t wall = wallNowNs();
-  const auto put = [&]<class Topic, class Proto>(std::uint16_t channel, const Topic& sample, Proto& scratch,
-                                                 double time_s) {
+  const auto put = [&]<class Topic, class Proto>(const Topic& sample, Proto& scratch, std::string& bytes) {
     codec<Topic, Proto>().toProto(sample, scratch);
-    scratch.SerializeToString(&scratch_);
-    writer_.write(channel, static_cast<std::uint32_t>(sample.step), toNs(time_s), wall, scratch_);
+    scratch.SerializeToString(&bytes);
   };
-  put(ch_kinematics_, r.kinematics, kin, r.kinematics.time_s);
-  put(ch_contacts_, r.contacts, con, r.contacts.time_s);
-  put(ch_sensors_, r.sensors, sen, r.sensors.time_s);
+  put(r.kinematics, kin, out[0]);
+  put(r.contacts, con, out[1]);
+  put(r.sensors, sen, out[2]);
+  put(r.commands, cmd, out[3]);
+}
+
+std::uint64_t sceneEverySteps(double dt_s) {
+  return dt_s > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(0.05 / dt_s))) : 1;
+}
+
+McapRecorder::McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params,
+                           std::optional<SceneGeometry> scene)
+    : writer_(path, "", "rovercosim " + softwareVersion(), params) {
+  const auto channels = telemetryChannels(scene.has_value());
+  std::vector<std::uint16_t> ids;
+  for (const TelemetryChannel& c : channels) {
+    ids.push_back(writer_.addChannel(writer_.addSchema(c.schema.name, "protobuf", c.schema.descriptor_set), c.topic,
+                                     "protobuf"));
+  }
+  for (std::size_t i = 0; i < ch_step_.size(); ++i) ch_step_[i] = ids[1 + i];
+  if (scene) {
+    scene_.emplace(*scene);
+    ch_scene_ = ids[5];
+    ch_tf_ = ids[6];
+    scene_every_ = sceneEverySteps(header.summary.dt_s);
+  }
+  writer_.write(ids[0], 0, 0, wallNowNs(), encodeRunHeader(header));
+  // The header is what makes a cut file interpretable: commit it at once.
+  writer_.flush();
+}
+
+void McapRecorder::onStep(const StepRecord& r) {
+  const std::uint64_t wall = wallNowNs();
+  encodeStep(r, payloads_);
+  const auto seq = static_cast<std::uint32_t>(r.kinematics.step);
+  writer_.write(ch_step_[0], seq, toNs(r.kinematics.time_s), wall, payloads_[0]);
+  writer_.write(ch_step_[1], seq, toNs(r.contacts.time_s), wall, payloads_[1]);
+  writer_.write(ch_step_[2], seq, toNs(r.sensors.time_s), wall, payloads_[2]);
   // Commands carry no time: they belong to the step they are applied from, t_k.
-  put(ch_commands_, r.commands, cmd, r.kinematics.time_s);
+  writer_.write(ch_step_[3], seq, toNs(r.kinematics.time_s), wall, payloads_[3]);
+  if (scene_ && r.kinematics.step % scene_every_ == 0) {
+    writer_.write(ch_tf_, seq, toNs(r.kinematics.time_s), wall, scene_->frameTransforms(r));
+    writer_.write(ch_scene_, seq, toNs(r.kinematics.time_s), wall, scene_->sceneUpdate(r));
+  }
 }
 
 void McapRecorder::close() { writer_.close(); }
@@ -177,9 +215,10 @@ Recording readRecording(const std::string& path) {
   bool first_time = true;
   for (const McapMessage& m : rec.file.messages) {
     const auto it = kind.find(m.channel_id);
-    if (it == kind.end() || it->second == kNone) continue;
+    if (it == kind.end()) continue;
+    ++rec.messages_per_topic[rec.file.channels.at(m.channel_id).topic];  // the scene's too
+    if (it->second == kNone) continue;
     any_known = true;
-    ++rec.messages_per_topic[rec.file.channels.at(m.channel_id).topic];
     if (m.publish_time_ns != 0) {
       rec.first_publish_time_ns = rec.first_publish_time_ns == 0 ? m.publish_time_ns
                                                                  : std::min(rec.first_publish_time_ns, m.publish_time_ns);

@@ -29,7 +29,11 @@ const TOPICS = {
   "rovercosim/wheel_contacts": "rovercosim.telemetry.WheelContacts",
   "rovercosim/sensor_readings": "rovercosim.telemetry.SensorReadings",
   "rovercosim/actuator_commands": "rovercosim.telemetry.ActuatorCommands",
+  // The 3D scene in Foxglove's schemas (tests/foxglove checks them against @foxglove/schemas).
+  "rovercosim/scene": "foxglove.SceneUpdate",
+  "rovercosim/tf": "foxglove.FrameTransforms",
 };
+const SCENE_TOPICS = new Set(["rovercosim/scene", "rovercosim/tf"]);
 
 const handle = await open(mcapPath, "r");
 const reader = await McapIndexedReader.Initialize({ readable: new FileHandleReadable(handle) });
@@ -49,7 +53,7 @@ for (const [id, ch] of reader.channelsById) {
   if (!schema || schema.name !== want) fail(`${ch.topic}: schema ${schema?.name}, expected ${want}`);
   topicOf.set(id, ch.topic);
 }
-if (topicOf.size !== 5) fail(`found ${topicOf.size} channels, expected 5`);
+if (topicOf.size !== 7) fail(`found ${topicOf.size} channels, expected 7`);
 
 // Field access that works whether protobufjs kept snake_case names or camelCased them.
 const camel = (s) => s.replace(/_([a-zA-Z0-9])/g, (_, c) => c.toUpperCase());
@@ -62,12 +66,18 @@ function field(obj, name) {
 const byStep = new Map();
 let messages = 0;
 let header;
+let sceneMessages = 0;
 for await (const m of reader.readMessages({ validateCrcs: true })) {
   ++messages;
   const topic = topicOf.get(m.channelId);
   const value = decoders.get(reader.channelsById.get(m.channelId).schemaId)(m.data);
   if (topic === "rovercosim/run_header") {
     header = value;
+    continue;
+  }
+  if (SCENE_TOPICS.has(topic)) {  // decoded above; one frame every 50 steps, sequence = step
+    if (BigInt(m.sequence) % 50n !== 0n) fail(`${topic}: frame at step ${m.sequence}, expected every 50 steps`);
+    ++sceneMessages;
     continue;
   }
   const step = BigInt(field(value, "step"));
@@ -140,4 +150,5 @@ for (let r = 1; r < lines.length; ++r) {
   }
   if (field(rec.wheel_contacts.value, "jacobian").length !== 96) fail(`step ${step}: jacobian size`);
 }
-console.log(JSON.stringify({ channels: topicOf.size, schemas: reader.schemasById.size, messages, steps: byStep.size, values_checked: values }));
+if (sceneMessages === 0) fail("no scene frames");
+console.log(JSON.stringify({ channels: topicOf.size, schemas: reader.schemasById.size, messages, steps: byStep.size, scene_messages: sceneMessages, values_checked: values }));

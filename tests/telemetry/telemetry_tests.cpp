@@ -106,10 +106,13 @@ TEST(TelemetryRecording, HeaderDescribesTheRun) {
   EXPECT_EQ(rec.partial_steps, 0u);
   const auto summary = nlohmann::json::parse(readFile(kWork / "run_a" / "summary.json"));
   EXPECT_EQ(std::to_string(rec.header.run_id), summary["run_id"].get<std::string>());
+  const std::uint64_t frames = (rec.steps.size() + rl::sceneEverySteps(rec.header.summary.dt_s) - 1) /
+                               rl::sceneEverySteps(rec.header.summary.dt_s);
   for (const auto& [topic, n] : rec.messages_per_topic) {
-    EXPECT_EQ(n, topic == rl::kTopicRunHeader ? 1u : rec.steps.size()) << topic;
+    const bool scene = topic == rl::kTopicScene || topic == rl::kTopicTransforms;
+    EXPECT_EQ(n, topic == rl::kTopicRunHeader ? 1u : scene ? frames : rec.steps.size()) << topic;
   }
-  EXPECT_EQ(rec.messages_per_topic.size(), 5u);
+  EXPECT_EQ(rec.messages_per_topic.size(), 7u);
 }
 
 TEST(TelemetryExport, CsvEqualsTheRunsTimeseries) {
@@ -324,10 +327,13 @@ TEST(TelemetryInfo, SaysTheSimulatedTimeCoveredWallClockAndRates) {
       EXPECT_TRUE(c["rate_per_sim_s"].is_null()) << c;
       continue;
     }
-    EXPECT_NEAR(c["rate_per_sim_s"].get<double>(), 1000.0, 1e-6) << c;  // one per step of 1 ms
+    const std::string topic = c["topic"].get<std::string>();
+    // One per step of 1 ms; the 3D scene at 20 frames per simulated second.
+    const bool scene = topic == rl::kTopicScene || topic == rl::kTopicTransforms;
+    EXPECT_NEAR(c["rate_per_sim_s"].get<double>(), scene ? 20.0 : 1000.0, 1e-6) << c;
     ++rated;
   }
-  EXPECT_EQ(rated, 4u);
+  EXPECT_EQ(rated, 6u);
 }
 
 // `telemetry scenario` gives back a scenario file that reruns the recorded run exactly.

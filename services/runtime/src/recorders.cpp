@@ -13,27 +13,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
-logger::RunHeaderInfo headerOf(const RunSetup& setup, const RecorderOptions& options) {
+}  // namespace
+
+logger::RunHeaderInfo runHeaderOf(const RunSetup& setup, const std::string& vendors, const std::string& mode) {
   logger::RunHeaderInfo h;
   h.run_id = setup.run_id;
   h.scenario_name = setup.scenario_name;
   h.scenario_json = setup.scenario_json;
-  h.vendors = options.vendors;
-  h.mode = options.mode;
+  h.vendors = vendors;
+  h.mode = mode;
   h.total_steps = setup.total_steps;
   h.summary = setup.summary;
   return h;
 }
 
-}  // namespace
+logger::SceneGeometry sceneGeometryOf(const RunSetup& setup) {
+  const plant::RoverParams& r = setup.plant.rover;
+  logger::SceneGeometry g;
+  g.slope_rad = setup.plant.slope_rad;
+  g.wheel_radius_m = r.wheel_radius_m;
+  g.wheel_width_m = r.wheel_width_m;
+  g.body_size_m = {r.body_box_length_m, r.body_box_width_m, r.body_box_height_m};
+  // Layout heights are measured from the ground; the body frame sits at body_origin_height_m.
+  const double z0 = r.body_origin_height_m;
+  g.bogie_pivot_m = {{{r.side_pivot_x_m, -r.side_pivot_y_m, r.side_pivot_height_m - z0},
+                      {r.side_pivot_x_m, r.side_pivot_y_m, r.side_pivot_height_m - z0},
+                      {r.rear_wheel_x_m, 0.0, r.rear_pivot_height_m - z0}}};
+  g.nominal_normal_force_N = r.totalMassKg() * setup.plant.gravity_m_s2 / 6.0;
+  return g;
+}
 
 std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,
                                                              const RecorderOptions& options) {
   std::vector<std::unique_ptr<logger::StepSink>> sinks;
   if (options.csv) sinks.push_back(std::make_unique<logger::CsvRecorder>((fs::path(out_dir) / kTimeseriesFileName).string()));
   if (options.mcap) {
+    std::optional<logger::SceneGeometry> scene;
+    if (options.scene) scene = sceneGeometryOf(setup);
     sinks.push_back(std::make_unique<logger::McapRecorder>((fs::path(out_dir) / kTelemetryFileName).string(),
-                                                           headerOf(setup, options)));
+                                                           runHeaderOf(setup, options.vendors, options.mode),
+                                                           logger::McapWriterParams{}, scene));
   }
   return sinks;
 }

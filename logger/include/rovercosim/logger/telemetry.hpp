@@ -7,13 +7,16 @@
 // it [ns since 1970 UTC], sequence = step index k (the run header has sequence 0, log time 0).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "rovercosim/logger/mcap_reader.hpp"
 #include "rovercosim/logger/mcap_writer.hpp"
+#include "rovercosim/logger/scene.hpp"
 #include "rovercosim/logger/summary.hpp"
 
 namespace rovercosim::logger {
@@ -24,6 +27,9 @@ inline constexpr std::string_view kTopicWheelKinematics = messages::TopicTraits<
 inline constexpr std::string_view kTopicWheelContacts = messages::TopicTraits<messages::WheelContacts>::name;
 inline constexpr std::string_view kTopicSensorReadings = messages::TopicTraits<messages::SensorReadings>::name;
 inline constexpr std::string_view kTopicActuatorCommands = messages::TopicTraits<messages::ActuatorCommands>::name;
+/// The 3D scene (foxglove.SceneUpdate) and its frames (foxglove.FrameTransforms), scene.hpp.
+inline constexpr std::string_view kTopicScene = "rovercosim/scene";
+inline constexpr std::string_view kTopicTransforms = "rovercosim/tf";
 
 /// What a recording says about its run (message RunHeader of idl/telemetry.proto).
 struct RunHeaderInfo {
@@ -41,13 +47,36 @@ struct RunHeaderInfo {
 /// Version string of this build of rovercosim (the project version).
 std::string softwareVersion();
 
+/// A channel of a recording or a live view: topic and protobuf schema.
+struct TelemetryChannel {
+  std::string topic;
+  ProtobufSchema schema;
+};
+
+/// The channels of a run's telemetry, in this order: run header, the four step topics (kinematics,
+/// contacts, sensors, commands), and with `scene` the scene and its transforms.
+std::vector<TelemetryChannel> telemetryChannels(bool scene);
+
+/// The run header serialized (rovercosim.telemetry.RunHeader); a zero start time or an empty
+/// version are filled in (now, this build).
+std::string encodeRunHeader(const RunHeaderInfo& header);
+
+/// One step's four samples serialized as a recording stores them, into `out` (kinematics,
+/// contacts, sensors, commands); the strings are reused (no allocation once warmed up).
+void encodeStep(const StepRecord& record, std::array<std::string, 4>& out);
+
+/// Steps between two scene frames of a recording: 20 frames per simulated second (at least 1).
+std::uint64_t sceneEverySteps(double dt_s);
+
 /// Writes one run's telemetry.mcap: schemas (FileDescriptorSet) and channels at construction,
-/// the run header first, then four messages per step. Chunks are committed and fflush'ed at
+/// the run header first, then four messages per step, and with a scene geometry the 3D scene
+/// every sceneEverySteps(dt) steps (scene.hpp). Chunks are committed and fflush'ed at
 /// least every params.chunk_wall_time_s of wall time while steps arrive (crash loss bounded).
 class McapRecorder final : public StepSink {
  public:
   /// Creates `path`; throws std::runtime_error when it cannot be written.
-  McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params = {});
+  McapRecorder(const std::string& path, const RunHeaderInfo& header, McapWriterParams params = {},
+               std::optional<SceneGeometry> scene = std::nullopt);
   /// Records the four samples of one step.
   void onStep(const StepRecord& record) override;
   /// Commits the open chunk and writes the summary section and footer. Idempotent.
@@ -59,8 +88,11 @@ class McapRecorder final : public StepSink {
 
  private:
   McapWriter writer_;
-  std::uint16_t ch_kinematics_ = 0, ch_contacts_ = 0, ch_sensors_ = 0, ch_commands_ = 0;
-  std::string scratch_;  // serialized payload, reused
+  std::array<std::uint16_t, 4> ch_step_{};  // kinematics, contacts, sensors, commands
+  std::array<std::string, 4> payloads_;     // serialized samples, reused
+  std::optional<SceneBuilder> scene_;
+  std::uint16_t ch_scene_ = 0, ch_tf_ = 0;
+  std::uint64_t scene_every_ = 1;
 };
 
 /// A recording read back: header, the steps for which all four samples are present (in step

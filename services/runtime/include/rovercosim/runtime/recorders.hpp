@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rovercosim/logger/step_record.hpp"
+#include "rovercosim/logger/telemetry.hpp"
 #include "rovercosim/runtime/run_setup.hpp"
 
 namespace rovercosim::runtime {
@@ -17,6 +18,7 @@ struct RecorderOptions {
   bool csv = true;    ///< DIR/timeseries.csv
   bool mcap = true;   ///< DIR/telemetry.mcap
   bool plots = true;  ///< standard plots after the run (DIR/plots/*.png, *.svg; needs mcap)
+  bool scene = true;  ///< the 3D scene in the recording (foxglove.SceneUpdate, FrameTransforms)
   std::string vendors = "memory";  ///< recorded in the run header
   std::string mode = "monolithic"; ///< recorded in the run header
 };
@@ -27,6 +29,12 @@ inline constexpr const char* kTimeseriesFileName = "timeseries.csv";
 inline constexpr const char* kTelemetryFileName = "telemetry.mcap";
 /// Sub-directory of a run's output directory holding the standard plots.
 inline constexpr const char* kPlotsDirName = "plots";
+
+/// The rover and ground of a run as its 3D scene draws them (logger/scene.hpp).
+logger::SceneGeometry sceneGeometryOf(const RunSetup& setup);
+
+/// What a recording's run header says of a run.
+logger::RunHeaderInfo runHeaderOf(const RunSetup& setup, const std::string& vendors, const std::string& mode);
 
 /// The sinks the logger feeds for a run writing into `out_dir`.
 std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& setup, const std::string& out_dir,

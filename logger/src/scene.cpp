@@ -1,0 +1,200 @@
+#include "rovercosim/logger/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "foxglove/FrameTransforms.pb.h"
+#include "foxglove/SceneUpdate.pb.h"
+#include "rovercosim/logger/mcap_protobuf.hpp"
+
+namespace rovercosim::logger {
+namespace {
+
+using Vec = std::array<double, 3>;
+/// Unit quaternion w x y z.
+using Quat = std::array<double, 4>;
+
+Quat multiply(const Quat& a, const Quat& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+Quat aboutAxis(int axis, double angle_rad) {
+  Quat q{std::cos(0.5 * angle_rad), 0.0, 0.0, 0.0};
+  q[1 + axis] = std::sin(0.5 * angle_rad);
+  return q;
+}
+
+Vec rotate(const Quat& q, const Vec& v) {
+  const Quat p = multiply(multiply(q, {0.0, v[0], v[1], v[2]}), {q[0], -q[1], -q[2], -q[3]});
+  return {p[1], p[2], p[3]};
+}
+
+void setTime(google::protobuf::Timestamp* t, double time_s) {
+  const double s = std::max(0.0, time_s);
+  const auto whole = static_cast<std::int64_t>(std::floor(s));
+  t->set_seconds(whole);
+  t->set_nanos(static_cast<std::int32_t>(std::min(999999999.0, std::round((s - static_cast<double>(whole)) * 1e9))));
+}
+
+void setPose(foxglove::Pose* pose, const Vec& p, const Quat& q) {
+  pose->mutable_position()->set_x(p[0]);
+  pose->mutable_position()->set_y(p[1]);
+  pose->mutable_position()->set_z(p[2]);
+  pose->mutable_orientation()->set_w(q[0]);
+  pose->mutable_orientation()->set_x(q[1]);
+  pose->mutable_orientation()->set_y(q[2]);
+  pose->mutable_orientation()->set_z(q[3]);
+}
+
+void setColor(foxglove::Color* c, double r, double g, double b, double a = 1.0) {
+  c->set_r(r);
+  c->set_g(g);
+  c->set_b(b);
+  c->set_a(a);
+}
+
+/// Blue (unloaded) through green (nominal) to red (twice nominal and more).
+void forceColor(foxglove::Color* c, double force_N, double nominal_N) {
+  const double u = std::clamp(force_N / (2.0 * nominal_N), 0.0, 1.0);
+  setColor(c, std::clamp(2.0 * u - 1.0, 0.0, 1.0), 1.0 - std::abs(2.0 * u - 1.0), std::clamp(1.0 - 2.0 * u, 0.0, 1.0));
+}
+
+void setPoint(foxglove::Point3* p, const Vec& v) {
+  p->set_x(v[0]);
+  p->set_y(v[1]);
+  p->set_z(v[2]);
+}
+
+foxglove::SceneEntity* entity(foxglove::SceneUpdate& u, const char* id, const char* frame, double time_s) {
+  foxglove::SceneEntity* e = u.add_entities();
+  setTime(e->mutable_timestamp(), time_s);
+  e->set_frame_id(frame);
+  e->set_id(id);
+  return e;
+}
+
+Quat bodyOrientation(const StepRecord& r) {
+  const auto& q = r.sensors.body_orientation_wxyz;
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  return n > 0.0 ? Quat{q[0] / n, q[1] / n, q[2] / n, q[3] / n} : Quat{1.0, 0.0, 0.0, 0.0};
+}
+
+/// Wheels of each bogie (starboard, port, rear) in wheel order FL FR ML MR RL RR.
+constexpr int kBogieWheels[kBogieCount][2] = {{1, 3}, {0, 2}, {4, 5}};
+
+}  // namespace
+
+std::string SceneBuilder::frameTransforms(const StepRecord& r) const {
+  foxglove::FrameTransforms m;
+  const auto add = [&](const char* parent, const char* child, const Vec& p, const Quat& q) {
+    foxglove::FrameTransform* t = m.add_transforms();
+    setTime(t->mutable_timestamp(), r.kinematics.time_s);
+    t->set_parent_frame_id(parent);
+    t->set_child_frame_id(child);
+    t->mutable_translation()->set_x(p[0]);
+    t->mutable_translation()->set_y(p[1]);
+    t->mutable_translation()->set_z(p[2]);
+    t->mutable_rotation()->set_w(q[0]);
+    t->mutable_rotation()->set_x(q[1]);
+    t->mutable_rotation()->set_y(q[2]);
+    t->mutable_rotation()->set_z(q[3]);
+  };
+  // x uphill: the ground frame is the world turned by -slope about y (x tilts up towards z).
+  add(kSceneWorldFrame, kSceneGroundFrame, {0.0, 0.0, 0.0}, aboutAxis(1, -g_.slope_rad));
+  const auto& p = r.sensors.body_position_m;
+  add(kSceneGroundFrame, kSceneBodyFrame, {p[0], p[1], p[2]}, bodyOrientation(r));
+  return m.SerializeAsString();
+}
+
+std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
+  foxglove::SceneUpdate u;
+  const double t = r.kinematics.time_s;
+  const Quat identity{1.0, 0.0, 0.0, 0.0};
+  foxglove::SceneEntity* body = entity(u, "body", kSceneBodyFrame, t);
+  body->set_frame_locked(true);
+  foxglove::CubePrimitive* box = body->add_cubes();
+  setPose(box->mutable_pose(), {0.0, 0.0, 0.0}, identity);
+  box->mutable_size()->set_x(g_.body_size_m[0]);
+  box->mutable_size()->set_y(g_.body_size_m[1]);
+  box->mutable_size()->set_z(g_.body_size_m[2]);
+  setColor(box->mutable_color(), 0.75, 0.75, 0.78, 0.9);
+
+  // Wheels, bogie links and normal forces in the ground frame, where the wheels' state is given.
+  foxglove::SceneEntity* wheels = entity(u, "wheels", kSceneGroundFrame, t);
+  foxglove::SceneEntity* forces = entity(u, "normal_forces", kSceneGroundFrame, t);
+  std::array<Vec, kWheelCount> centre{};
+  for (int i = 0; i < kWheelCount; ++i) {
+    const double fz = r.contacts.force_normal_N[i], sink = r.contacts.sinkage_m[i];
+    centre[i] = {r.kinematics.position_x_m[i], r.kinematics.position_y_m[i], g_.wheel_radius_m - sink};
+    foxglove::CylinderPrimitive* c = wheels->add_cylinders();
+    // A cylinder's axis is its z: turn it onto the axle (y), then by the wheel's heading.
+    setPose(c->mutable_pose(), centre[i], multiply(aboutAxis(2, r.kinematics.heading_rad[i]), aboutAxis(0, M_PI / 2)));
+    c->mutable_size()->set_x(2.0 * g_.wheel_radius_m);
+    c->mutable_size()->set_y(2.0 * g_.wheel_radius_m);
+    c->mutable_size()->set_z(g_.wheel_width_m);
+    c->set_top_scale(1.0);
+    c->set_bottom_scale(1.0);
+    forceColor(c->mutable_color(), fz, g_.nominal_normal_force_N);
+    foxglove::ArrowPrimitive* a = forces->add_arrows();
+    const double length = std::max(0.0, fz) * g_.force_scale_m_per_N;
+    // An arrow points along its x: turn x up onto the ground normal; from the contact point.
+    setPose(a->mutable_pose(), {centre[i][0], centre[i][1], -sink}, aboutAxis(1, -M_PI / 2));
+    a->set_shaft_length(0.8 * length);
+    a->set_head_length(0.2 * length);
+    a->set_shaft_diameter(0.02);
+    a->set_head_diameter(0.05);
+    forceColor(a->mutable_color(), fz, g_.nominal_normal_force_N);
+    // A rut point every centimetre of travel (a wheel spinning in place adds none).
+    auto& rut = ruts_[static_cast<std::size_t>(i)];
+    const Vec here{centre[i][0], centre[i][1], -sink + 0.002};
+    if (rut.empty() || std::hypot(here[0] - rut.back()[0], here[1] - rut.back()[1]) >= 0.01) {
+      if (rut.size() >= kMaxRutPoints) rut.erase(rut.begin());
+      rut.push_back(here);
+    }
+  }
+  foxglove::SceneEntity* bogies = entity(u, "bogies", kSceneGroundFrame, t);
+  foxglove::LinePrimitive* links = bogies->add_lines();
+  links->set_type(foxglove::LinePrimitive::LINE_LIST);
+  setPose(links->mutable_pose(), {0.0, 0.0, 0.0}, identity);
+  links->set_thickness(0.04);
+  setColor(links->mutable_color(), 0.35, 0.35, 0.4);
+  const Quat q = bodyOrientation(r);
+  const Vec body_p{r.sensors.body_position_m[0], r.sensors.body_position_m[1], r.sensors.body_position_m[2]};
+  for (int b = 0; b < kBogieCount; ++b) {
+    const Vec rel = rotate(q, g_.bogie_pivot_m[static_cast<std::size_t>(b)]);
+    const Vec pivot{body_p[0] + rel[0], body_p[1] + rel[1], body_p[2] + rel[2]};
+    for (int w : kBogieWheels[b]) {
+      setPoint(links->add_points(), pivot);
+      setPoint(links->add_points(), centre[static_cast<std::size_t>(w)]);
+    }
+  }
+  foxglove::SceneEntity* ground = entity(u, "soil", kSceneGroundFrame, t);
+  foxglove::CubePrimitive* patch = ground->add_cubes();
+  // A 6 m x 3 m patch of the slope under the rover, its top at the undisturbed surface.
+  setPose(patch->mutable_pose(), {std::round(body_p[0]), 0.0, -0.025}, identity);
+  patch->mutable_size()->set_x(6.0);
+  patch->mutable_size()->set_y(3.0);
+  patch->mutable_size()->set_z(0.05);
+  setColor(patch->mutable_color(), 0.76, 0.64, 0.45, 0.85);
+  for (const auto& rut : ruts_) {
+    foxglove::LinePrimitive* line = ground->add_lines();
+    line->set_type(foxglove::LinePrimitive::LINE_STRIP);
+    setPose(line->mutable_pose(), {0.0, 0.0, 0.0}, identity);
+    line->set_thickness(0.12);
+    setColor(line->mutable_color(), 0.45, 0.33, 0.2);
+    for (const Vec& p : rut) setPoint(line->add_points(), p);
+  }
+  return u.SerializeAsString();
+}
+
+ProtobufSchema sceneUpdateSchema() {
+  return {foxglove::SceneUpdate::descriptor()->full_name(), buildFileDescriptorSet(*foxglove::SceneUpdate::descriptor())};
+}
+
+ProtobufSchema frameTransformsSchema() {
+  return {foxglove::FrameTransforms::descriptor()->full_name(),
+          buildFileDescriptorSet(*foxglove::FrameTransforms::descriptor())};
+}
+
+}  // namespace rovercosim::logger
