@@ -30,6 +30,7 @@ packages=(
   nlohmann-json3-dev                 # JSON reading/writing at the edges (CLI, summaries)
   libprotobuf-dev protobuf-compiler  # scenario schema, telemetry messages
   libnlopt-cxx-dev                   # constrained optimisation of the load distribution
+  libwebsocketpp-dev libasio-dev     # Foxglove WebSocket live view (run --live)
   libfastrtps-dev fastddsgen fastdds-tools  # Fast DDS 2.9 backend, IDL generator, discovery server
   cyclonedds-dev cyclonedds-tools    # Cyclone DDS 0.10 backend, idlc generator
   gnuplot-nox                        # plots (PNG, SVG)

@@ -85,6 +85,12 @@ void registerNode(CLI::App& app, Action& action) {
   cmd->add_flag("--quiet", n.quiet, "nodes: on stderr only waiting notes (every 5 s) and abnormal ends");
   cmd->add_option("--delay-ms", o->delay_ms, "controller: answer each step this late (tests a slow controller)")
       ->capture_default_str();
+  cmd->add_option("--live", n.live,
+                  "logger: Foxglove live view, a WebSocket server at HOST:PORT or PORT (e.g. 127.0.0.1:8765; port 0: any "
+                  "free one, said on stderr)");
+  cmd->add_option("--live-rate", n.live_rate_hz, "logger: live frames per second at most")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
   cmd->add_flag("--progress", n.progress,
                 "logger: the run's status line on stderr, redrawn in place (terminals only; steps, time, ETA, eta, slip)");
   cmd->add_option("--heartbeat-timeout", c.heartbeat_timeout_s, "coordinator: a node silent this long aborts the run (s)")

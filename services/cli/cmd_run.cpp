@@ -144,6 +144,9 @@ int runScenario(RunCliOptions o) {
   recording.csv = o.launch.csv;
   runtime::RunOptions options;
   options.sinks = runtime::makeRecorders(setup, o.launch.out_dir, recording);
+  if (!o.launch.live.empty()) {
+    options.sinks.push_back(distributed::startLiveView(o.launch.live, o.launch.live_rate_hz, setup, "memory", "monolithic"));
+  }
   options.sinks.push_back(std::make_unique<runtime::ProgressSink>("run " + setup.scenario_name, setup.total_steps,
                                                                   setup.summary.dt_s, setup.summary.wheel_radius_m));
   options.realtime = o.launch.realtime;
@@ -236,6 +239,15 @@ void registerRun(CLI::App& app, Action& action) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--realtime", l.realtime, "Pace steps to the wall clock (hardware in the loop)");
   cmd->add_flag("--csv,!--no-csv", l.csv, "Write the per-step CSV time series (default on)");
+  cmd->add_option("--live", l.live,
+                  "Foxglove live view: a WebSocket server (foxglove.websocket.v1) at HOST:PORT or PORT, default "
+                  "127.0.0.1:8765; port 0: any free one, said on stderr. Open it in Foxglove or Lichtblick "
+                  "(docs/telemetry.md)")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:8765");
+  cmd->add_option("--live-rate", l.live_rate_hz, "Live view: frames per second at most (wall clock)")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
   cmd->add_option("--domain", l.domain_id, "Distributed: DDS domain id (0: pick a free one in [1, 40]; ids above 101 put DDS ports in the kernel's ephemeral range)")
       ->capture_default_str();
   cmd->add_option("--controller-delay-ms", o->controller_delay_ms,

@@ -3,5 +3,5 @@
 find_package(nlohmann_json 3 REQUIRED)
 rovercosim_library(distributed
   SOURCES src/reports.cpp src/heartbeat.cpp src/fault.cpp src/node_process.cpp src/coordinator.cpp src/launcher.cpp
-  PUBLIC rovercosim::runtime rovercosim::transport rovercosim::messages
+  PUBLIC rovercosim::runtime rovercosim::live rovercosim::transport rovercosim::messages
   PRIVATE nlohmann_json::nlohmann_json)

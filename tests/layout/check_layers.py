@@ -28,7 +28,8 @@ LAYERS = [
     ("logger", "logger", 2, ["terrain", "plant", "controller"], "MCAP writer/reader, telemetry recorder, per-step columns (CSV), summaries, gnuplot plots"),
     ("transport", "services/transport", 2, ["terrain", "plant", "controller"], "Transport interface, QoS, backends memory/, fastdds/, cyclonedds/"),
     ("runtime", "services/runtime", 3, [], "StepNode and the four nodes, scenario loading, monolithic runner, recorders, run report, process spawning"),
-    ("distributed", "services/distributed", 4, [], "node process, coordinator, launcher, heartbeats, faults"),
+    ("live", "services/live", 3, ["terrain", "plant", "controller", "transport"], "Foxglove WebSocket live view (foxglove.websocket.v1 on websocketpp)"),
+    ("distributed", "services/distributed", 4, [], "node process, coordinator, launcher, heartbeats, faults, live view start"),
     ("study", "services/study", 4, [], "reproduce (sections from a run table, paper.json) and sweep"),
     ("cli", "services/cli", 5, [], "the rovercosim executable, one file per sub-command"),
     # What services/ holds outside its sub-libraries is the runtime layer (docs/product.md: "the co-simulation runtime").

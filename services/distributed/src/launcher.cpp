@@ -102,6 +102,7 @@ std::vector<std::string> childArguments(const LaunchOptions& o, const std::strin
     // The run's status line comes from the logger, which sees every step (terminals only).
     a.insert(a.end(), {"--out", o.out_dir, "--progress"});
     if (!o.csv) a.push_back("--no-csv");
+    if (!o.live.empty()) a.insert(a.end(), {"--live", o.live, "--live-rate", std::to_string(o.live_rate_hz)});
   }
   if (role == Role::kPlant && o.realtime) a.push_back("--realtime");
   if (role == Role::kController && o.controller_delay.count() > 0) {

@@ -389,6 +389,7 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
     rec.vendors = p.transport->vendor();
     rec.mode = "distributed";
     for (auto& sink : runtime::makeRecorders(setup, o.out_dir, rec)) node_options.sinks.push_back(std::move(sink));
+    if (!o.live.empty()) node_options.sinks.push_back(startLiveView(o.live, o.live_rate_hz, setup, rec.vendors, rec.mode));
     if (o.progress) {
       node_options.sinks.push_back(std::make_unique<runtime::ProgressSink>(
           "run " + setup.scenario_name, setup.total_steps, setup.summary.dt_s, setup.summary.wheel_radius_m));
@@ -469,6 +470,18 @@ int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultPar
 }
 
 }  // namespace
+
+std::unique_ptr<live::LiveServer> startLiveView(const std::string& address, double rate_hz, const runtime::RunSetup& setup,
+                                                const std::string& vendors, const std::string& mode,
+                                                const std::string& option) {
+  live::LiveOptions o = live::parseLiveAddress(address, option);
+  o.rate_hz = rate_hz;
+  auto server = std::make_unique<live::LiveServer>(o, runtime::runHeaderOf(setup, vendors, mode),
+                                                   runtime::sceneGeometryOf(setup));
+  std::cerr << "live: Foxglove WebSocket server on ws://" << o.host << ":" << server->port()
+            << " (Foxglove or Lichtblick: Open connection, Foxglove WebSocket; up to " << rate_hz << " frames/s)\n";
+  return server;
+}
 
 int runNodeProcess(const NodeProcessOptions& o) {
   if (o.role == Role::kCoordinator) throw std::invalid_argument("role = \"coordinator\": use runCoordinator");

@@ -15,6 +15,8 @@ struct LaunchOptions {
   std::string out_dir = "out";
   bool realtime = false;
   bool csv = true;
+  std::string live;              ///< Foxglove live view at HOST:PORT, served by the logger ("": none)
+  double live_rate_hz = 30.0;
   int domain_id = 0;             ///< 0: pick a free one in [1, 40] (transport::DomainLock)
   std::chrono::milliseconds controller_delay{0};  ///< passed to the controller (tests)
   bool external_controller = false;  ///< controller.mode "external": no controller child, another process plays it

@@ -4,9 +4,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <string>
 
+#include "rovercosim/live/live_server.hpp"
 #include "rovercosim/messages/topics.hpp"
+#include "rovercosim/runtime/run_setup.hpp"
 
 namespace rovercosim::distributed {
 
@@ -18,6 +21,8 @@ struct NodeProcessOptions {
   std::string out_dir = "out";           ///< logger: where recordings and summary.json go
   bool csv = true;                       ///< logger: write DIR/timeseries.csv
   bool realtime = false;                 ///< plant: pace steps to the wall clock
+  std::string live;                      ///< logger: Foxglove live view at HOST:PORT ("": none)
+  double live_rate_hz = 30.0;            ///< logger: live frames per second at most
   bool progress = false;                 ///< logger: the run's status line on stderr (terminals only)
   bool quiet = false;                    ///< stderr: waiting notes and abnormal ends only (the launcher's nodes)
   std::chrono::milliseconds answer_delay{0};  ///< controller: deliberate delay per answer (tests)
@@ -29,6 +34,13 @@ struct NodeProcessOptions {
   double rejoin_after_s = 30.0;
   int max_rejoins = 3;
 };
+
+/// The live view of a run (`--live`): a Foxglove WebSocket server fed by the logger, its address
+/// said on stderr. Throws std::invalid_argument naming `option` for a bad address,
+/// std::runtime_error when it cannot listen.
+std::unique_ptr<live::LiveServer> startLiveView(const std::string& address, double rate_hz, const runtime::RunSetup& setup,
+                                                const std::string& vendors, const std::string& mode,
+                                                const std::string& option = "--live");
 
 /// Runs one node until the run ends. Exit code: 0 when the run completed, 1 otherwise.
 int runNodeProcess(const NodeProcessOptions& options);
