@@ -119,7 +119,7 @@ template <class Topic> void expectIdlMatches(const std::map<std::string, std::ve
 
 TEST(Schema, IdlDeclaresExactlyTheFieldLists) {
   const auto idl = parseIdl(ROVERCOSIM_IDL_FILE);
-  EXPECT_EQ(idl.size(), 8u);
+  EXPECT_EQ(idl.size(), 9u);
 #define CHECK_IDL(Type) expectIdlMatches<Type>(idl);
   ROVERCOSIM_FOR_EACH_TOPIC(CHECK_IDL)
 #undef CHECK_IDL

@@ -7,6 +7,7 @@ std::string qosDescription(QosClass qos) {
     case QosClass::kConfiguration: return "reliable, transient-local (durable), keep-last 1";
     case QosClass::kStepData: return "reliable, volatile, keep-all";
     case QosClass::kStatus: return "reliable, volatile, keep-last 32";
+    case QosClass::kObserver: return "best-effort, volatile, keep-last 1";
   }
   return "unknown";
 }

@@ -145,7 +145,17 @@ template <class T> void roundTrip(Pair& pair, Randomizer& random, std::uint64_t 
     const T sent = randomSample<T>(random, run_id);
     writer->write(sent);
     T got;
-    ASSERT_TRUE(receive(*reader, run_id, got));
+    if constexpr (TopicTraits<T>::qos == QosClass::kObserver) {
+      // Best effort: a datagram may be lost; the same sample again until one arrives.
+      bool received = false;
+      for (int attempt = 0; attempt < 100 && !received; ++attempt) {
+        received = receive(*reader, run_id, got, 100ms);
+        if (!received) writer->write(sent);
+      }
+      ASSERT_TRUE(received);
+    } else {
+      ASSERT_TRUE(receive(*reader, run_id, got));
+    }
     expectSame(sent, got);
   }
 }
@@ -295,6 +305,27 @@ TEST(MemoryTransport, StatusKeepsLast32AndFifoPerReader) {
     EXPECT_EQ(status.sequence, k);
   }
   EXPECT_FALSE(reader->take(status));
+}
+
+TEST(MemoryTransport, ObserverKeepsLast1) {
+  auto bus = std::make_shared<MemoryBus>();
+  MemoryTransport a(bus);
+  MemoryTransport b(bus);
+  auto writer = a.writer<messages::RunProgress>();
+  auto reader = b.reader<messages::RunProgress>();
+  messages::RunProgress progress;
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    progress.step = k;
+    writer->write(progress);
+  }
+  ASSERT_TRUE(reader->take(progress));
+  EXPECT_EQ(progress.step, 4u);
+  EXPECT_FALSE(reader->take(progress));
+}
+
+TEST(Qos, ObserverClassIsBestEffortKeepLast1) {
+  EXPECT_EQ(messages::TopicTraits<messages::RunProgress>::qos, QosClass::kObserver);
+  EXPECT_EQ(rovercosim::transport::qosDescription(QosClass::kObserver), "best-effort, volatile, keep-last 1");
 }
 
 TEST(DdsOptions, EnvironmentParsing) {

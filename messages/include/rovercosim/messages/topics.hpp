@@ -141,6 +141,21 @@ struct RunResult {
   std::string summary_json;
 };
 
+/// Progress of a run for observers (`rovercosim monitor`), published by the logger at most ~5 Hz
+/// of wall time and once more when the recording ends. Best effort (QosClass::kObserver): the
+/// run never waits for an observer; a lost sample is replaced by the next one.
+struct RunProgress {
+  std::uint64_t run_id = 0;
+  std::uint64_t step = 0;         ///< last step recorded
+  std::uint64_t total_steps = 0;
+  double time_s = 0.0;            ///< simulation time of that step [s]
+  std::uint64_t samples = 0;      ///< steps the means below are over (0: none since the last sample)
+  double nfd_N = 0.0;             ///< eta (population form) of the mean wheel normal forces [N]
+  double rover_slip = 0.0;        ///< 1 - v_body / (r * mean commanded wheel speed)
+  double mean_slip = 0.0;         ///< mean of the six wheel slips
+  double steps_per_s = 0.0;       ///< steps recorded per second of wall time since the last sample
+};
+
 // ---- field lists ------------------------------------------------------------------------------
 // One list per topic, in declaration order (the order of idl/rovercosim.idl and the field
 // numbers 1, 2, ... of idl/telemetry.proto). Each list calls, per field:
@@ -166,11 +181,13 @@ struct RunResult {
   V(run_id) V(step) A(wheel_speed_rad_s) A(bogie_torque_Nm) V(payload_position_m)
 #define ROVERCOSIM_FIELDS_RunResult(V, A, S, E) \
   V(run_id) E(status) V(steps) S(failed_node) S(reason) S(summary_json)
+#define ROVERCOSIM_FIELDS_RunProgress(V, A, S, E) \
+  V(run_id) V(step) V(total_steps) V(time_s) V(samples) V(nfd_N) V(rover_slip) V(mean_slip) V(steps_per_s)
 
 /// Calls X(Type) for every topic type.
 #define ROVERCOSIM_FOR_EACH_TOPIC(X) \
   X(RunConfig) X(RunControl) X(NodeStatus) X(WheelKinematics) X(WheelContacts) \
-  X(SensorReadings) X(ActuatorCommands) X(RunResult)
+  X(SensorReadings) X(ActuatorCommands) X(RunResult) X(RunProgress)
 /// Calls X(Type) for the four step topics (one sample per step, recorded by the logger).
 #define ROVERCOSIM_FOR_EACH_STEP_TOPIC(X) X(WheelKinematics) X(WheelContacts) X(SensorReadings) X(ActuatorCommands)
 
@@ -197,6 +214,7 @@ enum class QosClass {
   kConfiguration,  ///< reliable, transient-local (durable), keep-last 1
   kStepData,       ///< reliable, volatile, keep-all: the logger must not lose a sample
   kStatus,         ///< reliable, volatile, keep-last 32 (heartbeats)
+  kObserver,       ///< best-effort, volatile, keep-last 1: a slow or absent reader never slows a writer
 };
 
 /// Compile-time description of a topic: its type name, topic name and QoS class.
@@ -215,6 +233,7 @@ ROVERCOSIM_TOPIC_(WheelContacts, "rovercosim/wheel_contacts", kStepData)
 ROVERCOSIM_TOPIC_(SensorReadings, "rovercosim/sensor_readings", kStepData)
 ROVERCOSIM_TOPIC_(ActuatorCommands, "rovercosim/actuator_commands", kStepData)
 ROVERCOSIM_TOPIC_(RunResult, "rovercosim/run_result", kConfiguration)
+ROVERCOSIM_TOPIC_(RunProgress, "rovercosim/run_progress", kObserver)
 #undef ROVERCOSIM_TOPIC_
 
 /// The roles in Role order, and their names ("coordinator", "plant", ...).

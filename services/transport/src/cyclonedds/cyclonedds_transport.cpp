@@ -115,6 +115,11 @@ Qos makeQos(QosClass qos_class) {
       dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 32);
       break;
+    case QosClass::kObserver:  // a write never waits for a reader: no acknowledgements at all
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+      break;
   }
   return qos;
 }

@@ -89,6 +89,12 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
       qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
       qos.history().depth = 32;
       break;
+    case QosClass::kObserver:  // a write never waits for a reader: no acknowledgements at all
+      qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      break;
   }
 }
 

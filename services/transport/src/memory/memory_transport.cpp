@@ -17,6 +17,7 @@ template <class T> constexpr std::size_t readerDepth() {
     case QosClass::kConfiguration: return 1;
     case QosClass::kStepData: return 0;
     case QosClass::kStatus: return 32;
+    case QosClass::kObserver: return 1;
   }
   return 0;
 }
