@@ -240,6 +240,30 @@ TEST_P(TransportPairTest, WaitForDataTimesOutWithoutSpinning) {
   EXPECT_FALSE(reader->waitForData(0ns));
 }
 
+// An observer's best-effort heartbeat reader matches the nodes' reliable status writers and hears
+// them (a best-effort reader is compatible with a reliable writer, on either vendor).
+TEST_P(TransportPairTest, BestEffortStatusReaderHearsReliableStatusWriter) {
+  const DdsOptions observer{.loopback_only = true, .best_effort_status_readers = true};
+  auto bus = std::make_shared<MemoryBus>();
+  const int domain = testDomainId();
+  auto writer_side = makeTransport(GetParam().writer, domain, bus, DdsOptions{.loopback_only = true});
+  auto reader_side = makeTransport(GetParam().reader, domain, bus, observer);
+  auto writer = writer_side->writer<messages::NodeStatus>();
+  auto reader = reader_side->reader<messages::NodeStatus>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  messages::NodeStatus status;
+  status.run_id = testRunId();
+  messages::NodeStatus got;
+  bool received = false;
+  for (int attempt = 0; attempt < 50 && !received; ++attempt) {
+    status.sequence = static_cast<std::uint64_t>(attempt);
+    writer->write(status);
+    received = receive(*reader, status.run_id, got, 100ms);
+  }
+  ASSERT_TRUE(received);
+  EXPECT_EQ(got.run_id, status.run_id);
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
                          ::testing::Values(VendorPair{"memory", "memory"}, VendorPair{"fastdds", "fastdds"},
                                            VendorPair{"cyclonedds", "cyclonedds"},

@@ -172,8 +172,10 @@ struct CycloneDdsTransport::Impl {
   Entity participant;
   std::mutex mutex;  // guards topics
   std::map<std::string, Entity, std::less<>> topics;
+  bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
 
-  Impl(int domain, const DdsOptions& options) : domain_id(domain) {
+  Impl(int domain, const DdsOptions& options)
+      : domain_id(domain), best_effort_status_readers(options.best_effort_status_readers) {
     // A user's CYCLONEDDS_URI is applied as given (implicit domain in dds_create_participant).
     if (options.loopback_only || !userConfigGiven()) {
       DomainRegistry::instance().acquire(domain_id, options.loopback_only ? loopbackConfig() : repairOnlyConfig());
@@ -242,6 +244,9 @@ template <class T> class CycloneReader final : public Reader<T> {
   explicit CycloneReader(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     const std::string name(TopicTraits<T>::name);
     const Qos qos = makeQos(TopicTraits<T>::qos);
+    if (impl_->best_effort_status_readers && TopicTraits<T>::qos == QosClass::kStatus) {
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    }
     reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_reader(" + name + ")"));
     // Every sample we hold is unread: take() removes them.

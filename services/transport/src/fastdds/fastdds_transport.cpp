@@ -201,8 +201,10 @@ struct FastDdsTransport::Impl {
   dds::Subscriber* subscriber = nullptr;
   std::mutex mutex;  // guards topic creation
   std::map<std::string, dds::Topic*, std::less<>> topics;
+  bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
 
-  Impl(int domain, const DdsOptions& options) : domain_id(domain) {
+  Impl(int domain, const DdsOptions& options)
+      : domain_id(domain), best_effort_status_readers(options.best_effort_status_readers) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     participant = factory->create_participant(domain_id, participantQos(options));
     if (participant == nullptr) {
@@ -285,6 +287,9 @@ template <class T> class FastDdsReader final : public Reader<T> {
   explicit FastDdsReader(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
     applyQos(qos, TopicTraits<T>::qos);
+    if (impl_->best_effort_status_readers && TopicTraits<T>::qos == QosClass::kStatus) {
+      qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+    }
     reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos);
     if (reader_ == nullptr) {
       throw std::runtime_error("Fast DDS: cannot create reader on " + std::string(TopicTraits<T>::name));

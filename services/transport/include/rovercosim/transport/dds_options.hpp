@@ -17,6 +17,11 @@ struct DdsOptions {
   /// 127.0.0.1 only (false). bench_dds_roundtrip showed no consistent latency difference for the
   /// step topics on the 2-core machine (both 100-200 µs median); a knob for measuring.
   bool fastdds_shared_memory = true;
+  /// Observers (`rovercosim monitor`): readers of kStatus topics (heartbeats) ask for best-effort
+  /// delivery, which a reliable writer serves without ever waiting for, or resending to, them:
+  /// a stopped observer holds no acknowledgement a node's writer waits on. Readers of the other
+  /// classes keep their QoS.
+  bool best_effort_status_readers = false;
 };
 
 /// Options from the environment: ROVERCOSIM_DDS_LOOPBACK=1 (default when unset) or 0, and
