@@ -4,6 +4,10 @@
 find_program(ROVERCOSIM_NODE_JS node)
 add_executable(distributed_rogue_writer rogue_writer.cpp)
 target_link_libraries(distributed_rogue_writer PRIVATE rovercosim::transport rovercosim_warnings)
+add_executable(progress_publisher_test progress_publisher_test.cpp)
+target_include_directories(progress_publisher_test PRIVATE ${PROJECT_SOURCE_DIR}/services/distributed/src)
+target_link_libraries(progress_publisher_test PRIVATE rovercosim::distributed GTest::gtest_main rovercosim_warnings)
+gtest_discover_tests(progress_publisher_test TEST_PREFIX "distributed." PROPERTIES LABELS "monitor;unit")
 
 if(NOT ROVERCOSIM_NODE_JS)
   message(STATUS "tests/distributed: node (nodejs) not found, tests not registered")
@@ -37,3 +41,4 @@ rovercosim_distributed_test(rogue_samples ${_d}/rogue_test.sh ${_exe} ${_scen} $
   $<TARGET_FILE:distributed_rogue_writer> mixed 51)
 rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 52)
 rovercosim_distributed_test(rejoin ${_d}/rejoin_test.sh ${_exe} ${_scen} ${_work}/rejoin fastdds 92)
+

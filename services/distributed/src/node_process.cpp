@@ -14,6 +14,7 @@
 #include "fault.hpp"
 #include "heartbeat.hpp"
 #include "names.hpp"
+#include "progress.hpp"
 #include "rovercosim/distributed/reports.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_report.hpp"
@@ -383,6 +384,8 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
     auto acc = std::make_unique<logger::SummaryAccumulator>(setup.summary);
     summary = acc.get();
     node_options.sinks.push_back(std::move(acc));
+    // For observers (`rovercosim monitor`): best effort, never in the way of the recording.
+    node_options.sinks.push_back(std::make_unique<detail::ProgressPublisher>(*p.transport, setup));
     runtime::RecorderOptions rec;
     rec.csv = o.csv;
     rec.vendors = p.transport->vendor();
