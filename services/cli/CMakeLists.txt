@@ -10,6 +10,7 @@ add_executable(rovercosim
   cmd_sweep.cpp
   cmd_reproduce.cpp
   cmd_node.cpp
+  cmd_monitor.cpp
   cmd_telemetry.cpp
   cmd_replay.cpp
 )

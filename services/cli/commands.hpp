@@ -36,5 +36,6 @@ void registerReproduce(CLI::App& app, Action& action);
 void registerTelemetry(CLI::App& app, Action& action);
 void registerReplay(CLI::App& app, Action& action);
 void registerNode(CLI::App& app, Action& action);
+void registerMonitor(CLI::App& app, Action& action);
 
 }  // namespace rovercosim::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   registerTelemetry(app, action);
   registerReplay(app, action);
   registerNode(app, action);
+  registerMonitor(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

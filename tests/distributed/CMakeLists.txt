@@ -1,5 +1,5 @@
 # Multi-process tests of the distributed shell (label "distributed"). Every test has its own
-# DDS domain ids (41..52 and 92 here; the suite's fixed ids are 41..92, below 102 so their ports stay out of
+# DDS domain ids (41..52, 92 and 98..100 here; the suite's fixed ids are 41..92, below 102 so their ports stay out of
 # the kernel's ephemeral range; automatic picks, with lock files, are 1..40: transport/domain_id.hpp).
 find_program(ROVERCOSIM_NODE_JS node)
 add_executable(distributed_rogue_writer rogue_writer.cpp)
@@ -42,3 +42,16 @@ rovercosim_distributed_test(rogue_samples ${_d}/rogue_test.sh ${_exe} ${_scen} $
 rovercosim_distributed_test(realtime_slow_controller ${_d}/realtime_test.sh ${_exe} ${_scen} ${_work}/realtime cyclonedds 52)
 rovercosim_distributed_test(rejoin ${_d}/rejoin_test.sh ${_exe} ${_scen} ${_work}/rejoin fastdds 92)
 
+# `rovercosim monitor` (label "monitor" too): a run of each vendor watched to completion (a
+# Fast DDS monitor on the Cyclone DDS run), and a mixed run aborted by killing the terrain while
+# a second monitor watches domain 99, where no run is: the lock keeps monitor.complete.cyclonedds
+# (its run is on 99) from running at the same time.
+function(rovercosim_monitor_test name)
+  add_test(NAME distributed.monitor.${name} COMMAND bash ${_d}/monitor_test.sh ${_exe} ${_scen} ${_work}/monitor-${name} ${ARGN})
+  set_tests_properties(distributed.monitor.${name} PROPERTIES LABELS "monitor;distributed" TIMEOUT 120)
+endfunction()
+rovercosim_monitor_test(complete.fastdds complete fastdds fastdds 98)
+rovercosim_monitor_test(complete.cyclonedds complete cyclonedds fastdds 99)
+rovercosim_monitor_test(abort.mixed abort mixed cyclonedds 100 99)
+set_tests_properties(distributed.monitor.complete.cyclonedds distributed.monitor.abort.mixed
+  PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_99)
