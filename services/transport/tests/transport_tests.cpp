@@ -145,7 +145,17 @@ template <class T> void roundTrip(Pair& pair, Randomizer& random, std::uint64_t 
     const T sent = randomSample<T>(random, run_id);
     writer->write(sent);
     T got;
-    ASSERT_TRUE(receive(*reader, run_id, got));
+    if constexpr (TopicTraits<T>::qos == QosClass::kObserver) {
+      // Best effort: a datagram may be lost; the same sample again until one arrives.
+      bool received = false;
+      for (int attempt = 0; attempt < 100 && !received; ++attempt) {
+        received = receive(*reader, run_id, got, 100ms);
+        if (!received) writer->write(sent);
+      }
+      ASSERT_TRUE(received);
+    } else {
+      ASSERT_TRUE(receive(*reader, run_id, got));
+    }
     expectSame(sent, got);
   }
 }
@@ -230,6 +240,30 @@ TEST_P(TransportPairTest, WaitForDataTimesOutWithoutSpinning) {
   EXPECT_FALSE(reader->waitForData(0ns));
 }
 
+// An observer's best-effort heartbeat reader matches the nodes' reliable status writers and hears
+// them (a best-effort reader is compatible with a reliable writer, on either vendor).
+TEST_P(TransportPairTest, BestEffortStatusReaderHearsReliableStatusWriter) {
+  const DdsOptions observer{.loopback_only = true, .best_effort_status_readers = true};
+  auto bus = std::make_shared<MemoryBus>();
+  const int domain = testDomainId();
+  auto writer_side = makeTransport(GetParam().writer, domain, bus, DdsOptions{.loopback_only = true});
+  auto reader_side = makeTransport(GetParam().reader, domain, bus, observer);
+  auto writer = writer_side->writer<messages::NodeStatus>();
+  auto reader = reader_side->reader<messages::NodeStatus>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  messages::NodeStatus status;
+  status.run_id = testRunId();
+  messages::NodeStatus got;
+  bool received = false;
+  for (int attempt = 0; attempt < 50 && !received; ++attempt) {
+    status.sequence = static_cast<std::uint64_t>(attempt);
+    writer->write(status);
+    received = receive(*reader, status.run_id, got, 100ms);
+  }
+  ASSERT_TRUE(received);
+  EXPECT_EQ(got.run_id, status.run_id);
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
                          ::testing::Values(VendorPair{"memory", "memory"}, VendorPair{"fastdds", "fastdds"},
                                            VendorPair{"cyclonedds", "cyclonedds"},
@@ -295,6 +329,27 @@ TEST(MemoryTransport, StatusKeepsLast32AndFifoPerReader) {
     EXPECT_EQ(status.sequence, k);
   }
   EXPECT_FALSE(reader->take(status));
+}
+
+TEST(MemoryTransport, ObserverKeepsLast1) {
+  auto bus = std::make_shared<MemoryBus>();
+  MemoryTransport a(bus);
+  MemoryTransport b(bus);
+  auto writer = a.writer<messages::RunProgress>();
+  auto reader = b.reader<messages::RunProgress>();
+  messages::RunProgress progress;
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    progress.step = k;
+    writer->write(progress);
+  }
+  ASSERT_TRUE(reader->take(progress));
+  EXPECT_EQ(progress.step, 4u);
+  EXPECT_FALSE(reader->take(progress));
+}
+
+TEST(Qos, ObserverClassIsBestEffortKeepLast1) {
+  EXPECT_EQ(messages::TopicTraits<messages::RunProgress>::qos, QosClass::kObserver);
+  EXPECT_EQ(rovercosim::transport::qosDescription(QosClass::kObserver), "best-effort, volatile, keep-last 1");
 }
 
 TEST(DdsOptions, EnvironmentParsing) {
