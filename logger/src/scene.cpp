@@ -138,8 +138,10 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
     forceColor(c->mutable_color(), fz, g_.nominal_normal_force_N);
     foxglove::ArrowPrimitive* a = forces->add_arrows();
     const double length = std::max(0.0, fz) * g_.force_scale_m_per_N;
-    // An arrow points along its x: turn x up onto the ground normal; from the contact point.
-    setPose(a->mutable_pose(), {centre[i][0], centre[i][1], -sink}, aboutAxis(1, -M_PI / 2));
+    // An arrow points along its x: turn x up onto the ground normal. It stands on the wheel's
+    // top (the force acts at the contact, under the solid wheel, where a viewer cannot see it).
+    setPose(a->mutable_pose(), {centre[i][0], centre[i][1], centre[i][2] + g_.wheel_radius_m + 0.02},
+            aboutAxis(1, -M_PI / 2));
     a->set_shaft_length(0.8 * length);
     a->set_head_length(0.2 * length);
     a->set_shaft_diameter(0.02);
@@ -171,10 +173,10 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
   }
   foxglove::SceneEntity* ground = entity(u, "soil", kSceneGroundFrame, t);
   foxglove::CubePrimitive* patch = ground->add_cubes();
-  // A 6 m x 3 m patch of the slope under the rover, its top at the undisturbed surface.
+  // A 4 m x 2.4 m patch of the slope under the rover, its top at the undisturbed surface.
   setPose(patch->mutable_pose(), {std::round(body_p[0]), 0.0, -0.025}, identity);
-  patch->mutable_size()->set_x(6.0);
-  patch->mutable_size()->set_y(3.0);
+  patch->mutable_size()->set_x(4.0);
+  patch->mutable_size()->set_y(2.4);
   patch->mutable_size()->set_z(0.05);
   setColor(patch->mutable_color(), 0.76, 0.64, 0.45, 0.85);
   for (const auto& rut : ruts_) {

@@ -22,7 +22,11 @@ struct NodeCliOptions {
   std::string role;
   std::string scenario;
   int delay_ms = 0;
-  distributed::NodeProcessOptions node{.domain_id = -1};
+  distributed::NodeProcessOptions node = [] {
+    distributed::NodeProcessOptions n;
+    n.domain_id = -1;
+    return n;
+  }();
   distributed::CoordinatorOptions coordinator;
 };
 

@@ -424,6 +424,29 @@ int runCompare(const CompareCliOptions& o) {
   return equal ? kExitOk : kExitFailure;
 }
 
+/// `telemetry scene`'s options.
+struct SceneCliOptions {
+  std::string file;
+  double time_s = -1.0;  ///< negative: the last frame
+  std::string out = "scene.png";
+  std::vector<double> view{35.0, 25.0};
+};
+
+int runScene(const SceneCliOptions& o) {
+  if (!std::filesystem::is_regular_file(o.file)) throw UsageError("FILE: no such file: " + o.file);
+  if (o.view.size() != 2 || !(o.view[1] >= -90.0 && o.view[1] <= 90.0)) {
+    throw UsageError("--view AZIMUTH,ELEVATION: two numbers, ELEVATION in [-90, 90] deg");
+  }
+  try {
+    const auto r = logger::renderSceneFrame(o.file, o.time_s, o.out, o.view[0], o.view[1]);
+    std::fprintf(stderr, "telemetry scene: wrote %s, the frame at t = %.2f s (%zu line segments)\n", o.out.c_str(), r.time_s,
+                 r.segments);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 void registerTelemetry(CLI::App& app, Action& action) {
@@ -467,6 +490,14 @@ void registerTelemetry(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"png", "svg", "both"}))
       ->capture_default_str();
   plot->callback([=, &action] { action = [=] { return runPlot(*pfiles, *pout, *pformat); }; });
+
+  auto sc = std::make_shared<SceneCliOptions>();
+  auto* scene = cmd->add_subcommand("scene", "Draw the recorded 3D scene at one time into a PNG (wire frames, gnuplot)");
+  scene->add_option("FILE", sc->file, "MCAP recording")->required();
+  scene->add_option("--time", sc->time_s, "Simulation time of the frame (s; the nearest frame; default: the last)");
+  scene->add_option("--out", sc->out, "PNG file")->capture_default_str();
+  scene->add_option("--view", sc->view, "AZIMUTH,ELEVATION of the eye (deg)")->expected(2)->delimiter(',');
+  scene->callback([sc, &action] { action = [sc] { return runScene(*sc); }; });
 
   auto co = std::make_shared<CompareCliOptions>();
   auto* compare = cmd->add_subcommand("compare", "Max abs difference per signal; exit 1 past --tolerance");

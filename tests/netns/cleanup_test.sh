@@ -24,13 +24,29 @@ trap leftovers EXIT
 bash "$here/bed.sh" --exe "$exe" --scenario "$work/slope.json" --out "$work/term" --domain "$domain" \
   --dds cyclonedds --prefix "$prefix" --hold-s 30 >"$work/term.log" 2>&1 &
 bed=$!
-# Bounded: wait until every node runs inside its namespace.
+# Bounded: wait until every node runs inside its namespace. A node is counted once its process
+# is rovercosim itself: on its way there it is `ip netns exec`, then `env`, and while it execs
+# its command line can read empty, so a bare `pgrep -f` count goes 5, 4, 5 on a loaded machine
+# (CI once failed here with every node still starting).
+running_nodes() {
+  local pid n=0
+  for pid in $(pgrep -f -- "node --role [a-z]+ --domain $domain " || true); do
+    [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = rovercosim ] && n=$((n + 1))
+  done
+  echo "$n"
+}
+started=0
 for _ in $(seq 200); do
-  [ "$(pgrep -fc -- "node --role [a-z]+ --domain $domain " || true)" = 5 ] && break
+  [ "$(running_nodes)" = 5 ] && { started=1; break; }
   kill -0 "$bed" 2>/dev/null || { cat "$work/term.log"; fail "bed.sh ended before the nodes ran"; }
   sleep 0.05
 done
-[ "$(pgrep -fc -- "node --role [a-z]+ --domain $domain " || true)" = 5 ] || { kill "$bed"; fail "nodes did not start"; }
+if [ "$started" != 1 ]; then
+  pgrep -fa -- "node --role [a-z]+ --domain $domain " || true
+  kill "$bed"; wait "$bed" || true
+  cat "$work/term.log"; tail -n 5 "$work"/term/logs/*.log 2>/dev/null || true
+  fail "nodes did not start"
+fi
 [ -n "$(ip netns list | grep -F -- "$prefix-coordinator" || true)" ] || { kill "$bed"; fail "no coordinator namespace"; }
 t0=$(date +%s.%N)
 kill -TERM "$bed"

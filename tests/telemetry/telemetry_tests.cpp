@@ -456,3 +456,16 @@ TEST(TelemetrySummary, RecentStepsGlanceEqualsTheSummaryOfTheSameSteps) {
   EXPECT_GT(g.nfd_N, 0.0);
   EXPECT_EQ(recent.take().samples, 0u);
 }
+
+// `telemetry scene` draws a recorded scene frame (the nearest to --time) into a PNG.
+TEST(TelemetryScene, DrawsTheFrameNearestTheTimeIntoAPng) {
+  const fs::path png = tmpPath("scene.png");
+  const Result r = runCli("telemetry scene '" + kRunA.string() + "' --time 0.52 --out '" + png.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("the frame at t = 0.50 s"), std::string::npos) << r.out;  // frames every 0.05 s
+  const std::string bytes = readFile(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(runCli("telemetry scene '" + kRunA.string() + "' --view 10,95 --out '" + png.string() + "'").code, 2);
+  EXPECT_EQ(runCli("telemetry scene '" + (kWork / "missing.mcap").string() + "'").code, 2);
+}

@@ -47,6 +47,20 @@ class SceneBuilder {
   std::array<std::vector<std::array<double, 3>>, kWheelCount> ruts_;
 };
 
+/// What renderSceneFrame drew.
+struct RenderedScene {
+  double time_s = 0.0;        ///< simulation time of the frame drawn [s]
+  std::size_t segments = 0;   ///< line segments drawn
+};
+
+/// Draws the scene frame of a recording nearest to `time_s` (negative: the last) into a PNG with
+/// gnuplot: our own renderer of what a Foxglove 3D panel shows, every primitive (cubes, cylinders,
+/// arrows, lines) as wire frames in the world frame, seen from `azimuth_deg` about the vertical
+/// and `elevation_deg` above the horizon. Throws std::invalid_argument naming the file when it
+/// holds no scene, std::runtime_error when gnuplot fails.
+RenderedScene renderSceneFrame(const std::string& recording, double time_s, const std::string& png_path,
+                               double azimuth_deg = 35.0, double elevation_deg = 25.0);
+
 /// A channel schema as MCAP and the Foxglove WebSocket protocol carry it: the full message name
 /// and a serialized google.protobuf.FileDescriptorSet.
 struct ProtobufSchema {
