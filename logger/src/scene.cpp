@@ -37,14 +37,22 @@ void setTime(google::protobuf::Timestamp* t, double time_s) {
   t->set_nanos(static_cast<std::int32_t>(std::min(999999999.0, std::round((s - static_cast<double>(whole)) * 1e9))));
 }
 
+template <class Vector3> void setVector(Vector3* v, const Vec& p) {
+  v->set_x(p[0]);
+  v->set_y(p[1]);
+  v->set_z(p[2]);
+}
+
+void setQuat(foxglove::Quaternion* m, const Quat& q) {
+  m->set_w(q[0]);
+  m->set_x(q[1]);
+  m->set_y(q[2]);
+  m->set_z(q[3]);
+}
+
 void setPose(foxglove::Pose* pose, const Vec& p, const Quat& q) {
-  pose->mutable_position()->set_x(p[0]);
-  pose->mutable_position()->set_y(p[1]);
-  pose->mutable_position()->set_z(p[2]);
-  pose->mutable_orientation()->set_w(q[0]);
-  pose->mutable_orientation()->set_x(q[1]);
-  pose->mutable_orientation()->set_y(q[2]);
-  pose->mutable_orientation()->set_z(q[3]);
+  setVector(pose->mutable_position(), p);
+  setQuat(pose->mutable_orientation(), q);
 }
 
 void setColor(foxglove::Color* c, double r, double g, double b, double a = 1.0) {
@@ -60,11 +68,6 @@ void forceColor(foxglove::Color* c, double force_N, double nominal_N) {
   setColor(c, std::clamp(2.0 * u - 1.0, 0.0, 1.0), 1.0 - std::abs(2.0 * u - 1.0), std::clamp(1.0 - 2.0 * u, 0.0, 1.0));
 }
 
-void setPoint(foxglove::Point3* p, const Vec& v) {
-  p->set_x(v[0]);
-  p->set_y(v[1]);
-  p->set_z(v[2]);
-}
 
 foxglove::SceneEntity* entity(foxglove::SceneUpdate& u, const char* id, const char* frame, double time_s) {
   foxglove::SceneEntity* e = u.add_entities();
@@ -92,13 +95,8 @@ std::string SceneBuilder::frameTransforms(const StepRecord& r) const {
     setTime(t->mutable_timestamp(), r.kinematics.time_s);
     t->set_parent_frame_id(parent);
     t->set_child_frame_id(child);
-    t->mutable_translation()->set_x(p[0]);
-    t->mutable_translation()->set_y(p[1]);
-    t->mutable_translation()->set_z(p[2]);
-    t->mutable_rotation()->set_w(q[0]);
-    t->mutable_rotation()->set_x(q[1]);
-    t->mutable_rotation()->set_y(q[2]);
-    t->mutable_rotation()->set_z(q[3]);
+    setVector(t->mutable_translation(), p);
+    setQuat(t->mutable_rotation(), q);
   };
   // x uphill: the ground frame is the world turned by -slope about y (x tilts up towards z).
   add(kSceneWorldFrame, kSceneGroundFrame, {0.0, 0.0, 0.0}, aboutAxis(1, -g_.slope_rad));
@@ -167,8 +165,8 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
     const Vec rel = rotate(q, g_.bogie_pivot_m[static_cast<std::size_t>(b)]);
     const Vec pivot{body_p[0] + rel[0], body_p[1] + rel[1], body_p[2] + rel[2]};
     for (int w : kBogieWheels[b]) {
-      setPoint(links->add_points(), pivot);
-      setPoint(links->add_points(), centre[static_cast<std::size_t>(w)]);
+      setVector(links->add_points(), pivot);
+      setVector(links->add_points(), centre[static_cast<std::size_t>(w)]);
     }
   }
   foxglove::SceneEntity* ground = entity(u, "soil", kSceneGroundFrame, t);
@@ -185,7 +183,7 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
     setPose(line->mutable_pose(), {0.0, 0.0, 0.0}, identity);
     line->set_thickness(0.12);
     setColor(line->mutable_color(), 0.45, 0.33, 0.2);
-    for (const Vec& p : rut) setPoint(line->add_points(), p);
+    for (const Vec& p : rut) setVector(line->add_points(), p);
   }
   return u.SerializeAsString();
 }

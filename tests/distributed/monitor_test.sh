@@ -35,6 +35,14 @@ result_field() {
   ' "$1" "$2"
 }
 
+start_run() {  # start_run: the distributed run in the background, its pid in $launcher
+  set +e
+  run_dist "$scenario" "$out" "$dds" "$domain" &
+  launcher=$!
+  track "$launcher"
+  set -e
+}
+
 start_monitor() {  # start_monitor NAME DOMAIN [options]: MON_PID, output WORK/NAME.jsonl and .err
   local name="$1" d="$2"; shift 2
   "$ROVERCOSIM" monitor --domain "$d" --dds "$mdds" --json "$@" >"$WORK/$name.jsonl" 2>"$WORK/$name.err" &
@@ -50,11 +58,7 @@ if [ "$case_" = complete ]; then
   # acknowledges again must not slow or stop the run.
   start_monitor stopped "$domain" --timeout 60
   stopped=$MON_PID
-  set +e
-  run_dist "$scenario" "$out" "$dds" "$domain" &
-  launcher=$!
-  track "$launcher"
-  set -e
+  start_run
   for _ in $(seq 300); do
     grep -q '"event":"update"' "$WORK/stopped.jsonl" && break
     kill -0 "$launcher" 2>/dev/null || break
@@ -81,11 +85,7 @@ fi
 slope_work run 120
 start_monitor monitor "$domain" --timeout 60 --interval 0.2
 mon=$MON_PID
-set +e
-run_dist "$scenario" "$out" "$dds" "$domain" &
-launcher=$!
-track "$launcher"
-set -e
+start_run
 # The run is going once the monitor has shown some recorded steps.
 for _ in $(seq 300); do
   grep -q '"samples":[1-9]' "$WORK/monitor.jsonl" && break
