@@ -1,7 +1,8 @@
 // A Foxglove WebSocket viewer made of Foxglove's own client (@foxglove/ws-protocol): connects to
 // a live run, subscribes to every advertised channel, decodes each message with protobufjs from
 // the advertised schema, and prints one JSON line when the server closes: counts per topic and
-// what the decoded messages showed. Usage: node live_client.mjs ws://HOST:PORT [--stall]
+// what the decoded messages showed. The run header (sent once, on subscribing) is unsubscribed
+// from once it came; the other channels stay subscribed to the end. Usage: node live_client.mjs ws://HOST:PORT [--stall]
 // --stall: print "subscribed" once subscribed and keep the socket open (the test then SIGSTOPs us).
 import { createRequire } from "node:module";
 
@@ -17,6 +18,7 @@ const client = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPO
 const decoders = new Map();  // subscription id -> { topic, decode }
 const counts = {};
 const problems = [];
+const unsubscribed = new Set();
 const seen = { serverInfo: null, lastStep: -1, stepsIncreasing: true, entities: new Set(), transforms: new Set() };
 const timeout = setTimeout(() => finish("timeout: the server did not close within 120 s"), 120000);
 
@@ -42,6 +44,12 @@ client.on("message", ({ subscriptionId, data }) => {
     return problems.push(`${d.topic}: undecodable: ${e.message}`);
   }
   ++counts[d.topic];
+  // The run header comes once, on subscribing: take it and unsubscribe, so that every channel
+  // still subscribed is a streamed one.
+  if (d.topic === "rovercosim/run_header") {
+    client.unsubscribe(subscriptionId);
+    unsubscribed.add(d.topic);
+  }
   if (d.topic === "rovercosim/wheel_kinematics") {
     if (m.step <= seen.lastStep) seen.stepsIncreasing = false;
     seen.lastStep = m.step;
@@ -58,7 +66,7 @@ function finish(problem) {
   if (problem) problems.push(problem);
   clearTimeout(timeout);
   console.log(JSON.stringify({
-    server: seen.serverInfo?.name ?? null, counts, problems, last_step: seen.lastStep,
+    server: seen.serverInfo?.name ?? null, counts, unsubscribed: [...unsubscribed], problems, last_step: seen.lastStep,
     steps_increasing: seen.stepsIncreasing, entities: [...seen.entities].sort(), transforms: [...seen.transforms].sort(),
   }));
   process.exit(0);

@@ -4,8 +4,9 @@
 #   schemas  idl/foxglove/ equals what @foxglove/schemas generates
 #   mcap     the recording's foxglove.* schemas have the generated types' fields, and every scene
 #            message decodes with them (@mcap/core reads the file)
-#   live     @foxglove/ws-protocol's client decodes >= 100 messages of every streamed channel of
-#            a live run; the run's summary and time series equal those of the run without --live
+#   live     @foxglove/ws-protocol's client decodes >= 100 messages of every channel it stays
+#            subscribed to (the six streamed ones; the run header, sent once on subscribing, is
+#            taken and unsubscribed from); summary and time series equal the run's without --live
 #   stall    a viewer that subscribes and is then stopped (SIGSTOP) does not slow a real-time run
 #            by more than 10 %
 # Usage: run_foxglove_test.sh ROVERCOSIM SOURCE_DIR WORK_DIR CHECK
@@ -84,6 +85,7 @@ streamed = ["rovercosim/wheel_kinematics", "rovercosim/wheel_contacts", "roverco
 for t in streamed:
     if r["counts"].get(t, 0) < 100: bad.append(f"{t}: {r['counts'].get(t, 0)} messages decoded, expected >= 100")
 if r["counts"].get("rovercosim/run_header", 0) != 1: bad.append("run header: expected exactly 1")
+if r["unsubscribed"] != ["rovercosim/run_header"]: bad.append(f"unsubscribed {r['unsubscribed']}, expected the run header only")
 if not r["steps_increasing"]: bad.append("kinematics steps do not increase")
 for e in ("body@body", "wheels@ground", "normal_forces@ground", "bogies@ground", "soil@ground"):
     if e not in r["entities"]: bad.append(f"scene entity {e} missing: {r['entities']}")
