@@ -136,6 +136,13 @@ int runScenario(RunCliOptions o) {
   setup.run_id = runtime::makeRunId();
   transport::validateDomainId(o.launch.domain_id, "--domain");
   if (o.controller_delay_ms < 0) throw UsageError("--controller-delay-ms must be >= 0");
+  if (!o.launch.live.empty()) {
+    try {  // both modes: a bad address is exit 2 before anything starts, not a logger that fails
+      live::parseLiveAddress(o.launch.live, "--live");
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
   if (o.mode == "distributed") return runDistributed(o, setup);
   if (setup.external_terrain) {
     throw UsageError("terrain.mode = \"external\": another process plays the terrain, which needs --mode distributed");

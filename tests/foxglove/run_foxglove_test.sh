@@ -71,6 +71,10 @@ mcap)
   node "$npmdir/check_mcap.mjs" "$tmp/rec/telemetry.mcap" "$gen"
   ;;
 live)
+  # A HOST that is no address of this machine is refused before the run, naming the option.
+  set +e; "$exe" run "$scenario" --mode monolithic --live nohost:8765 --out "$tmp/bad" 2>"$tmp/bad.log"; rc=$?; set -e
+  { [ "$rc" = 2 ] && grep -q -- "--live nohost:8765" "$tmp/bad.log"; } || { echo "FAIL: --live nohost:8765: exit $rc"; cat "$tmp/bad.log"; exit 1; }
+  [ ! -e "$tmp/bad/summary.json" ] || { echo "FAIL: a run with a bad --live ran"; exit 1; }
   "$exe" run "$scenario" "${short[@]}" --mode monolithic --realtime --out "$tmp/plain" 2>"$tmp/plain.log" || { cat "$tmp/plain.log"; exit 1; }
   start_live_run "$tmp/live"
   node "$npmdir/live_client.mjs" "ws://127.0.0.1:$port" > "$tmp/client.json"

@@ -481,7 +481,8 @@ std::unique_ptr<live::LiveServer> startLiveView(const std::string& address, doub
   o.rate_hz = rate_hz;
   auto server = std::make_unique<live::LiveServer>(o, runtime::runHeaderOf(setup, vendors, mode),
                                                    runtime::sceneGeometryOf(setup));
-  std::cerr << "live: Foxglove WebSocket server on ws://" << o.host << ":" << server->port()
+  const std::string host = o.host.find(':') != std::string::npos ? "[" + o.host + "]" : o.host;  // IPv6
+  std::cerr << "live: Foxglove WebSocket server on ws://" << host << ":" << server->port()
             << " (Foxglove or Lichtblick: Open connection, Foxglove WebSocket; up to " << rate_hz << " frames/s)\n";
   return server;
 }

@@ -4,6 +4,8 @@
 // uint64 timestamp [ns], payload; little-endian). The WebSocket itself is ws_endpoint's.
 #include "rovercosim/live/live_server.hpp"
 
+#include <arpa/inet.h>
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -62,7 +64,15 @@ LiveOptions parseLiveAddress(const std::string& text, const std::string& option)
   if (port.empty() || used != port.size() || value < 0 || value > 65535) {
     throw std::invalid_argument(option + " " + text + ": expected HOST:PORT or PORT, PORT in [0, 65535] (0: any free)");
   }
-  if (!host.empty()) o.host = host;
+  if (!host.empty()) {
+    unsigned char address[16];
+    const std::string bare = host.size() > 2 && host.front() == '[' && host.back() == ']' ? host.substr(1, host.size() - 2) : host;
+    if (::inet_pton(AF_INET, bare.c_str(), address) != 1 && ::inet_pton(AF_INET6, bare.c_str(), address) != 1) {
+      throw std::invalid_argument(option + " " + text + ": HOST must be an IP address of this machine (127.0.0.1: this "
+                                  "host only, 0.0.0.0: every interface)");
+    }
+    o.host = bare;
+  }
   o.port = static_cast<std::uint16_t>(value);
   return o;
 }
@@ -80,7 +90,11 @@ class LiveServer::Impl {
     h.opened = [this](ClientId c) { opened(c); };
     h.closed = [this](ClientId c) { subscriptions_.erase(c); };
     h.text = [this](ClientId c, const std::string& text) { received(c, text); };
-    ws_ = std::make_unique<detail::WsEndpoint>(o.host, o.port, kSubprotocol, std::move(h));
+    try {
+      ws_ = std::make_unique<detail::WsEndpoint>(o.host, o.port, kSubprotocol, std::move(h));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("live: ") + e.what() + " (port 0 takes a free one)");
+    }
   }
 
   ~Impl() { close(); }
