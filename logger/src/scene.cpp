@@ -5,30 +5,17 @@
 
 #include "foxglove/FrameTransforms.pb.h"
 #include "foxglove/SceneUpdate.pb.h"
+#include "quaternion.hpp"
 #include "rovercosim/logger/mcap_protobuf.hpp"
 
 namespace rovercosim::logger {
 namespace {
 
-using Vec = std::array<double, 3>;
-/// Unit quaternion w x y z.
-using Quat = std::array<double, 4>;
-
-Quat multiply(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-
-Quat aboutAxis(int axis, double angle_rad) {
-  Quat q{std::cos(0.5 * angle_rad), 0.0, 0.0, 0.0};
-  q[1 + axis] = std::sin(0.5 * angle_rad);
-  return q;
-}
-
-Vec rotate(const Quat& q, const Vec& v) {
-  const Quat p = multiply(multiply(q, {0.0, v[0], v[1], v[2]}), {q[0], -q[1], -q[2], -q[3]});
-  return {p[1], p[2], p[3]};
-}
+using detail::aboutAxis;
+using detail::multiply;
+using detail::Quat;
+using detail::rotate;
+using detail::Vec;
 
 void setTime(google::protobuf::Timestamp* t, double time_s) {
   const double s = std::max(0.0, time_s);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "foxglove/FrameTransforms.pb.h"
+#include "quaternion.hpp"
 #include "foxglove/SceneUpdate.pb.h"
 #include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/logger/mcap_reader.hpp"
@@ -21,29 +22,17 @@ namespace rovercosim::logger {
 namespace {
 
 namespace fs = std::filesystem;
-using Vec = std::array<double, 3>;
+using detail::Vec;
 
 /// A rigid transform: p_parent = t + R(q) p_child, q = w x y z.
 struct Pose {
   Vec t{0.0, 0.0, 0.0};
-  std::array<double, 4> q{1.0, 0.0, 0.0, 0.0};
+  detail::Quat q{1.0, 0.0, 0.0, 0.0};
   Vec apply(const Vec& v) const {
-    const double w = q[0], x = q[1], y = q[2], z = q[3];
-    // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
-    const Vec c{y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0]};
-    const Vec cc{y * c[2] - z * c[1], z * c[0] - x * c[2], x * c[1] - y * c[0]};
-    return {t[0] + v[0] + 2.0 * (w * c[0] + cc[0]), t[1] + v[1] + 2.0 * (w * c[1] + cc[1]),
-            t[2] + v[2] + 2.0 * (w * c[2] + cc[2])};
+    const Vec r = detail::rotate(q, v);
+    return {t[0] + r[0], t[1] + r[1], t[2] + r[2]};
   }
-  Pose then(const Pose& child) const {  // this ∘ child
-    Pose out;
-    out.t = apply(child.t);
-    const auto& a = q;
-    const auto& b = child.q;
-    out.q = {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-             a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-    return out;
-  }
+  Pose then(const Pose& child) const { return {apply(child.t), detail::multiply(q, child.q)}; }  // this ∘ child
 };
 
 Pose poseOf(const foxglove::Pose& p) {

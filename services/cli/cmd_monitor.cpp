@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/distributed/node_process.hpp"
 #include "rovercosim/transport/dds_options.hpp"
 #include "rovercosim/transport/factory.hpp"
@@ -193,13 +194,6 @@ nlohmann::json progressJson(const RunProgress& p) {
           {"mean_slip", p.mean_slip}, {"steps_per_s", p.steps_per_s}};
 }
 
-/// A double for people: fixed, `digits` decimals.
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 void Monitor::printUpdate() {
   if (o_.json) {
     nlohmann::json j{{"event", "update"}, {"domain", o_.domain_id}, {"run_id", std::to_string(*view_.run_id)}};
@@ -218,8 +212,8 @@ void Monitor::printUpdate() {
   out << "run " << *view_.run_id << " on DDS domain " << o_.domain_id;
   if (const auto& p = view_.progress) {
     const double pct = p->total_steps > 0 ? 100.0 * static_cast<double>(p->step + 1) / p->total_steps : 0.0;
-    out << ": step " << p->step + 1 << "/" << p->total_steps << " (" << fixed(pct, 0) << " %), t = "
-        << fixed(p->time_s, 2) << " s, eta " << fixed(p->nfd_N, 1) << " N, slip " << fixed(100.0 * p->rover_slip, 1)
+    out << ": step " << p->step + 1 << "/" << p->total_steps << " (" << runtime::formatFixed(pct, 0) << " %), t = "
+        << runtime::formatFixed(p->time_s, 2) << " s, eta " << runtime::formatFixed(p->nfd_N, 1) << " N, slip " << runtime::formatFixed(100.0 * p->rover_slip, 1)
         << " %";
   }
   out << '\n';
@@ -267,8 +261,8 @@ int Monitor::finish() {
     std::cout << "run " << r.run_id << " " << j["status"].get<std::string>() << ", " << r.steps << " steps";
     if (!completed) std::cout << "; " << (r.failed_node.empty() ? "" : r.failed_node + ": ") << r.reason;
     if (j.contains("nfd_N")) {
-      std::cout << "; eta " << fixed(j["nfd_N"].get<double>(), 1) << " N, slip "
-                << fixed(100.0 * j["rover_slip"].get<double>(), 1) << " % (" << j["means_over"].get<std::string>()
+      std::cout << "; eta " << runtime::formatFixed(j["nfd_N"].get<double>(), 1) << " N, slip "
+                << runtime::formatFixed(100.0 * j["rover_slip"].get<double>(), 1) << " % (" << j["means_over"].get<std::string>()
                 << ")";
     }
     std::cout << std::endl;
@@ -277,7 +271,7 @@ int Monitor::finish() {
 }
 
 int Monitor::lostCoordinator() {
-  const std::string reason = "no run result, and the coordinator silent for " + fixed(kCoordinatorSilenceS, 0) +
+  const std::string reason = "no run result, and the coordinator silent for " + runtime::formatFixed(kCoordinatorSilenceS, 0) +
                              " s: the run ended without one (coordinator lost?)";
   if (o_.json) {
     const nlohmann::json j{{"event", "result"},       {"domain", o_.domain_id},

@@ -79,19 +79,13 @@ runtime::RunSetup loadSetup(const std::string& path) {
   return runtime::setupFromScenarioFile(path);
 }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 /// One window's results, rounded to what they mean: eta and pulls to 0.1 N, slip to 0.1 %.
 std::string windowLine(const nlohmann::json& w) {
   const nlohmann::json& ss = w.at("steady_state");
-  const std::string span = fixed(ss.value("start_s", 0.0), 2) + "-" + fixed(ss.value("end_s", 0.0), 2) + " s: ";
+  const std::string span = runtime::formatFixed(ss.value("start_s", 0.0), 2) + "-" + runtime::formatFixed(ss.value("end_s", 0.0), 2) + " s: ";
   if (!w.contains("nfd_N")) return span + "not reached (no step recorded in the window)";
-  return span + "eta " + fixed(w.value("nfd_N", 0.0), 1) + " N, mean slip " + fixed(100.0 * w.value("mean_slip", 0.0), 1) +
-         " %, drawbar pull " + fixed(w.value("drawbar_pull_N", 0.0), 1) + " N";
+  return span + "eta " + runtime::formatFixed(w.value("nfd_N", 0.0), 1) + " N, mean slip " + runtime::formatFixed(100.0 * w.value("mean_slip", 0.0), 1) +
+         " %, drawbar pull " + runtime::formatFixed(w.value("drawbar_pull_N", 0.0), 1) + " N";
 }
 
 /// What a finished run says on stderr: status, steps, speed, the steady-state results, where.
@@ -99,8 +93,8 @@ void reportRun(const nlohmann::json& s, const std::string& how, const std::strin
   const std::string status = s.value("status", std::string("?"));
   std::cerr << "run " << s.value("scenario", std::string("?")) << " (" << how << "): " << status;
   if (s.value("steps", 0) > 0) {
-    std::cerr << ", " << s.value("steps", 0) << " steps in " << fixed(s.value("wall_time_s", 0.0), 2) << " s ("
-              << fixed(s.value("steps_per_s", 0.0), 0) << " steps/s)";
+    std::cerr << ", " << s.value("steps", 0) << " steps in " << runtime::formatFixed(s.value("wall_time_s", 0.0), 2) << " s ("
+              << runtime::formatFixed(s.value("steps_per_s", 0.0), 0) << " steps/s)";
   }
   std::cerr << "; wrote " << out_dir << "/summary.json\n";
   if (s.contains("steady_state")) std::cerr << "  steady state " << windowLine(s) << '\n';

@@ -8,15 +8,11 @@
 #include <cstring>
 
 namespace rovercosim::runtime {
-namespace {
-
-std::string fixed(double v, int digits) {
+std::string formatFixed(double value, int digits) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  std::snprintf(buf, sizeof buf, "%.*f", digits, value);
   return buf;
 }
-
-}  // namespace
 
 bool stderrIsTerminal() {
   if (!::isatty(STDERR_FILENO)) return false;
@@ -66,15 +62,15 @@ std::string formatRunProgress(const RunProgressValues& v) {
   const double sim = static_cast<double>(v.steps_done) * v.dt_s;
   const double total = static_cast<double>(v.total_steps) * v.dt_s;
   const double share = v.total_steps ? static_cast<double>(v.steps_done) / static_cast<double>(v.total_steps) : 1.0;
-  std::string s = v.label + ": " + fixed(sim, 1) + " / " + fixed(total, 1) + " s (" + fixed(100.0 * share, 0) +
+  std::string s = v.label + ": " + formatFixed(sim, 1) + " / " + formatFixed(total, 1) + " s (" + formatFixed(100.0 * share, 0) +
                   " %), step " + std::to_string(v.steps_done) + " / " + std::to_string(v.total_steps);
   if (v.wall_s > 0.0 && v.steps_done > 0) {
     const double factor = sim / v.wall_s;
-    s += ", " + fixed(factor, factor < 10.0 ? 1 : 0) + "x real time";
+    s += ", " + formatFixed(factor, factor < 10.0 ? 1 : 0) + "x real time";
     if (v.steps_done < v.total_steps) s += ", ETA " + formatDuration((total - sim) / factor);
   }
   if (v.glance.samples > 0) {
-    s += ", eta " + fixed(v.glance.nfd_N, 1) + " N, mean slip " + fixed(100.0 * v.glance.mean_slip, 1) + " %";
+    s += ", eta " + formatFixed(v.glance.nfd_N, 1) + " N, mean slip " + formatFixed(100.0 * v.glance.mean_slip, 1) + " %";
   }
   return s;
 }

@@ -54,6 +54,9 @@ std::string formatRunProgress(const RunProgressValues& v);
 /// The status line of a worker pool: "reproduce: 12 / 43 done, 1 min 05 s, ETA 3 min 10 s".
 std::string formatPoolProgress(const std::string& label, std::size_t done, std::size_t all, double elapsed_s);
 
+/// A number for people: fixed point with `digits` decimals ("160.7").
+std::string formatFixed(double value, int digits);
+
 /// Seconds for people: "42 s", "3 min 05 s", "1 h 02 min".
 std::string formatDuration(double seconds);
 
