@@ -1,8 +1,12 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Cyclone DDS 0.10 configuration for runs without multicast: unicast discovery to the fixed
-     addresses of the address plan (docs/deployment.md, 172.28.0.0/24). Used through
-     CYCLONEDDS_URI=file:///opt/rovercosim/docker/cyclonedds-peers.xml with
-     ROVERCOSIM_DDS_LOOPBACK=0 (compose.discovery.yaml, namespace test bed). -->
+<!-- Cyclone DDS 0.10 configuration for runs without multicast: unicast discovery to the hosts
+     of the five roles, by name (compose.discovery.yaml: the compose network's DNS resolves the
+     service names; the namespace test bed writes them into each namespace's hosts file). Used
+     through CYCLONEDDS_URI=file:///opt/rovercosim/docker/cyclonedds-peers.xml with
+     ROVERCOSIM_DDS_LOOPBACK=0. Cyclone resolves the names when a node starts and drops (with a
+     warning, "unknown address") a peer whose container is not up yet; that pair still meets,
+     because the later node resolves the earlier one and its SPDP is answered. On hosts of your
+     own, put their names or addresses here. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -18,11 +22,11 @@
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>
       <Peers>
-        <Peer Address="172.28.0.10"/>
-        <Peer Address="172.28.0.11"/>
-        <Peer Address="172.28.0.12"/>
-        <Peer Address="172.28.0.13"/>
-        <Peer Address="172.28.0.14"/>
+        <Peer Address="coordinator"/>
+        <Peer Address="plant"/>
+        <Peer Address="terrain"/>
+        <Peer Address="controller"/>
+        <Peer Address="logger"/>
       </Peers>
     </Discovery>
   </Domain>

@@ -1,9 +1,11 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Fast DDS 2.9 default participant profile for runs without multicast: every node is a
-     CLIENT of the discovery server started with `fastdds discovery -i 0 -l 172.28.0.2 -p 11811`
-     (compose.discovery.yaml, namespace test bed). Server id 0 has the GUID prefix
-     44.53.00.5f.45.50.52.4f.53.49.4d.41. UDPv4 only, as in fastdds-udp.xml.
-     Address plan (docs/deployment.md): 172.28.0.0/24, discovery server 172.28.0.2. -->
+     CLIENT of the discovery server started with `fastdds discovery -i 0 -l 0.0.0.0 -p 11811`
+     on the host named "discovery" (compose.discovery.yaml, where the compose network's DNS
+     resolves the service name; the namespace test bed writes it into each namespace's hosts
+     file). Fast DDS resolves the name when the participant starts. Server id 0 has the GUID
+     prefix 44.53.00.5f.45.50.52.4f.53.49.4d.41. UDPv4 only, as in fastdds-udp.xml. On hosts of
+     your own, put the server's name or address here. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -26,7 +28,7 @@
                 <metatrafficUnicastLocatorList>
                   <locator>
                     <udpv4>
-                      <address>172.28.0.2</address>
+                      <address>discovery</address>
                       <port>11811</port>
                     </udpv4>
                   </locator>

@@ -2,8 +2,10 @@
 # Multi-host test bed: one network namespace per rovercosim node (like one host / container per
 # service of docker/compose.yaml), joined by veth pairs to a bridge that lives in a namespace of
 # its own, so a run is isolated from the host and from parallel runs. Each node runs exactly the
-# command and environment of its compose service (docs/deployment.md), with the compose address
-# plan 172.28.0.0/24, so the project's configuration files in docker/ are used unchanged.
+# command and environment of its compose service (docs/deployment.md). The hosts get addresses
+# in 172.28.0.0/24 and know each other by service name (a hosts file per namespace, which
+# `ip netns exec` mounts over /etc/hosts, as the compose network's DNS does for containers), so
+# the project's configuration files in docker/ are used unchanged.
 #
 # Usage (as root):
 #   bed.sh --exe PATH --scenario FILE --out DIR --domain N
@@ -98,7 +100,7 @@ cleanup() {
   done
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; done
   # Deleting a namespace deletes its interfaces; the bridge and the veth ends go with "sw".
-  for ns in "${namespaces[@]}"; do ip netns del "$ns" 2>/dev/null || true; done
+  for ns in "${namespaces[@]}"; do ip netns del "$ns" 2>/dev/null || true; rm -rf "/etc/netns/$ns"; done
   exit "$rc"
 }
 trap cleanup EXIT
@@ -110,7 +112,7 @@ trap 'exit 143' TERM
 bed_fail() { echo "bed.sh: FAIL: $*" >&2; exit 3; }
 
 # --- network ----------------------------------------------------------------------------------
-# Address plan of docker/compose*.yaml (the configuration files name these addresses).
+# Address plan of the bed; the configuration files in docker/ name the hosts, not addresses.
 roles=(coordinator plant terrain controller logger)
 declare -A addr=([discovery]=172.28.0.2 [coordinator]=172.28.0.10 [plant]=172.28.0.11
                  [terrain]=172.28.0.12 [controller]=172.28.0.13 [logger]=172.28.0.14)
@@ -153,6 +155,8 @@ for host in "${hosts[@]}"; do
   ns="$prefix-$host"
   ip netns add "$ns"
   namespaces+=("$ns")
+  mkdir -p "/etc/netns/$ns"
+  { echo "127.0.0.1 localhost"; for h in "${hosts[@]}"; do echo "${addr[$h]} $h"; done; } >"/etc/netns/$ns/hosts"
   ip -n "$sw" link add "p$i" type veth peer name eth0 netns "$ns"
   ip -n "$sw" link set "p$i" master br0 up
   ip -n "$ns" link set lo up
@@ -223,7 +227,7 @@ if [ "$net" = discovery ]; then
   # (docker/Dockerfile: UDPv4-only default profile).
   ip netns exec "$prefix-discovery" env -i PATH="$PATH" HOME="${HOME:-/root}" ROVERCOSIM_DDS_LOOPBACK=0 \
     FASTRTPS_DEFAULT_PROFILES_FILE="$docker_dir/fastdds-udp.xml" \
-    fastdds discovery -i 0 -l "${addr[discovery]}" -p 11811 >"$out/logs/discovery.log" 2>&1 &
+    fastdds discovery -i 0 -l 0.0.0.0 -p 11811 >"$out/logs/discovery.log" 2>&1 &
   pids+=($!)
   # Bounded: the server listens on its port before the clients start.
   for _ in $(seq 50); do
