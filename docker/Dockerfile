@@ -1,21 +1,20 @@
 # One image for every role of a distributed rovercosim run (coordinator, plant, terrain,
 # controller, logger) and for the Fast DDS discovery server (fastdds-tools is in setup.sh).
 # Build from the project root:  docker build -f docker/Dockerfile -t rovercosim .
-# The project's own scripts/setup.sh installs the Debian packages and builds, exactly as on a
-# developer machine, so the image and the namespace test bed run the same binaries.
+#                          or:  podman build -f docker/Dockerfile -t rovercosim .
+# The project's own scripts/setup.sh installs the Debian packages and builds, as on a developer
+# machine, with --no-tests: only what runs (rovercosim, the example nodes), not the test suite,
+# benchmarks and fuzzers, nor the packages only they need. tests/containers builds this image and
+# runs the compose files with it (ctest -L containers, docs/deployment.md).
 FROM debian:12
 
+# setup.sh runs apt-get itself (as root here, so no sudo).
 ENV DEBIAN_FRONTEND=noninteractive
-# setup.sh runs apt-get itself (as root here, so no sudo); ca-certificates for npm in tests.
-RUN apt-get update -qq \
- && apt-get install -y -qq --no-install-recommends ca-certificates \
- && rm -rf /var/lib/apt/lists/*
-
 WORKDIR /opt/rovercosim
 COPY . /opt/rovercosim
-# JOBS bounds the parallel build (memory); the build tree stays in the image for `ctest`.
+# JOBS bounds the parallel build (memory).
 ARG JOBS=2
-RUN BUILD_DIR=/opt/rovercosim/build JOBS=${JOBS} scripts/setup.sh \
+RUN BUILD_DIR=/opt/rovercosim/build JOBS=${JOBS} scripts/setup.sh --no-tests \
  && ln -s /opt/rovercosim/build/services/rovercosim /usr/local/bin/rovercosim \
  && rm -rf /var/lib/apt/lists/* \
  && rovercosim --help >/dev/null

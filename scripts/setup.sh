@@ -1,31 +1,36 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rovercosim needs (only the missing ones) and builds it;
 # with --prefix also installs it there (DIR/bin/rovercosim, data in DIR/share/rovercosim).
-# Usage: scripts/setup.sh [--no-build | --prefix DIR]     Environment: BUILD_DIR (default: build), JOBS.
+# Usage: scripts/setup.sh [--no-build | --prefix DIR] [--no-tests | --with-containers]
+#   --no-tests         build only what runs (no tests, benchmarks, fuzzers) and skip the
+#                      packages only they need (docker/Dockerfile does this)
+#   --with-containers  also podman and what the container tests need (scripts/test.sh passes it)
+# Environment: BUILD_DIR (default: build), JOBS.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
 
-usage() { echo "usage: scripts/setup.sh [--no-build | --prefix DIR]" >&2; exit 2; }
-no_build=0 prefix=""
+usage() { echo "usage: scripts/setup.sh [--no-build | --prefix DIR] [--no-tests | --with-containers]" >&2; exit 2; }
+no_build=0 prefix="" containers=0 tests=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-build) no_build=1 ;;
+    --with-containers) containers=1 ;;
+    --no-tests) tests=0 ;;
     --prefix) [ $# -ge 2 ] && [ -n "$2" ] || { echo "setup: --prefix needs a folder" >&2; usage; }; prefix="$2"; shift ;;
     --prefix=*) prefix="${1#--prefix=}"; [ -n "$prefix" ] || { echo "setup: --prefix needs a folder" >&2; usage; } ;;
-    -h|--help) sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "setup: unknown option $1" >&2; usage ;;
   esac
   shift
 done
 if ((no_build)) && [ -n "$prefix" ]; then echo "setup: --prefix installs the build: not with --no-build" >&2; usage; fi
+if ((containers)) && ! ((tests)); then echo "setup: --with-containers is for the tests: not with --no-tests" >&2; usage; fi
 
 # What each package is for is listed in README.md ("Dependencies").
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev                      # rigid-body dynamics and linear algebra
-  libgtest-dev libgmock-dev          # unit and integration tests
-  libbenchmark-dev                   # benchmarks
   libcli11-dev                       # command-line parsing
   nlohmann-json3-dev                 # JSON reading/writing at the edges (CLI, summaries)
   libprotobuf-dev protobuf-compiler  # scenario schema, telemetry messages
@@ -34,10 +39,22 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools  # Fast DDS 2.9 backend, IDL generator, discovery server
   cyclonedds-dev cyclonedds-tools    # Cyclone DDS 0.10 backend, idlc generator
   gnuplot-nox                        # plots (PNG, SVG)
-  nodejs                             # MCAP conformance test with the official @mcap/core reader
-  iproute2 nftables procps psmisc    # network-namespace test bed, packet loss, process tools
-  clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
+  iproute2 procps psmisc             # network-namespace test bed, process tools
   openssl                            # DDS Security test credentials (security/make_pki.sh)
+)
+# What only the tests, benchmarks and fuzzers need.
+((tests)) && packages+=(
+  libgtest-dev libgmock-dev          # unit and integration tests
+  libbenchmark-dev                   # benchmarks
+  nodejs                             # MCAP conformance test with the official @mcap/core reader
+  nftables                           # packet loss in the namespace test bed
+  clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
+)
+# The container tests (tests/containers): the image and the compose files run with podman.
+((containers)) && packages+=(
+  podman podman-compose runc catatonit    # engine, compose, the runtime that works here, `init: true`
+  golang-github-containernetworking-plugin-dnsname dnsmasq-base iptables  # service names on the compose network
+  debootstrap                        # the debian:12 base image, made locally (no registry)
 )
 
 missing=()
@@ -45,7 +62,7 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # Some images ship npm inside their nodejs package; Debian's own npm is only needed otherwise.
-command -v npm >/dev/null || missing+=(npm)
+((tests)) && ! command -v npm >/dev/null && missing+=(npm)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   sudo_cmd=()
@@ -60,7 +77,10 @@ fi
 
 ((no_build)) && exit 0
 jobs="${JOBS:-$(nproc)}"
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
+onoff=ON
+((tests)) || onoff=OFF
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
+  -DROVERCOSIM_BUILD_TESTS=$onoff -DROVERCOSIM_BUILD_BENCH=$onoff >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 [ -n "$prefix" ] || exit 0
 mkdir -p "$prefix"
