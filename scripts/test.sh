@@ -4,6 +4,6 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" --with-containers
 cd "$build_dir"
 ctest --output-on-failure --timeout 600 -j "${JOBS:-$(nproc)}" "$@"
