@@ -50,7 +50,12 @@ packages=(
   nftables                           # packet loss in the namespace test bed
   clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
 )
-# The container tests (tests/containers): the image and the compose files run with podman.
+# The container tests (tests/containers): the image and the compose files run with podman,
+# rootful, so only for root (the tests skip otherwise).
+if ((containers)) && [ "$(id -u)" -ne 0 ]; then
+  echo "setup: not root: the container tests will skip, podman is not installed for them"
+  containers=0
+fi
 ((containers)) && packages+=(
   podman podman-compose runc catatonit    # engine, compose, the runtime that works here, `init: true`
   golang-github-containernetworking-plugin-dnsname dnsmasq-base iptables  # service names on the compose network
