@@ -12,9 +12,15 @@ FROM debian:12
 ENV DEBIAN_FRONTEND=noninteractive
 WORKDIR /opt/rovercosim
 COPY . /opt/rovercosim
-# JOBS bounds the parallel build (memory).
+# JOBS bounds the parallel build (memory). CCACHE_DIR: a compiler cache mounted into the build,
+# e.g. the host's own, which setup.sh fills with paths relative to the project (podman only:
+# Docker has no volumes at build time), what tests/containers does:
+#   podman build -v "$(ccache -k cache_dir)":/ccache --build-arg CCACHE_DIR=/ccache -f docker/Dockerfile -t rovercosim .
+# Unset, no cache is used and none goes into the image.
 ARG JOBS=2
-RUN BUILD_DIR=/opt/rovercosim/build JOBS=${JOBS} scripts/setup.sh --no-tests \
+ARG CCACHE_DIR=
+RUN if [ -z "$CCACHE_DIR" ]; then unset CCACHE_DIR; export CCACHE_DISABLE=1; fi \
+ && BUILD_DIR=/opt/rovercosim/build JOBS=${JOBS} scripts/setup.sh --no-tests \
  && ln -s /opt/rovercosim/build/services/rovercosim /usr/local/bin/rovercosim \
  && rm -rf /var/lib/apt/lists/* \
  && rovercosim --help >/dev/null

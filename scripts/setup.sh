@@ -30,6 +30,7 @@ if ((containers)) && ! ((tests)); then echo "setup: --with-containers is for the
 # What each package is for is listed in README.md ("Dependencies").
 packages=(
   build-essential cmake pkg-config
+  ccache                             # compiler cache: fast rebuilds; the image build can reuse the host's
   libeigen3-dev                      # rigid-body dynamics and linear algebra
   libcli11-dev                       # command-line parsing
   nlohmann-json3-dev                 # JSON reading/writing at the edges (CLI, summaries)
@@ -84,9 +85,20 @@ fi
 jobs="${JOBS:-$(nproc)}"
 onoff=ON
 ((tests)) || onoff=OFF
+# ccache with paths relative to the project root, so a build of the same sources elsewhere (the
+# image's, in /opt/rovercosim) hits the same cache entries; CCACHE_DISABLE=1 turns it off.
+export CCACHE_BASEDIR="$root"
+use_ccache=0
+command -v ccache >/dev/null && [ "${CCACHE_DISABLE:-0}" != 1 ] && use_ccache=1
+((use_ccache)) && ccache -z >/dev/null
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
+  -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DROVERCOSIM_BUILD_TESTS=$onoff -DROVERCOSIM_BUILD_BENCH=$onoff >/dev/null
 cmake --build "$build_dir" -j "$jobs"
+if ((use_ccache)); then
+  hits="$(ccache -s | grep -m1 'Hits:' | tr -s ' ' || true)"
+  [ -z "$hits" ] || echo "setup: compiler cache${hits} compiles"
+fi
 [ -n "$prefix" ] || exit 0
 mkdir -p "$prefix"
 prefix="$(cd "$prefix" && pwd)"

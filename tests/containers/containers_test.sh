@@ -27,11 +27,17 @@ build_image() {
   base_image_ready
   # Exactly the README's build command, with podman: the base image is local, the build's
   # apt-get reaches the mirror over the host's network.
-  local t0=$SECONDS log="$store/build.log"
-  echo "podman build --network host --pull=never -f docker/Dockerfile -t $image ."
-  (cd "$project" && podman build --network host --pull=never -f docker/Dockerfile -t "$image" .) >"$log" 2>&1 ||
+  local t0=$SECONDS log="$store/build.log" cache=()
+  # The host's compiler cache, filled by scripts/setup.sh's build of the same sources (the
+  # Dockerfile's CCACHE_DIR): the image's compile becomes mostly cache hits.
+  if command -v ccache >/dev/null && [ -d "$(ccache -k cache_dir)" ]; then
+    cache=(-v "$(ccache -k cache_dir):/ccache" --build-arg CCACHE_DIR=/ccache)
+  fi
+  echo "podman build --network host --pull=never ${cache[*]} -f docker/Dockerfile -t $image ."
+  (cd "$project" && podman build --network host --pull=never "${cache[@]}" -f docker/Dockerfile -t "$image" .) >"$log" 2>&1 ||
     { tail -30 "$log"; fail "the image does not build (podman build exit, log above)"; }
   echo "image $image built in $((SECONDS - t0)) s, $(podman image inspect -f '{{.Size}}' "$image" | awk '{ printf "%.1f GB", $1 / 1e9 }')"
+  grep -m1 "setup: compiler cache" "$log" || true
   # The image's own entry point and binary.
   podman run --rm --network none "$image" >"$store/run.log" 2>&1 || { cat "$store/run.log"; fail "the image's CMD failed"; }
   grep -q "rovercosim" "$store/run.log" || fail "the image's CMD did not print rovercosim's help"
