@@ -88,6 +88,9 @@ onoff=ON
 # ccache with paths relative to the project root, so a build of the same sources elsewhere (the
 # image's, in /opt/rovercosim) hits the same cache entries; CCACHE_DISABLE=1 turns it off.
 export CCACHE_BASEDIR="$root"
+# ccache hashes the locale (compiler messages are translated): one locale for every build.
+export LANG=C.UTF-8
+unset LC_ALL LC_CTYPE LC_MESSAGES
 use_ccache=0
 command -v ccache >/dev/null && [ "${CCACHE_DISABLE:-0}" != 1 ] && use_ccache=1
 ((use_ccache)) && ccache -z >/dev/null
