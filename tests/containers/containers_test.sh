@@ -74,10 +74,10 @@ proj="rctest$$"
 rm -rf "$out"
 mkdir -p "$out"
 
-# compose ARGS...: podman-compose on this test's project, inside the test's namespace.
-compose() { nsenter --net="/run/netns/$ns" podman-compose --no-ansi -p "$proj" -f "$project/docker/$file" "$@"; }
+# podman-compose on this test's project, inside the test's namespace.
+compose=(nsenter --net="/run/netns/$ns" podman-compose --no-ansi -p "$proj" -f "$project/docker/$file")
 # The user's command (docs/deployment.md), bounded.
-compose_up() { timeout 300 nsenter --net="/run/netns/$ns" podman-compose --no-ansi -p "$proj" -f "$project/docker/$file" up --abort-on-container-exit --exit-code-from coordinator; }
+compose_up() { timeout 300 "${compose[@]}" up --abort-on-container-exit --exit-code-from coordinator; }
 containers_of() { podman ps -a -q --filter "label=io.podman.compose.project=$proj"; }
 roles=(coordinator plant terrain controller logger)
 # The role containers still running (the discovery server never exits by itself).
@@ -94,7 +94,7 @@ cleanup() {
   trap - EXIT HUP INT TERM
   if [ -e "/run/netns/$ns" ]; then
     for c in $(containers_of); do podman logs "$c" >"$out/logs/$(podman inspect -f '{{.Name}}' "$c").log" 2>&1 || true; done
-    compose down -t 2 >>"$out/logs/down.log" 2>&1 || true
+    "${compose[@]}" down -t 2 >>"$out/logs/down.log" 2>&1 || true
     for c in $(containers_of); do podman rm -f "$c" >/dev/null 2>&1 || true; done
     for c in $(podman network ls -q --filter "label=io.podman.compose.project=$proj"); do
       podman network rm -f "$c" >/dev/null 2>&1 || true
@@ -116,7 +116,7 @@ ip -n "$ns" link set lo up
 # The scenario goes into the data volume, where the coordinator reads it (/data/scenario.json).
 duration=1.5
 [ "$what" = kill ] && duration=60
-short_scenario "$scenarios/slope-climb-case2.json" "$out/scenario.json" "$duration"
+short_slope "$scenarios/slope-climb-case2.json" "$out/scenario.json" "$duration"
 export ROVERCOSIM_IMAGE="$image" ROVERCOSIM_DOMAIN="$domain" ROVERCOSIM_DDS="$dds" \
        ROVERCOSIM_SCENARIO=/data/scenario.json ROVERCOSIM_OUT="$out"
 if [ -n "$as_user" ]; then
@@ -149,8 +149,8 @@ if [ "$what" = compose ]; then
   done
   # podman-compose 1.0.3 returns 1 s after the first container exits, with the coordinator's
   # code if that one has exited by then (docs/deployment.md): say how far apart they ended.
-  spread="$(for role in "${roles[@]}"; do podman inspect -f '{{.State.FinishedAt}}' "${proj}_${role}_1"; done |
-            python3 -c 'import sys, datetime as d; t = [d.datetime.fromisoformat(l.split(".")[0]).timestamp() + float("0." + l.split(".")[1].split()[0]) for l in sys.stdin]; print(f"{max(t) - min(t):.2f}")')"
+  spread="$(for role in "${roles[@]}"; do podman inspect -f '{{.State.FinishedAt.UnixNano}}' "${proj}_${role}_1"; done |
+            sort -n | sed -n '1p;$p' | tr '\n' ' ' | awk '{ printf "%.2f", ($2 - $1) / 1e9 }')"
   [ "$code" = 0 ] || { tail -20 "$out/logs/compose.log"; fail "podman-compose exit $code with every service exiting 0 (they ended within $spread s)"; }
   [ "$(json_get "$out/run/summary.json" status)" = completed ] || fail "run not completed: $(json_get "$out/run/summary.json" reason)"
   echo "$file ($dds): compose up exit 0 after $((SECONDS - t0)) s, $(json_get "$out/run/summary.json" steps) steps, the services ended within $spread s"

@@ -10,7 +10,8 @@
 # The base image (docker.io/library/debian:12, made with debootstrap: no registry is reachable)
 # stays in $store between runs on one machine; everything else a test makes is removed.
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# fail, json_get, short_slope: the namespace tests' helpers.
+source "$(dirname "${BASH_SOURCE[0]}")/../netns/lib.sh"
 skip() { echo "SKIP: $*"; exit 77; }
 
 store="${ROVERCOSIM_CONTAINERS_STORE:-/var/tmp/rovercosim-containers}"
@@ -80,19 +81,4 @@ base_image_ready() {
   tar -C "$tree" -c . | podman import - "$base_image" >/dev/null
   rm -rf "$tree"
   echo "base image $base_image: made with debootstrap from $mirror in $((SECONDS - t0)) s"
-}
-
-json_get() { python3 -c 'import json, sys; v = json.load(open(sys.argv[1])).get(sys.argv[2]); print(json.dumps(v) if isinstance(v, (dict, list)) else v)' "$1" "$2"; }
-
-# A scenario cut short: short_scenario SRC DST DURATION_S (the distributed tests' cut).
-short_scenario() {
-  python3 - "$1" "$2" "$3" <<'PY'
-import json, sys
-src, dst, duration = sys.argv[1], sys.argv[2], float(sys.argv[3])
-j = json.load(open(src))
-j["duration_s"] = duration
-j["settle_s"] = 0.3
-j["steady_state"] = {"start_s": min(0.5, duration / 2), "end_s": duration}
-json.dump(j, open(dst, "w"), indent=1)
-PY
 }
