@@ -8,7 +8,7 @@
 namespace rovercosim::terrain {
 
 GaussLegendreRule GaussLegendreRule::make(int n) {
-  if (n < 1 || n > 256) {
+  if (n < 1 || n > kMaxQuadraturePoints) {
     throw std::invalid_argument("quadrature_points = " + std::to_string(n) +
                                 " is outside the allowed range [1, 256]");
   }

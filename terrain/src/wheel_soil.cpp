@@ -1,6 +1,7 @@
 #include "rovercosim/terrain/wheel_soil.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -21,6 +22,8 @@ namespace {
 struct Sums {
   double drawbar = 0.0, normal = 0.0, torque = 0.0, lateral = 0.0;
   double d_drawbar = 0.0, d_normal = 0.0, d_torque = 0.0, d_lateral = 0.0;
+  // Derivatives in the maximum-stress angle theta_m (rear region only, see evaluateWheelSoil).
+  double dm_drawbar = 0.0, dm_normal = 0.0, dm_torque = 0.0;
 };
 
 // Everything the integrand needs that does not change along the rim.
@@ -28,20 +31,28 @@ struct Integrand {
   double r, kz, n, cos1, sin1, theta1, slip_factor, cohesion, tan_phi, inv_K, abs_beta, mu;
   bool unit_exponent;
 
-  double pressure(double theta_eq) const {
-    const double base = std::max(std::cos(theta_eq) - cos1, 0.0);
+  /// Normal stress at the front-region angle whose cosine is `cos_eq`; `base` gets cos_eq - cos1.
+  double pressure(double cos_eq, double& base) const {
+    base = std::max(cos_eq - cos1, 0.0);
     return kz * (unit_exponent ? base : std::pow(base, n));
   }
 
-  // Adds the contribution of one rim point at angle theta with normal stress sigma.
-  void add(double theta, double sigma, double weight, Sums& s) const {
-    const double sin_t = std::sin(theta), cos_t = std::cos(theta);
+  /// Adds the contribution of one rim point at angle theta (sine and cosine given) with normal
+  /// stress sigma; returns d(drawbar, normal, torque integrand)/d sigma in `ds` when asked.
+  void add(double theta, double sin_t, double cos_t, double sigma, double weight, Sums& s,
+           double* ds = nullptr) const {
     const double dj_ds = mu * r * (sin1 - sin_t);
     const double j = mu * (r * (theta1 - theta) - slip_factor * (sin1 - sin_t));
     const double strength = cohesion + sigma * tan_phi;
     const double e = std::exp(-std::abs(j) * inv_K);
     const double tau = std::copysign(strength * (1.0 - e), j);
     const double dtau_ds = strength * e * inv_K * dj_ds;
+    if (ds != nullptr) {  // the shear strength grows with sigma: c + sigma tan(phi)
+      const double dtau_dsigma = std::copysign(tan_phi * (1.0 - e), j);
+      ds[0] = dtau_dsigma * cos_t - sin_t;
+      ds[1] = dtau_dsigma * sin_t + cos_t;
+      ds[2] = dtau_dsigma;
+    }
     s.drawbar += weight * (tau * cos_t - sigma * sin_t);
     s.normal += weight * (tau * sin_t + sigma * cos_t);
     s.torque += weight * tau;
@@ -59,6 +70,56 @@ struct Integrand {
     }
   }
 };
+
+/// The quadrature over the contact arc [theta2, theta1], split at theta_m; with `tm_moves` also
+/// the derivatives in theta_m (Sums::dm_*).
+Sums integrateRim(const Integrand& f, const GaussLegendreRule& rule, double theta1, double theta2, double theta_m,
+                  bool tm_moves) {
+  // Both regions are integrated in u in [0, 1] with theta quadratic in u, clustered at the end
+  // where sigma -> 0 like (distance)^n: for n < 1 this removes the endpoint singularity of the
+  // integrand, so the rule converges fast for every exponent (see the convergence test).
+  Sums sums;
+  const int np = rule.size();
+  // Front-region stress and sin(theta) per node: the rear region's equivalent angle at node i,
+  // theta1 - (theta - theta2) map, is the front region's angle at node i, so its stress is too.
+  std::array<double, kMaxQuadraturePoints> sigma_front, base_front, sin_front;
+  // Front region [theta_m, theta1]: theta = theta1 - (theta1 - theta_m) u^2.
+  {
+    const double span = theta1 - theta_m;
+    for (int i = 0; i < np; ++i) {
+      const double u = 0.5 * (1.0 + rule.nodes[i]);
+      const double theta = theta1 - span * u * u;
+      const double sin_t = std::sin(theta), cos_t = std::cos(theta);
+      sigma_front[i] = f.pressure(cos_t, base_front[i]);
+      sin_front[i] = sin_t;
+      f.add(theta, sin_t, cos_t, sigma_front[i], span * u * rule.weights[i], sums);
+    }
+  }
+  // Rear region [theta2, theta_m]: Wong–Reece mapping onto an equivalent front angle,
+  // theta = theta2 + (theta_m - theta2) u^2, theta_eq = theta1 - (theta1 - theta_m) u^2.
+  if (theta_m > theta2) {
+    const double span = theta_m - theta2;
+    // d theta_eq / d theta_m = (theta - theta2) (theta1 - theta2) / span^2 = u^2 (theta1 - theta2) / span.
+    const double d_map = (theta1 - theta2) / span;
+    for (int i = 0; i < np; ++i) {
+      const double u = 0.5 * (1.0 + rule.nodes[i]);
+      const double theta = theta2 + span * u * u;
+      const double sin_t = std::sin(theta), cos_t = std::cos(theta);
+      const double weight = span * u * rule.weights[i];
+      const double sigma = sigma_front[i];
+      double ds[3];
+      f.add(theta, sin_t, cos_t, sigma, weight, sums, tm_moves ? ds : nullptr);
+      if (tm_moves && base_front[i] > 0.0) {
+        // sigma = kz base^n: d sigma / d theta_eq = -n sigma sin(theta_eq) / base.
+        const double dsigma = -f.n * sigma * sin_front[i] / base_front[i] * u * u * d_map;
+        sums.dm_drawbar += weight * ds[0] * dsigma;
+        sums.dm_normal += weight * ds[1] * dsigma;
+        sums.dm_torque += weight * ds[2] * dsigma;
+      }
+    }
+  }
+  return sums;
+}
 
 }  // namespace
 
@@ -81,7 +142,7 @@ void ContactModelParams::validate() const {
   if (!(sinkage_damping_Ns_m >= 0.0 && std::isfinite(sinkage_damping_Ns_m))) {
     outOfRange("contact.sinkage_damping_Ns_m", sinkage_damping_Ns_m, "[0, inf)");
   }
-  if (quadrature_points < 1 || quadrature_points > 256) {
+  if (quadrature_points < 1 || quadrature_points > kMaxQuadraturePoints) {
     outOfRange("contact.quadrature_points", quadrature_points, "[1, 256]");
   }
 }
@@ -130,51 +191,20 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
                     std::abs(input.lateral_slip),
                     mu,
                     soil.n == 1.0};
-  const int np = rule.size();
-  // Both regions are integrated in u in [0, 1] with theta quadratic in u, clustered at the end
-  // where sigma -> 0 like (distance)^n: for n < 1 this removes the endpoint singularity of the
-  // integrand, so the rule converges fast for every exponent (see the convergence test).
-  const auto integrate = [&](double tm) {
-    Sums sums;
-    // Front region [theta_m, theta1]: theta = theta1 - (theta1 - theta_m) u^2.
-    {
-      const double span = theta1 - tm;
-      for (int i = 0; i < np; ++i) {
-        const double u = 0.5 * (1.0 + rule.nodes[i]);
-        const double theta = theta1 - span * u * u;
-        f.add(theta, f.pressure(theta), span * u * rule.weights[i], sums);
-      }
-    }
-    // Rear region [theta2, theta_m]: Wong–Reece mapping onto an equivalent front angle,
-    // theta = theta2 + (theta_m - theta2) u^2.
-    if (tm > theta2) {
-      const double span = tm - theta2;
-      const double map = (theta1 - tm) / span;
-      for (int i = 0; i < np; ++i) {
-        const double u = 0.5 * (1.0 + rule.nodes[i]);
-        const double theta = theta2 + span * u * u;
-        const double theta_eq = theta1 - (theta - theta2) * map;
-        f.add(theta, f.pressure(theta_eq), span * u * rule.weights[i], sums);
-      }
-    }
-    return sums;
-  };
-  Sums sums = integrate(theta_m);
   // The maximum-stress angle moves with slip (theta_m = (c1 + c2 s) theta1): at fixed sinkage
-  // this is what makes F_n and, at high slip, F_D fall as slip rises. Its share of the slip
-  // derivatives is taken by a one-sided difference in theta_m (the stresses are smooth in it)
-  // so the interface Jacobian has the right sign; without it dF_n/ds came out positive where
-  // the true value is strongly negative, and the slope runs chattered.
+  // this is what makes F_n and, at high slip, F_D fall as slip rises, and the interface
+  // Jacobian needs that share of the slip derivatives (without it dF_n/ds came out positive
+  // where the true value is strongly negative, and the slope runs chattered). Its derivative in
+  // theta_m is exact and costs no extra rim evaluation: the stress is continuous at theta_m, so
+  // the two moving limits cancel (Leibniz) and what is left is the rear region's stress mapping,
+  // d sigma_rear / d theta_m, integrated with the same nodes.
   const double dtm_ds = std::abs(s) < model.theta_m_slip_limit ? travel * model.c2 * theta1 : 0.0;
-  const bool tm_free = theta_m_law > theta2_rolling && theta_m_law < theta1;
-  if (dtm_ds != 0.0 && tm_free) {
-    const double h = 1e-6 * std::max(theta1, 1e-3);
-    const double tm_h = theta_m + h <= theta1 ? theta_m + h : theta_m - h;
-    const Sums shifted = integrate(tm_h);
-    const double scale = dtm_ds / (tm_h - theta_m);
-    sums.d_drawbar += (shifted.drawbar - sums.drawbar) * scale;
-    sums.d_normal += (shifted.normal - sums.normal) * scale;
-    sums.d_torque += (shifted.torque - sums.torque) * scale;
+  const bool tm_moves = dtm_ds != 0.0 && theta_m_law > theta2_rolling && theta_m_law < theta1;
+  Sums sums = integrateRim(f, rule, theta1, theta2, theta_m, tm_moves);
+  if (tm_moves) {
+    sums.d_drawbar += sums.dm_drawbar * dtm_ds;
+    sums.d_normal += sums.dm_normal * dtm_ds;
+    sums.d_torque += sums.dm_torque * dtm_ds;
   }
   const double rb = r * b;
   out.drawbar_pull_N = rb * sums.drawbar;

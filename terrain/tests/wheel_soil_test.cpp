@@ -12,7 +12,7 @@ namespace rovercosim::terrain {
 namespace {
 
 const WheelParams kWheel{};             // r = 0.175 m, b = 0.15 m
-const ContactModelParams kModel{};      // calibrated c1, c2; 8 points per region
+const ContactModelParams kModel{};      // calibrated c1, c2; 6 points per region
 
 double relDiff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-12); }
 
@@ -29,24 +29,35 @@ TEST(Quadrature, RuleIntegratesPolynomialsExactly) {
   EXPECT_THROW(GaussLegendreRule::make(0), std::invalid_argument);
 }
 
-TEST(WheelSoil, QuadratureConvergesWhenPointsDouble) {
-  for (const char* name : {"A", "B", "table8"}) {
+// The default rule against a converged one (64 points) on every built-in soil: forces within
+// 2e-5 of the load (docs/terrain.md; issue 14 allows results to move 0.1 %), torque within
+// 2e-5 of itself. Fewer points would not hold it (5 points: 2e-4).
+TEST(WheelSoil, DefaultQuadratureIsWithinItsErrorBound) {
+  ContactModelParams fine = kModel;
+  fine.quadrature_points = 64;
+  double worst = 0.0;
+  for (const std::string& name : builtinSoilNames()) {
     const SoilParams soil = builtinSoil(name);
-    for (double z : {0.005, 0.02, 0.06}) {
+    for (double z : {0.002, 0.005, 0.02, 0.06}) {
       for (double s : {-0.5, 0.1, 0.5, 0.9}) {
-        ContactModelParams fine = kModel;
-        fine.quadrature_points = 2 * kModel.quadrature_points;
-        const WheelSoilInput in{z, s, 0.05, 0.0};
-        const auto a = evaluateWheelSoil(soil, kWheel, kModel, in);
-        const auto b = evaluateWheelSoil(soil, kWheel, fine, in);
-        const double scale = std::abs(b.normal_force_N);  // forces compared on the load's scale
-        EXPECT_LT(std::abs(a.normal_force_N - b.normal_force_N) / scale, 1e-6) << name << z << s;
-        EXPECT_LT(std::abs(a.drawbar_pull_N - b.drawbar_pull_N) / scale, 1e-6) << name << z << s;
-        EXPECT_LT(std::abs(a.lateral_force_N - b.lateral_force_N) / scale, 1e-6) << name << z << s;
-        EXPECT_LT(relDiff(a.resisting_torque_Nm, b.resisting_torque_Nm), 1e-6) << name << z << s;
+        for (double beta : {0.0, 0.05, 0.3}) {
+          const WheelSoilInput in{z, s, beta, 0.0};
+          const auto a = evaluateWheelSoil(soil, kWheel, kModel, in);
+          const auto b = evaluateWheelSoil(soil, kWheel, fine, in);
+          const double scale = std::abs(b.normal_force_N);  // forces compared on the load's scale
+          const std::string where = name + " z " + std::to_string(z) + " s " + std::to_string(s);
+          worst = std::max({worst, std::abs(a.normal_force_N - b.normal_force_N) / scale,
+                            std::abs(a.drawbar_pull_N - b.drawbar_pull_N) / scale});
+          EXPECT_LT(std::abs(a.normal_force_N - b.normal_force_N) / scale, 2e-5) << where;
+          EXPECT_LT(std::abs(a.drawbar_pull_N - b.drawbar_pull_N) / scale, 2e-5) << where;
+          EXPECT_LT(std::abs(a.lateral_force_N - b.lateral_force_N) / scale, 2e-5) << where;
+          EXPECT_LT(relDiff(a.resisting_torque_Nm, b.resisting_torque_Nm), 2e-5) << where;
+        }
       }
     }
   }
+  std::printf("quadrature: %d points per region, worst force error %.2g of the load\n", kModel.quadrature_points,
+              worst);
 }
 
 TEST(WheelSoil, PlainBekkerMatchesClosedForm) {
@@ -57,6 +68,7 @@ TEST(WheelSoil, PlainBekkerMatchesClosedForm) {
   ContactModelParams model = kModel;
   model.c1 = 0.0;
   model.c2 = 0.0;
+  model.quadrature_points = 16;  // the integrand against the closed form (the rule's own error: above)
   const double r = kWheel.radius_m, b = kWheel.width_m;
   const double k = soil.k_c / b + soil.k_phi;
   for (double z : {0.002, 0.01, 0.03, 0.08}) {
@@ -172,7 +184,7 @@ TEST(WheelSoil, LateralForceOpposesLateralSlipAndIsOdd) {
 
 TEST(WheelSoil, SlipDerivativesMatchFiniteDifferences) {
   ContactModelParams model = kModel;
-  model.c2 = 0.0;  // the analytic slip derivatives leave out the theta_m shift
+  model.c2 = 0.0;  // theta_m fixed: the shear and stress share alone (the next test adds its shift)
   const SoilParams soil = builtinSoil("B");
   for (double s : {-0.6, 0.05, 0.3, 0.7}) {
     for (double beta : {-0.3, 0.0, 0.4}) {
@@ -194,6 +206,39 @@ TEST(WheelSoil, SlipDerivativesMatchFiniteDifferences) {
         const double fd = (evaluateWheelSoil(soil, kWheel, model, bp).lateral_force_N -
                            evaluateWheelSoil(soil, kWheel, model, bm).lateral_force_N) / (2 * h);
         EXPECT_NEAR(f.d_lateral_d_beta, fd, 1e-3 * (1 + std::abs(fd)));
+      }
+    }
+  }
+}
+
+// With c2 != 0 the maximum-stress angle moves with slip: the slip derivatives include that
+// share (computed in closed form, not by differences), for sinkage exponents at, below and
+// above 1 and for a wheel that travels fully or only partly (travel factor).
+TEST(WheelSoil, SlipDerivativesIncludeTheMovingMaximumStressAngle) {
+  ASSERT_NE(kModel.c2, 0.0);
+  for (double exponent : {1.0, 0.7, 1.3}) {
+    SoilParams soil = builtinSoil("A");
+    soil.n = exponent;
+    for (double travel : {1.0, 0.6}) {
+      for (double s : {-0.4, 0.1, 0.35, 0.55}) {
+        WheelSoilInput in{0.025, s, 0.0, 0.0};
+        in.travel_factor = travel;
+        const auto f = evaluateWheelSoil(soil, kWheel, kModel, in);
+        const double h = 1e-6;
+        auto plus = in, minus = in;
+        plus.slip += h;
+        minus.slip -= h;
+        const auto fp = evaluateWheelSoil(soil, kWheel, kModel, plus);
+        const auto fm = evaluateWheelSoil(soil, kWheel, kModel, minus);
+        const auto fd = [&](double WheelSoilForces::*field) { return (fp.*field - fm.*field) / (2 * h); };
+        const std::string where = "n " + std::to_string(exponent) + " travel " + std::to_string(travel) +
+                                  " slip " + std::to_string(s);
+        const double d_drawbar = fd(&WheelSoilForces::drawbar_pull_N);
+        const double d_torque = fd(&WheelSoilForces::resisting_torque_Nm);
+        const double d_normal = fd(&WheelSoilForces::normal_force_N);
+        EXPECT_NEAR(f.d_drawbar_d_slip, d_drawbar, 1e-4 * (1 + std::abs(d_drawbar))) << where;
+        EXPECT_NEAR(f.d_torque_d_slip, d_torque, 1e-4 * (1 + std::abs(d_torque))) << where;
+        EXPECT_NEAR(f.d_normal_d_slip, d_normal, 1e-4 * (1 + std::abs(d_normal))) << where;
       }
     }
   }
