@@ -6,6 +6,7 @@ if(ROVERCOSIM_BUILD_TESTS)
   add_executable(plant_tests
     tests/test_spatial_dynamics.cpp
     tests/test_plant_physics.cpp
+    tests/test_fixed_lu.cpp
   )
   target_link_libraries(plant_tests PRIVATE rovercosim::plant GTest::gtest_main rovercosim_warnings)
   gtest_discover_tests(plant_tests)

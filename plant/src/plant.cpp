@@ -113,7 +113,7 @@ ContactFrame contactFrame(const PlantWorkspace& ws, int wheel) {
 }
 
 // Fills ws.G[w] (w = G u) and ws.B[w] (tau = B F) for one wheel.
-void wheelMaps(const PlantModel& model, PlantWorkspace& ws, int wheel) {
+void wheelMap(const PlantModel& model, PlantWorkspace& ws, int wheel) {
   const ContactFrame cf = contactFrame(ws, wheel);
   pointJacobian(model, ws, kFirstWheelBody + wheel, cf.centre_m, ws.J);
   const auto Jc = ws.J.topRows<3>();
@@ -127,7 +127,9 @@ void wheelMaps(const PlantModel& model, PlantWorkspace& ws, int wheel) {
   // the side-to-side motion on the slopes (symmetric runs broke symmetry).
   const Vec3 d = -cf.centre_m.dot(cf.n) * cf.n;
   G.row(0) = cf.e_lon.transpose() * Jc;
-  G.row(1) = cf.e_lat.transpose() * (Jc - spatial::skew(d) * Jw);
+  // e_lat^T (Jc - [d]x Jw), with e^T [d]x = (e x d)^T: two 3x15 row products, no 3x3x15 one
+  // (Eigen sends a product that size to its general matrix-matrix kernel).
+  G.row(1) = cf.e_lat.transpose() * Jc - cf.e_lat.cross(d).transpose() * Jw;
   G.row(2) = cf.axle.transpose() * Jw;
   G.row(3) = -cf.n.transpose() * Jc;
   auto& B = ws.B[wheel];
@@ -135,6 +137,13 @@ void wheelMaps(const PlantModel& model, PlantWorkspace& ws, int wheel) {
   B.col(1) = G.row(1).transpose();
   B.col(2) = -G.row(3).transpose();
   B.col(3) = -G.row(2).transpose();
+}
+
+// Fills the maps of every wheel for the kinematics in ws (once per configuration).
+void wheelMaps(const PlantModel& model, PlantWorkspace& ws) {
+  if (ws.kinematics_key.wheel_maps) return;
+  for (int w = 0; w < kWheelCount; ++w) wheelMap(model, ws, w);
+  ws.kinematics_key.wheel_maps = true;
 }
 
 bool stateFinite(const PlantState& s) {
@@ -257,6 +266,13 @@ std::array<std::pair<Vec3, double>, 2> movableMasses(const PlantModel& model, do
 }
 
 void updateKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state) {
+  auto& key = ws.kinematics_key;
+  // Bitwise the same configuration (a NaN never equals itself: no false hit on a bad state).
+  if (key.model == &model && key.payload_position_m == state.payload_position_m && key.q == state.q) return;
+  key.model = &model;
+  key.q = state.q;
+  key.payload_position_m = state.payload_position_m;
+  key.wheel_maps = false;
   const Eigen::Quaterniond quat(state.q(3), state.q(4), state.q(5), state.q(6));
   const Mat3 R0 = quat.normalized().toRotationMatrix();
   ws.R_G[kBody] = R0;
@@ -387,9 +403,9 @@ PlantState initialState(const PlantModel& model) {
 void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
                             WheelKinematicsOutput& out) {
   updateKinematics(model, ws, state);
+  wheelMaps(model, ws);
   const double r = model.params.rover.wheel_radius_m;
   for (int w = 0; w < kWheelCount; ++w) {
-    wheelMaps(model, ws, w);
     const ContactFrame cf = contactFrame(ws, w);
     const Eigen::Vector4d kin = ws.G[w] * state.u;
     out.position_x_m[w] = cf.centre_m.x();
@@ -485,8 +501,8 @@ void assembleDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantSt
   ws.tau = -rnea(model, ws, state.u, zero);
   ws.A = ws.M;
   for (int b = 0; b < kBogieCount; ++b) ws.tau(kBogieV + b) += state.bogie_torque_Nm[b];
+  wheelMaps(model, ws);
   for (int w = 0; w < kWheelCount; ++w) {
-    wheelMaps(model, ws, w);
     const WheelContactInput& c = contact[w];
     const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
     ws.tau += ws.B[w] * F;
@@ -507,7 +523,9 @@ void addContactJacobian(const PlantModel& model, PlantWorkspace& ws,
       G8.col(k) = ws.G[w].col(idx[k]);
       B8.row(k) = ws.B[w].row(idx[k]);
     }
-    const Eigen::Matrix<double, 8, 8> K = dt_s * (B8 * Jm) * G8;
+    // Coefficient-wise products: at these sizes Eigen's general matrix-matrix kernel costs more.
+    const Eigen::Matrix<double, 8, 4> BJ = B8.lazyProduct(Jm);
+    const Eigen::Matrix<double, 8, 8> K = dt_s * BJ.lazyProduct(G8);
     for (int j = 0; j < 8; ++j) {
       for (int i = 0; i < 8; ++i) ws.A(idx[i], idx[j]) -= K(i, j);
     }

@@ -5,14 +5,15 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/plant/fixed_lu.hpp"
 #include "rovercosim/plant/params.hpp"
 #include "rovercosim/plant/spatial.hpp"
 
@@ -141,7 +142,16 @@ struct PlantWorkspace {
   std::array<Eigen::Matrix<double, 4, kNv>, kWheelCount> G{};   ///< wheel kinematic maps w = G u
   std::array<Eigen::Matrix<double, kNv, 4>, kWheelCount> B{};   ///< generalised-force maps tau = B F
   PointJacobian J = PointJacobian::Zero();         ///< point Jacobian scratch
-  Eigen::PartialPivLU<MatV> lu;                    ///< factorisation of A
+  FixedLu<kNv> lu;                                 ///< factorisation of the step matrix
+  /// What the kinematics above (R_G ... I, Ir) and the wheel maps G, B were computed for: a step
+  /// publishes x_k and then integrates from it, so the same configuration is asked for three
+  /// times. Everything they depend on is in the key: the model, q and the payload position.
+  struct KinematicsKey {
+    const void* model = nullptr;
+    VecQ q = VecQ::Constant(std::numeric_limits<double>::quiet_NaN());
+    double payload_position_m = std::numeric_limits<double>::quiet_NaN();
+    bool wheel_maps = false;  ///< G and B are filled for this key too
+  } kinematics_key;
 };
 
 /// Why a step did not integrate.
@@ -183,6 +193,7 @@ StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
 // ---- helpers for tests and calibration ----
 
 /// Forward kinematics: fills ws.R_G, ws.p_G_m, ws.X_up and ws.I (body inertia with movable masses).
+/// Returns at once when ws already holds them for this model, q and payload position.
 void updateKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state);
 
 /// Mass matrix M(q) by CRBA into ws.M (calls updateKinematics).
