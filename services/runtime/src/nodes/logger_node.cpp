@@ -1,10 +1,10 @@
 // The logger node: joins the four step topics by step index and feeds its sinks (recorders,
 // the summary) in step order.
-#include <deque>
 #include <optional>
 
 #include "node_io.hpp"
 #include "nodes.hpp"
+#include "rovercosim/transport/ring_queue.hpp"
 
 namespace rovercosim::runtime::detail {
 namespace {
@@ -17,7 +17,7 @@ using messages::WheelKinematics;
 /// One step topic's reader and the samples taken from it, not yet recorded.
 template <class T> struct Inbox {
   std::unique_ptr<transport::Reader<T>> reader;
-  std::deque<T> queue;
+  transport::RingQueue<T> queue;
   std::uint64_t next = 0;  ///< next step expected
 
   /// Takes what arrived. Kinematics, contacts and sensors come once per step, in order;

@@ -1,9 +1,10 @@
 #include "rovercosim/transport/memory_transport.hpp"
 
+#include "rovercosim/transport/ring_queue.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <stdexcept>
 #include <vector>
 
@@ -26,7 +27,7 @@ template <class T> constexpr std::size_t readerDepth() {
 template <class T> struct ReaderQueue {
   std::mutex mutex;
   std::condition_variable ready;
-  std::deque<T> samples;
+  RingQueue<T> samples;
 
   void push(const T& sample) {
     {
