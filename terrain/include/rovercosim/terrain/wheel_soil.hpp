@@ -37,7 +37,7 @@ struct ContactModelParams {
   double theta_m_slip_limit = 0.63;
   double rebound_ratio = 0.0;   ///< exit angle theta2 = -acos(1 - ratio*z/r), [0, 1]
   double sinkage_damping_Ns_m = 1000.0;  ///< c_z: F_n += c_z * dz/dt [N s/m], >= 0
-  int quadrature_points = 8;    ///< Gauss–Legendre points per region (front, rear), [1, 256]
+  int quadrature_points = 6;    ///< Gauss–Legendre points per region (front, rear), [1, 256]
   void validate() const;
 };
 
