@@ -1,10 +1,14 @@
 // DDS round trip between two processes: the ping side writes WheelKinematics of step k, the
 // echo side (this binary re-executed with --echo) answers WheelContacts of step k, as terrain
 // answers plant in a distributed run. Prints median / p99 round trip (µs) and round trips per
-// second for fastdds, cyclonedds and mixed (ping on Fast DDS, echo on Cyclone DDS, and back).
-// Not a test: it prints numbers.
+// second for fastdds, cyclonedds and mixed (ping on Fast DDS, echo on Cyclone DDS, and back),
+// and, in the same run, the vendors' own at the same payload: ddsperf ping/pong (listener and
+// waitset mode) and a raw Fast DDS ping/pong (fastdds_pingpong.hpp); then the ratios
+// ours/baseline (issue 14's targets: cyclonedds <= 1.5 x ddsperf; fastdds, mixed and
+// mixed-reverse <= 2 x the raw Fast DDS one). Not a test: it prints numbers.
 //
 //   bench_dds_roundtrip [--count N] [--warmup N] [--only fastdds|cyclonedds|mixed|mixed-reverse]
+//                       [--baselines 0|1] [--ddsperf-seconds S]
 #include <sys/wait.h>
 #include <csignal>
 #include <unistd.h>
@@ -19,6 +23,8 @@
 #include <thread>
 #include <vector>
 
+#include "ddsperf_baseline.hpp"
+#include "fastdds_pingpong.hpp"
 #include "rovercosim/runtime/process.hpp"
 #include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
@@ -74,8 +80,24 @@ struct Result {
   double round_trips_per_s = 0.0;
 };
 
+/// Statistics of measured round trips (µs) that took `total_s` in all.
+Result summarize(std::vector<double> samples_us, double total_s) {
+  std::sort(samples_us.begin(), samples_us.end());
+  Result result;
+  result.median_us = samples_us[samples_us.size() / 2];
+  result.p99_us = samples_us[std::min(samples_us.size() - 1, samples_us.size() * 99 / 100)];
+  result.max_us = samples_us.back();
+  result.above_1ms = static_cast<double>(std::count_if(samples_us.begin(), samples_us.end(), [](double us) { return us > 1000.0; })) /
+                     static_cast<double>(samples_us.size());
+  result.round_trips_per_s = static_cast<double>(samples_us.size()) / total_s;
+  return result;
+}
+
 /// Ping side against an echo process on `echo_vendor`.
 Result pingAgainst(pid_t child, const std::string& ping_vendor, int domain, int warmup, int count);
+
+/// Echo vendor of the raw Fast DDS baseline (`--echo fastdds-raw DOMAIN`).
+constexpr const char* kRawFastDds = "fastdds-raw";
 
 /// Starts the echo process on `echo_vendor` and measures against it; the child never outlives
 /// a failure.
@@ -86,7 +108,12 @@ Result runPing(const std::string& self, const std::string& ping_vendor, const st
   spec.die_with_parent = true;
   const pid_t child = rovercosim::runtime::spawnProcess(spec);
   try {
-    return pingAgainst(child, ping_vendor, domain, warmup, count);
+    if (echo_vendor != kRawFastDds) return pingAgainst(child, ping_vendor, domain, warmup, count);
+    // The listener times each round trip itself; the total is their sum.
+    std::vector<double> samples = rovercosim::bench::runFastDdsRawPing(child, domain, warmup, count);
+    double total_us = 0.0;
+    for (const double us : samples) total_us += us;
+    return summarize(std::move(samples), total_us * 1e-6);
   } catch (...) {
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
@@ -135,33 +162,85 @@ Result pingAgainst(pid_t child, const std::string& ping_vendor, int domain, int 
   int status = 0;
   waitpid(child, &status, 0);
 
-  std::sort(samples_us.begin(), samples_us.end());
+  return summarize(std::move(samples_us), total_s);
+}
+
+/// One measured row: name, ping and echo side, result.
+struct Row {
+  std::string name;
   Result result;
-  result.median_us = samples_us[samples_us.size() / 2];
-  result.p99_us = samples_us[std::min(samples_us.size() - 1, samples_us.size() * 99 / 100)];
-  result.max_us = samples_us.back();
-  result.above_1ms = static_cast<double>(std::count_if(samples_us.begin(), samples_us.end(), [](double us) { return us > 1000.0; })) /
-                     static_cast<double>(samples_us.size());
-  result.round_trips_per_s = static_cast<double>(count) / total_s;
-  return result;
+};
+
+void printRow(const std::string& name, const std::string& ping, const std::string& echo, const Result& r) {
+  std::printf("%s %s %s %.1f %.1f %.1f %.4f %.0f\n", name.c_str(), ping.c_str(), echo.c_str(), r.median_us, r.p99_us,
+              r.max_us, r.above_1ms, r.round_trips_per_s);
+  std::fflush(stdout);
+}
+
+/// ddsperf ping/pong in `mode` at `size` bytes, printed as a row ("-": ddsperf does not say).
+bool runDdsperfRow(const std::string& mode, std::size_t size, int seconds, std::vector<Row>& rows) {
+  const rovercosim::transport::DomainLock domain;
+  const auto d = rovercosim::bench::runDdsperf(domain.id(), size, seconds, mode);
+  if (!d.ok) {
+    std::printf("# ddsperf-%s: %s\n", mode.c_str(), d.error.c_str());
+    return false;
+  }
+  std::printf("ddsperf-%s ddsperf ddsperf %.1f %.1f %.1f - %.0f\n", mode.c_str(), d.median_us, d.p99_us, d.max_us,
+              d.round_trips_per_s);
+  std::fflush(stdout);
+  rows.push_back({"ddsperf-" + mode, {d.median_us, d.p99_us, d.max_us, 0.0, d.round_trips_per_s}});
+  return true;
+}
+
+/// "ratio CASE/BASELINE median_ratio p99_ratio target" for every pair that was measured.
+void printRatios(const std::vector<Row>& rows) {
+  struct Target {
+    const char* ours;
+    const char* baseline;
+    double limit;  // issue 14: <= 1.5 x ddsperf, <= 2 x the Fast DDS equivalent
+  };
+  const Target targets[] = {{"cyclonedds", "ddsperf-listener", 1.5}, {"cyclonedds", "ddsperf-waitset", 1.5},
+                            {"fastdds", kRawFastDds, 2.0},           {"mixed", kRawFastDds, 2.0},
+                            {"mixed-reverse", kRawFastDds, 2.0}};
+  const auto find = [&rows](const std::string& name) -> const Result* {
+    for (const auto& row : rows) if (row.name == name) return &row.result;
+    return nullptr;
+  };
+  std::printf("# ratio ours/baseline median_ratio p99_ratio target_median_ratio\n");
+  for (const auto& t : targets) {
+    const Result* ours = find(t.ours);
+    const Result* base = find(t.baseline);
+    if (ours == nullptr || base == nullptr) continue;
+    std::printf("ratio %s/%s %.2f %.2f %.1f\n", t.ours, t.baseline, ours->median_us / base->median_us,
+                ours->p99_us / base->p99_us, t.limit);
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    if (argc == 4 && std::string(argv[1]) == "--echo") return runEcho(argv[2], std::stoi(argv[3]));
+    if (argc == 4 && std::string(argv[1]) == "--echo") {
+      if (std::string(argv[2]) == kRawFastDds) return rovercosim::bench::runFastDdsRawEcho(std::stoi(argv[3]));
+      return runEcho(argv[2], std::stoi(argv[3]));
+    }
     int count = 20000;
     int warmup = 1000;
+    int ddsperf_seconds = 6;
+    bool baselines = true;
     std::string only;
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       if (flag == "--count") count = std::stoi(argv[i + 1]);
       else if (flag == "--warmup") warmup = std::stoi(argv[i + 1]);
       else if (flag == "--only") only = argv[i + 1];
+      else if (flag == "--baselines") baselines = std::stoi(argv[i + 1]) != 0;
+      else if (flag == "--ddsperf-seconds") ddsperf_seconds = std::stoi(argv[i + 1]);
       else throw std::invalid_argument("unknown option " + flag);
     }
-    if (count < 1 || warmup < 0) throw std::invalid_argument("--count must be >= 1 and --warmup >= 0");
+    if (count < 1 || warmup < 0 || ddsperf_seconds < 2) {
+      throw std::invalid_argument("--count must be >= 1, --warmup >= 0 and --ddsperf-seconds >= 2");
+    }
     // The echo side is this very binary (real path, so `ps` shows its name).
     const std::string self = rovercosim::runtime::selfExecutable();
     struct Case {
@@ -169,25 +248,42 @@ int main(int argc, char** argv) {
       const char* ping;
       const char* echo;
     };
-    const Case cases[] = {{"fastdds", "fastdds", "fastdds"},
+    // Each of ours next to its baseline, so that the machine's state drifts least between them.
+    const Case cases[] = {{kRawFastDds, kRawFastDds, kRawFastDds},
+                          {"fastdds", "fastdds", "fastdds"},
                           {"cyclonedds", "cyclonedds", "cyclonedds"},
                           {"mixed", "fastdds", "cyclonedds"},
                           {"mixed-reverse", "cyclonedds", "fastdds"}};
-    std::printf("# DDS round trip WheelKinematics -> WheelContacts, 2 processes, %d round trips (+%d warm-up)\n",
-                count, warmup);
+    const auto sizes = rovercosim::bench::serializedSizes();
+    // ddsperf's KS sample has one size both ways; the mean carries as many bytes per round trip
+    // as ours. Its "size" excludes the 4-byte encapsulation header ours include.
+    const std::size_t ddsperf_size = (sizes.kinematics + sizes.contacts) / 2 - 4;
+    std::printf("# DDS round trip WheelKinematics (%zu B serialised) -> WheelContacts (%zu B), 2 processes, %d round "
+                "trips (+%d warm-up)\n",
+                sizes.kinematics, sizes.contacts, count, warmup);
+    std::printf("# baselines: %s (raw Fast DDS API, same types, answers from on_data_available); ddsperf ping/pong "
+                "size %zu (the same bytes per round trip), %d s, per-second medians' median\n",
+                kRawFastDds, ddsperf_size, ddsperf_seconds);
     const auto options = rovercosim::transport::ddsOptionsFromEnvironment();
     std::printf("# loopback_only=%d fastdds_shared_memory=%d (ROVERCOSIM_DDS_LOOPBACK, ROVERCOSIM_FASTDDS_SHM)\n",
                 options.loopback_only ? 1 : 0, options.fastdds_shared_memory ? 1 : 0);
     std::printf("# case ping echo median_us p99_us max_us above_1ms_fraction round_trips_per_s\n");
+    std::vector<Row> rows;
     for (const auto& c : cases) {
-      if (!only.empty() && only != c.name) continue;
+      const bool baseline = std::string(c.name) == kRawFastDds;
+      if (baseline ? !baselines || (!only.empty() && only != "fastdds" && only.rfind("mixed", 0) != 0)
+                   : !only.empty() && only != c.name) {
+        continue;
+      }
+      if (std::string(c.name) == "cyclonedds" && baselines) {
+        for (const char* mode : {"listener", "waitset"}) runDdsperfRow(mode, ddsperf_size, ddsperf_seconds, rows);
+      }
       // Own domain per case, held with a lock file so parallel runs and tests pick others.
       const rovercosim::transport::DomainLock domain;
-      const Result r = runPing(self, c.ping, c.echo, domain.id(), warmup, count);
-      std::printf("%s %s %s %.1f %.1f %.1f %.4f %.0f\n", c.name, c.ping, c.echo, r.median_us, r.p99_us, r.max_us,
-                  r.above_1ms, r.round_trips_per_s);
-      std::fflush(stdout);
+      rows.push_back({c.name, runPing(self, c.ping, c.echo, domain.id(), warmup, count)});
+      printRow(c.name, c.ping, c.echo, rows.back().result);
     }
+    printRatios(rows);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dds_roundtrip: %s\n", e.what());
