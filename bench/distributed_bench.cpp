@@ -77,6 +77,10 @@ int main(int argc, char** argv) {
       std::string name, ping, echo;
       double median = 0, p99 = 0;
       f >> name >> ping >> echo >> median >> p99;
+      if (name == "ratio") {  // ours over a vendor baseline: shown as printed
+        std::printf("roundtrip %s\n", line.c_str());
+        continue;
+      }
       rt_us[name] = median;
       std::printf("roundtrip %s median_us=%.1f p99_us=%.1f\n", name.c_str(), median, p99);
     }
