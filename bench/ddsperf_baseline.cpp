@@ -22,9 +22,13 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+/// ddsperf reports half the round trip ("latency" = (now - ping's source timestamp) / 2 in its
+/// process_pong, checked: mean x 2 x cnt ~ 1 s), ours is the whole one.
+constexpr double kRoundTripPerReported = 2.0;
+
 /// Parses ddsperf ping's per-second lines, e.g.
 ///   [123] 3.000  host:456 size 1104 mean 50.2us min 14.0us 50% 17.2us 90% 51.6us 99% 1322.0us max 4195.5us cnt 9948
-/// skipping the first (it contains discovery and warm-up).
+/// skipping the first (it contains discovery and warm-up); times converted to round trips.
 DdsperfResult parse(const std::string& output, int seconds) {
   static const std::regex line(R"(size \d+ mean [0-9.]+us min [0-9.]+us 50% ([0-9.]+)us 90% [0-9.]+us 99% ([0-9.]+)us max ([0-9.]+)us cnt (\d+))");
   std::vector<double> medians, p99s;
@@ -33,9 +37,9 @@ DdsperfResult parse(const std::string& output, int seconds) {
   bool first = true;
   for (auto it = std::sregex_iterator(output.begin(), output.end(), line); it != std::sregex_iterator(); ++it) {
     if (std::exchange(first, false)) continue;
-    medians.push_back(std::stod((*it)[1]));
-    p99s.push_back(std::stod((*it)[2]));
-    result.max_us = std::max(result.max_us, std::stod((*it)[3]));
+    medians.push_back(kRoundTripPerReported * std::stod((*it)[1]));
+    p99s.push_back(kRoundTripPerReported * std::stod((*it)[2]));
+    result.max_us = std::max(result.max_us, kRoundTripPerReported * std::stod((*it)[3]));
     count += std::stod((*it)[4]);
   }
   if (medians.empty()) {

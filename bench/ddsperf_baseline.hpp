@@ -11,6 +11,7 @@ namespace rovercosim::bench {
 struct DdsperfResult {
   bool ok = false;
   std::string error;          ///< why not ok (ddsperf missing, no output, ...)
+  // Round trips (ddsperf prints half of them):
   double median_us = 0.0;     ///< median of ddsperf's per-second medians ("50%")
   double p99_us = 0.0;        ///< median of its per-second 99th percentiles
   double max_us = 0.0;        ///< largest per-second maximum
