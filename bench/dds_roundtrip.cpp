@@ -8,7 +8,7 @@
 // mixed-reverse <= 2 x the raw Fast DDS one). Not a test: it prints numbers.
 //
 //   bench_dds_roundtrip [--count N] [--warmup N] [--only fastdds|cyclonedds|mixed|mixed-reverse]
-//                       [--baselines 0|1] [--ddsperf-seconds S]
+//                       [--baselines 0|1] [--ddsperf-seconds S] [--rounds N]
 #include <sys/wait.h>
 #include <csignal>
 #include <unistd.h>
@@ -192,8 +192,16 @@ bool runDdsperfRow(const std::string& mode, std::size_t size, int seconds, std::
   return true;
 }
 
-/// "ratio CASE/BASELINE median_ratio p99_ratio target" for every pair that was measured.
-void printRatios(const std::vector<Row>& rows) {
+/// Ours over a baseline in one round.
+struct Ratio {
+  std::string name;  ///< "CASE/BASELINE"
+  double median = 0.0;
+  double p99 = 0.0;
+  double limit = 0.0;  ///< issue 14's target for the median ratio
+};
+
+/// Ratios ours/baseline for every pair measured in `rows`.
+std::vector<Ratio> ratiosOf(const std::vector<Row>& rows) {
   struct Target {
     const char* ours;
     const char* baseline;
@@ -206,14 +214,101 @@ void printRatios(const std::vector<Row>& rows) {
     for (const auto& row : rows) if (row.name == name) return &row.result;
     return nullptr;
   };
-  std::printf("# ratio ours/baseline median_ratio p99_ratio target_median_ratio\n");
+  std::vector<Ratio> ratios;
   for (const auto& t : targets) {
     const Result* ours = find(t.ours);
     const Result* base = find(t.baseline);
     if (ours == nullptr || base == nullptr) continue;
-    std::printf("ratio %s/%s %.2f %.2f %.1f\n", t.ours, t.baseline, ours->median_us / base->median_us,
-                ours->p99_us / base->p99_us, t.limit);
+    ratios.push_back({std::string(t.ours) + "/" + t.baseline, ours->median_us / base->median_us,
+                      ours->p99_us / base->p99_us, t.limit});
   }
+  return ratios;
+}
+
+double medianOf(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+/// One "ratio" line per pair: the round's ratio with one round, else the median over the rounds
+/// (each round measures ours next to its baseline, so the machine's drift cancels within it).
+void printRatios(const std::vector<std::vector<Ratio>>& rounds) {
+  std::printf("# ratio ours/baseline median_ratio p99_ratio target_median_ratio%s\n",
+              rounds.size() > 1 ? " (median over rounds; per round: ratio-round)" : "");
+  if (rounds.empty()) return;
+  for (std::size_t r = 0; rounds.size() > 1 && r < rounds.size(); ++r) {
+    for (const auto& ratio : rounds[r]) {
+      std::printf("ratio-round %zu %s %.2f %.2f %.1f\n", r + 1, ratio.name.c_str(), ratio.median, ratio.p99, ratio.limit);
+    }
+  }
+  for (std::size_t i = 0; i < rounds.front().size(); ++i) {
+    std::vector<double> medians, p99s;
+    for (const auto& round : rounds) {
+      if (i >= round.size() || round[i].name != rounds.front()[i].name) continue;  // a baseline failed
+      medians.push_back(round[i].median);
+      p99s.push_back(round[i].p99);
+    }
+    std::printf("ratio %s %.2f %.2f %.1f\n", rounds.front()[i].name.c_str(), medianOf(medians), medianOf(p99s),
+                rounds.front()[i].limit);
+  }
+}
+
+struct Options {
+  int count = 20000;
+  int warmup = 1000;
+  int rounds = 1;
+  int ddsperf_seconds = 6;
+  bool baselines = true;
+  std::string only;
+};
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--count") o.count = std::stoi(argv[i + 1]);
+    else if (flag == "--warmup") o.warmup = std::stoi(argv[i + 1]);
+    else if (flag == "--rounds") o.rounds = std::stoi(argv[i + 1]);
+    else if (flag == "--only") o.only = argv[i + 1];
+    else if (flag == "--baselines") o.baselines = std::stoi(argv[i + 1]) != 0;
+    else if (flag == "--ddsperf-seconds") o.ddsperf_seconds = std::stoi(argv[i + 1]);
+    else throw std::invalid_argument("unknown option " + flag);
+  }
+  if (o.count < 1 || o.warmup < 0 || o.rounds < 1 || o.ddsperf_seconds < 2) {
+    throw std::invalid_argument("--count and --rounds must be >= 1, --warmup >= 0 and --ddsperf-seconds >= 2");
+  }
+  return o;
+}
+
+/// One round: every selected case next to its baseline, each on its own domain; prints rows.
+std::vector<Row> runRound(const Options& o, const std::string& self, std::size_t ddsperf_size) {
+  struct Case {
+    const char* name;
+    const char* ping;
+    const char* echo;
+  };
+  // Each of ours next to its baseline, so that the machine's state drifts least between them.
+  const Case cases[] = {{kRawFastDds, kRawFastDds, kRawFastDds},
+                        {"fastdds", "fastdds", "fastdds"},
+                        {"cyclonedds", "cyclonedds", "cyclonedds"},
+                        {"mixed", "fastdds", "cyclonedds"},
+                        {"mixed-reverse", "cyclonedds", "fastdds"}};
+  std::vector<Row> rows;
+  for (const auto& c : cases) {
+    const bool baseline = std::string(c.name) == kRawFastDds;
+    if (baseline ? !o.baselines || (!o.only.empty() && o.only != "fastdds" && o.only.rfind("mixed", 0) != 0)
+                 : !o.only.empty() && o.only != c.name) {
+      continue;
+    }
+    if (std::string(c.name) == "cyclonedds" && o.baselines) {
+      for (const char* mode : {"listener", "waitset"}) runDdsperfRow(mode, ddsperf_size, o.ddsperf_seconds, rows);
+    }
+    // Own domain per case, held with a lock file so parallel runs and tests pick others.
+    const rovercosim::transport::DomainLock domain;
+    rows.push_back({c.name, runPing(self, c.ping, c.echo, domain.id(), o.warmup, o.count)});
+    printRow(c.name, c.ping, c.echo, rows.back().result);
+  }
+  return rows;
 }
 
 }  // namespace
@@ -224,66 +319,27 @@ int main(int argc, char** argv) {
       if (std::string(argv[2]) == kRawFastDds) return rovercosim::bench::runFastDdsRawEcho(std::stoi(argv[3]));
       return runEcho(argv[2], std::stoi(argv[3]));
     }
-    int count = 20000;
-    int warmup = 1000;
-    int ddsperf_seconds = 6;
-    bool baselines = true;
-    std::string only;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string flag = argv[i];
-      if (flag == "--count") count = std::stoi(argv[i + 1]);
-      else if (flag == "--warmup") warmup = std::stoi(argv[i + 1]);
-      else if (flag == "--only") only = argv[i + 1];
-      else if (flag == "--baselines") baselines = std::stoi(argv[i + 1]) != 0;
-      else if (flag == "--ddsperf-seconds") ddsperf_seconds = std::stoi(argv[i + 1]);
-      else throw std::invalid_argument("unknown option " + flag);
-    }
-    if (count < 1 || warmup < 0 || ddsperf_seconds < 2) {
-      throw std::invalid_argument("--count must be >= 1, --warmup >= 0 and --ddsperf-seconds >= 2");
-    }
+    const Options o = parseOptions(argc, argv);
     // The echo side is this very binary (real path, so `ps` shows its name).
     const std::string self = rovercosim::runtime::selfExecutable();
-    struct Case {
-      const char* name;
-      const char* ping;
-      const char* echo;
-    };
-    // Each of ours next to its baseline, so that the machine's state drifts least between them.
-    const Case cases[] = {{kRawFastDds, kRawFastDds, kRawFastDds},
-                          {"fastdds", "fastdds", "fastdds"},
-                          {"cyclonedds", "cyclonedds", "cyclonedds"},
-                          {"mixed", "fastdds", "cyclonedds"},
-                          {"mixed-reverse", "cyclonedds", "fastdds"}};
     const auto sizes = rovercosim::bench::serializedSizes();
     // ddsperf's KS sample has one size both ways; the mean carries as many bytes per round trip
     // as ours. Its "size" excludes the 4-byte encapsulation header ours include.
     const std::size_t ddsperf_size = (sizes.kinematics + sizes.contacts) / 2 - 4;
     std::printf("# DDS round trip WheelKinematics (%zu B serialised) -> WheelContacts (%zu B), 2 processes, %d round "
-                "trips (+%d warm-up)\n",
-                sizes.kinematics, sizes.contacts, count, warmup);
+                "trips (+%d warm-up), %d round(s)\n",
+                sizes.kinematics, sizes.contacts, o.count, o.warmup, o.rounds);
     std::printf("# baselines: %s (raw Fast DDS API, same types, answers from on_data_available); ddsperf ping/pong "
-                "size %zu (the same bytes per round trip), %d s, per-second medians' median\n",
-                kRawFastDds, ddsperf_size, ddsperf_seconds);
+                "size %zu (the same bytes per round trip), %d s, per-second medians' median, doubled (ddsperf prints "
+                "half the round trip)\n",
+                kRawFastDds, ddsperf_size, o.ddsperf_seconds);
     const auto options = rovercosim::transport::ddsOptionsFromEnvironment();
     std::printf("# loopback_only=%d fastdds_shared_memory=%d (ROVERCOSIM_DDS_LOOPBACK, ROVERCOSIM_FASTDDS_SHM)\n",
                 options.loopback_only ? 1 : 0, options.fastdds_shared_memory ? 1 : 0);
     std::printf("# case ping echo median_us p99_us max_us above_1ms_fraction round_trips_per_s\n");
-    std::vector<Row> rows;
-    for (const auto& c : cases) {
-      const bool baseline = std::string(c.name) == kRawFastDds;
-      if (baseline ? !baselines || (!only.empty() && only != "fastdds" && only.rfind("mixed", 0) != 0)
-                   : !only.empty() && only != c.name) {
-        continue;
-      }
-      if (std::string(c.name) == "cyclonedds" && baselines) {
-        for (const char* mode : {"listener", "waitset"}) runDdsperfRow(mode, ddsperf_size, ddsperf_seconds, rows);
-      }
-      // Own domain per case, held with a lock file so parallel runs and tests pick others.
-      const rovercosim::transport::DomainLock domain;
-      rows.push_back({c.name, runPing(self, c.ping, c.echo, domain.id(), warmup, count)});
-      printRow(c.name, c.ping, c.echo, rows.back().result);
-    }
-    printRatios(rows);
+    std::vector<std::vector<Ratio>> ratios;
+    for (int r = 0; r < o.rounds; ++r) ratios.push_back(ratiosOf(runRound(o, self, ddsperf_size)));
+    printRatios(ratios);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dds_roundtrip: %s\n", e.what());

@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
       std::string name, ping, echo;
       double median = 0, p99 = 0;
       f >> name >> ping >> echo >> median >> p99;
-      if (name == "ratio") {  // ours over a vendor baseline: shown as printed
+      if (name == "ratio" || name == "ratio-round") {  // ours over a vendor baseline: shown as printed
         std::printf("roundtrip %s\n", line.c_str());
         continue;
       }
