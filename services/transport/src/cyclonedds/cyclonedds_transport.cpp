@@ -2,10 +2,7 @@
 
 #include <dds/dds.h>
 
-#include <condition_variable>
 #include <cstdlib>
-#include <deque>
-#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -242,93 +239,6 @@ template <class T> class CycloneWriter final : public Writer<T> {
   Entity writer_;
 };
 
-/// Takes the next data sample of `reader` into `sample`, skipping lifecycle notifications
-/// (valid_data false); false when there is none. Cyclone loans the sample.
-template <class T> bool takeFromReader(dds_entity_t reader, T& sample) {
-  for (;;) {
-    void* buffer[1] = {nullptr};  // null: Cyclone loans the sample
-    dds_sample_info_t info{};
-    const dds_return_t n = dds_take(reader, buffer, &info, 1, 1);
-    if (n <= 0) {
-      check(n, "dds_take(" + std::string(TopicTraits<T>::name) + ")");
-      return false;
-    }
-    const bool valid = info.valid_data;
-    try {
-      if (valid) cyclonedds::fromIdl(*static_cast<const typename cyclonedds::IdlOf<T>::Sample*>(buffer[0]), sample);
-    } catch (...) {
-      dds_return_loan(reader, buffer, n);
-      throw;
-    }
-    dds_return_loan(reader, buffer, n);
-    if (valid) return true;
-  }
-}
-
-/// Samples of a step topic, taken by the reader's DATA_AVAILABLE listener in Cyclone's receive
-/// thread. Why: with a waitset the receive thread broadcasts the condition while holding the
-/// waitset's lock, the woken thread (on the other CPU) blocks on that lock at once and is woken a
-/// second time; and its dds_take contends with the next delivery. bench_dds_roundtrip measured
-/// the waitset's round trip 1.2-1.9 x this one's median on the 2-core VM (no difference with both
-/// processes on one CPU, where nothing runs in parallel). The node's thread still takes inputs
-/// at its one seam: the listener only fills this queue, under `mutex`, which is also held for
-/// every dds_take of the reader, so samples keep their order.
-template <class T> struct StepQueue {
-  std::mutex mutex;
-  std::condition_variable arrived;
-  std::deque<T> samples;
-  /// Keep-all bound, as the reader history's: at it the listener leaves samples in the reader
-  /// (whose resource limits then apply flow control) and take() reads them from there.
-  bool full = false;
-  std::exception_ptr error;  ///< a failed take in the listener, rethrown by take()
-
-  /// Listener side: moves what the reader holds into the queue, up to the bound.
-  void drain(dds_entity_t reader) {
-    bool any = false;
-    {
-      const std::lock_guard lock(mutex);
-      try {
-        T sample;
-        while (!error && !(full = samples.size() >= static_cast<std::size_t>(kKeepAllMaxSamples)) &&
-               takeFromReader(reader, sample)) {
-          samples.push_back(std::move(sample));
-          any = true;
-        }
-      } catch (...) {
-        error = std::current_exception();
-      }
-      any = any || full || error;
-    }
-    if (any) arrived.notify_all();  // after unlocking: the woken thread does not block on us
-  }
-  /// Node side: the oldest sample, from the queue or (queue empty) from the reader.
-  bool take(dds_entity_t reader, T& sample) {
-    const std::lock_guard lock(mutex);
-    if (!samples.empty()) {
-      sample = std::move(samples.front());
-      samples.pop_front();
-      return true;
-    }
-    if (error) std::rethrow_exception(std::exchange(error, nullptr));
-    full = takeFromReader(reader, sample);  // true: more may wait in the reader
-    return full;
-  }
-  bool ready() const { return !samples.empty() || full || error; }
-  /// Blocks until ready() or the timeout (any length: a deadline past the clock's range waits
-  /// without one).
-  bool wait(std::chrono::nanoseconds timeout) {
-    std::unique_lock lock(mutex);
-    const auto pred = [this] { return ready(); };
-    if (timeout <= std::chrono::nanoseconds::zero()) return pred();
-    const auto now = std::chrono::steady_clock::now();
-    if (timeout >= std::chrono::steady_clock::time_point::max() - now) {
-      arrived.wait(lock, pred);
-      return true;
-    }
-    return arrived.wait_until(lock, now + timeout, pred);
-  }
-};
-
 template <class T> class CycloneReader final : public Reader<T> {
  public:
   explicit CycloneReader(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
@@ -337,26 +247,14 @@ template <class T> class CycloneReader final : public Reader<T> {
     if (impl_->best_effort_status_readers && TopicTraits<T>::qos == QosClass::kStatus) {
       dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
     }
-    // Step topics: the listener, from the reader's creation on (no sample can arrive unseen).
-    // Other classes keep a waitset: their keep-last history must stay the reader's.
-    using Listener = std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)>;
-    const Listener listener(kQueued ? dds_create_listener(&queue_) : nullptr, &dds_delete_listener);
-    if (kQueued) {
-      dds_lset_data_available(listener.get(), [](dds_entity_t reader, void* queue) {
-        static_cast<StepQueue<T>*>(queue)->drain(reader);
-      });
-    }
-    reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), listener.get()),
+    reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_reader(" + name + ")"));
-    if (kQueued) return;
     // Every sample we hold is unread: take() removes them.
     condition_ = Entity(check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition(" + name + ")"));
     waitset_ = Entity(check(dds_create_waitset(impl_->participant.get()), "dds_create_waitset(" + name + ")"));
     check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach(" + name + ")");
   }
   ~CycloneReader() override {
-    // Returns once a listener call in progress has finished; none starts after it.
-    if (kQueued) dds_set_listener(reader_.get(), nullptr);
     waitset_.reset();
     condition_.reset();
     reader_.reset();
@@ -364,10 +262,28 @@ template <class T> class CycloneReader final : public Reader<T> {
   CycloneReader(const CycloneReader&) = delete;
   CycloneReader& operator=(const CycloneReader&) = delete;
 
-  bool take(T& sample) override { return kQueued ? queue_.take(reader_.get(), sample) : takeFromReader(reader_.get(), sample); }
+  bool take(T& sample) override {
+    for (;;) {
+      void* buffer[1] = {nullptr};  // null: Cyclone loans the sample
+      dds_sample_info_t info{};
+      const dds_return_t n = dds_take(reader_.get(), buffer, &info, 1, 1);
+      if (n <= 0) {
+        check(n, "dds_take(" + std::string(TopicTraits<T>::name) + ")");
+        return false;
+      }
+      const bool valid = info.valid_data;
+      try {
+        if (valid) cyclonedds::fromIdl(*static_cast<const typename cyclonedds::IdlOf<T>::Sample*>(buffer[0]), sample);
+      } catch (...) {
+        dds_return_loan(reader_.get(), buffer, n);
+        throw;
+      }
+      dds_return_loan(reader_.get(), buffer, n);
+      if (valid) return true;  // else a lifecycle notification: skip it
+    }
+  }
 
   bool waitForData(std::chrono::nanoseconds timeout) override {
-    if (kQueued) return queue_.wait(timeout);
     const dds_duration_t relative =
         timeout.count() <= 0 ? 0 : static_cast<dds_duration_t>(timeout.count());  // int64 ns, INT64_MAX = infinite
     const dds_return_t triggered = dds_waitset_wait(waitset_.get(), nullptr, 0, relative);
@@ -382,9 +298,7 @@ template <class T> class CycloneReader final : public Reader<T> {
   }
 
  private:
-  static constexpr bool kQueued = TopicTraits<T>::qos == QosClass::kStepData;
   std::shared_ptr<CycloneDdsTransport::Impl> impl_;  // declared first: destroyed last
-  StepQueue<T> queue_;  // before reader_: the listener may use it until reader_ is gone
   Entity reader_;
   Entity condition_;
   Entity waitset_;
