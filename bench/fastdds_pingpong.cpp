@@ -160,7 +160,7 @@ class PingListener final : public dds::DataReaderListener {
       const auto now = Clock::now();
       const std::uint64_t k = in_.step();
       if (k > static_cast<std::uint64_t>(warmup_)) {
-        samples_.push_back(std::chrono::duration<double, std::micro>(now - sent_).count());
+        samples_.push_back(std::chrono::duration<double, std::micro>(now - Clock::time_point(Clock::duration(sent_.load()))).count());
       }
       if (k == static_cast<std::uint64_t>(last_)) {
         const std::lock_guard lock(mutex_);
@@ -178,7 +178,7 @@ class PingListener final : public dds::DataReaderListener {
     expected_.store(k);
     out_.step(k);
     out_.time_s(0.001 * static_cast<double>(k));
-    sent_ = Clock::now();
+    sent_.store(Clock::now().time_since_epoch().count());
     writer_->write(&out_);
   }
   bool handshakeDone() const { return handshake_.load(); }
@@ -195,7 +195,7 @@ class PingListener final : public dds::DataReaderListener {
   dds::DataWriter* writer_ = nullptr;
   std::atomic<std::uint64_t> expected_{0};
   std::atomic<bool> handshake_{false};
-  Clock::time_point sent_;
+  std::atomic<Clock::rep> sent_{0};  // written by the first send() on the main thread, then here
   idl::WheelKinematics out_;
   idl::WheelContacts in_;
   std::vector<double> samples_;
