@@ -34,6 +34,15 @@ PlantState randomState(const PlantModel& model, std::uint64_t seed) {
   return s;
 }
 
+TEST(Spatial, AxisRotationIsTheRotationAboutThatAxis) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double angle : {-2.0, -0.3, 0.0, 0.7, 3.0}) {
+      const Mat3 expected = Eigen::AngleAxisd(angle, spatial::Vec3::Unit(axis)).toRotationMatrix();
+      EXPECT_LT((spatial::axisRotation(axis, angle) - expected).norm(), 1e-15) << "axis " << axis << " angle " << angle;
+    }
+  }
+}
+
 TEST(Spatial, TransformCompositionMatchesMatrixProduct) {
   spatial::Transform a{spatial::axisRotation(1, 0.3).transpose(), Vec3(0.1, -0.2, 0.3)};
   spatial::Transform b{spatial::axisRotation(0, -0.7).transpose(), Vec3(-0.4, 0.5, 0.2)};

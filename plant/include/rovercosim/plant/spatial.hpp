@@ -3,6 +3,8 @@
 // both expressed in the coordinates of one frame. Header-only, allocation-free.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -26,7 +28,16 @@ inline Mat3 skew(const Vec3& a) {
 
 /// Rotation matrix of a rotation by angle_rad about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
 inline Mat3 axisRotation(int axis, double angle_rad) {
-  return Eigen::AngleAxisd(angle_rad, Vec3::Unit(axis)).toRotationMatrix();
+  // The elementary rotation written out (AngleAxis builds the general Rodrigues matrix).
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+  Mat3 R = Mat3::Zero();
+  R(axis, axis) = 1.0;
+  R(a, a) = c;
+  R(b, b) = c;
+  R(a, b) = -s;
+  R(b, a) = s;
+  return R;
 }
 
 /// Plücker transform from frame A to frame B. E rotates A coordinates into B coordinates;
