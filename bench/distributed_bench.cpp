@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -86,7 +87,13 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
 
-    std::printf("# case steps steps_per_s us_per_step roundtrip_median_us step_over_roundtrip distributed_over_monolithic\n");
+    // The lower bound of a lock-step step is one round trip (plant -> terrain -> plant) plus the
+    // compute of one step (the monolithic step): bound = 1 / (round trip + monolithic step).
+    // The step's time splits into that compute, that round trip and the rest (waiting: the
+    // other messages, the other processes on the same cores).
+    std::printf("# case steps steps_per_s us_per_step roundtrip_median_us step_over_roundtrip distributed_over_monolithic"
+                " bound_steps_per_s over_bound aim compute_us transport_us waiting_us\n");
+    const double compute_us = 1e6 / mono_sps;
     for (const std::string dds : {"fastdds", "cyclonedds", "mixed"}) {
       const auto out = work / dds;
       const std::string cmd = std::string(ROVERCOSIM_EXE) + " run " + scen + " --mode distributed --dds " + dds +
@@ -99,10 +106,13 @@ int main(int argc, char** argv) {
       const double sps = s.at("steps_per_s").get<double>();
       const double us = 1e6 / sps;
       const double rtt = rt_us.count(dds) ? rt_us[dds] : 0.0;
+      const double bound = rtt > 0 ? 1e6 / (rtt + compute_us) : 0.0;
       std::printf("distributed %s steps=%llu steps_per_s=%.0f us_per_step=%.1f roundtrip_median_us=%.1f "
-                  "step_over_roundtrip=%.2f distributed_over_monolithic=%.3f\n",
+                  "step_over_roundtrip=%.2f distributed_over_monolithic=%.3f bound_steps_per_s=%.0f over_bound=%.2f "
+                  "aim=%.1f compute_us=%.1f transport_us=%.1f waiting_us=%.1f\n",
                   dds.c_str(), static_cast<unsigned long long>(s.at("steps").get<std::uint64_t>()), sps, us, rtt,
-                  rtt > 0 ? us / rtt : 0.0, sps / mono_sps);
+                  rtt > 0 ? us / rtt : 0.0, sps / mono_sps, bound, bound > 0 ? sps / bound : 0.0,
+                  dds == "cyclonedds" ? 0.6 : 0.5, compute_us, rtt, std::max(0.0, us - compute_us - rtt));
       std::fflush(stdout);
     }
     std::filesystem::remove_all(work);
