@@ -11,35 +11,43 @@ using messages::SensorReadings;
 using messages::WheelContacts;
 using messages::WheelKinematics;
 
+/// Element `i` of array field `Field` of message `Msg` of a record; a template on the member
+/// pointers, so each column's reader is a plain function.
+template <auto Msg, auto Field> double readElement(const StepRecord& r, std::size_t i) {
+  return static_cast<double>((r.*Msg.*Field)[i]);
+}
+
+template <auto Msg, auto Field> double readScalar(const StepRecord& r, std::size_t) {
+  return static_cast<double>(r.*Msg.*Field);
+}
+
+/// Type of the array field `Field` points to.
+template <auto Field> struct FieldType;
+template <class Msg, class T, T Msg::*Field> struct FieldType<Field> { using type = T; };
+
 /// Adds one column per element of an array field: NAME(element)_SUFFIX for each element name.
-template <class Msg, class Array, std::size_t N>
+template <auto Msg, auto Field, std::size_t N>
 void addPerElement(std::vector<Column>& cols, const std::array<std::string_view, N>& element_names,
-                   std::string_view suffix, Msg StepRecord::*msg, Array Msg::*field) {
+                   std::string_view suffix) {
+  using Array = typename FieldType<Field>::type;
   static_assert(std::tuple_size_v<Array> == N, "one column per element");
   constexpr bool integer = std::is_integral_v<typename Array::value_type>;
   for (std::size_t i = 0; i < N; ++i) {
-    cols.push_back({std::string(element_names[i]) + "_" + std::string(suffix), integer,
-                    [msg, field, i](const StepRecord& r) { return static_cast<double>((r.*msg.*field)[i]); }});
+    cols.push_back({std::string(element_names[i]) + "_" + std::string(suffix), integer, readElement<Msg, Field>, i});
   }
 }
 
 /// Adds one column per element of an array field, named by `names` in element order.
-template <class Msg, class Array>
-void addNamed(std::vector<Column>& cols, std::initializer_list<const char*> names, Msg StepRecord::*msg,
-              Array Msg::*field) {
+template <auto Msg, auto Field> void addNamed(std::vector<Column>& cols, std::initializer_list<const char*> names) {
   std::size_t i = 0;
-  for (const char* name : names) {
-    cols.push_back({name, false, [msg, field, i](const StepRecord& r) { return (r.*msg.*field)[i]; }});
-    ++i;
-  }
+  for (const char* name : names) cols.push_back({name, false, readElement<Msg, Field>, i++});
 }
 
-template <class Msg, class T>
-void addScalar(std::vector<Column>& cols, const char* name, Msg StepRecord::*msg, T Msg::*field) {
-  cols.push_back({name, std::is_integral_v<T>, [msg, field](const StepRecord& r) { return static_cast<double>(r.*msg.*field); }});
+template <auto Msg, auto Field> void addScalar(std::vector<Column>& cols, const char* name) {
+  cols.push_back({name, std::is_integral_v<typename FieldType<Field>::type>, readScalar<Msg, Field>, 0});
 }
 
-double totalDrawbarPull(const StepRecord& r) {
+double totalDrawbarPull(const StepRecord& r, std::size_t) {
   double total = 0.0;
   for (double v : r.contacts.force_lon_N) total += v;
   return total;
@@ -49,37 +57,37 @@ double totalDrawbarPull(const StepRecord& r) {
 // people compare files).
 std::vector<Column> makeColumns() {
   std::vector<Column> c;
-  addScalar(c, "step", &StepRecord::kinematics, &WheelKinematics::step);
-  addScalar(c, "time_s", &StepRecord::kinematics, &WheelKinematics::time_s);
+  addScalar<&StepRecord::kinematics, &WheelKinematics::step>(c, "step");
+  addScalar<&StepRecord::kinematics, &WheelKinematics::time_s>(c, "time_s");
   const auto& W = kWheelNames;
-  addPerElement(c, W, "x_m", &StepRecord::kinematics, &WheelKinematics::position_x_m);
-  addPerElement(c, W, "y_m", &StepRecord::kinematics, &WheelKinematics::position_y_m);
-  addPerElement(c, W, "v_lon_m_s", &StepRecord::kinematics, &WheelKinematics::v_lon_m_s);
-  addPerElement(c, W, "v_lat_m_s", &StepRecord::kinematics, &WheelKinematics::v_lat_m_s);
-  addPerElement(c, W, "omega_rad_s", &StepRecord::kinematics, &WheelKinematics::omega_rad_s);
-  addPerElement(c, W, "sinkage_m", &StepRecord::kinematics, &WheelKinematics::sinkage_m);
-  addPerElement(c, W, "normal_N", &StepRecord::contacts, &WheelContacts::force_normal_N);
-  addPerElement(c, W, "drawbar_N", &StepRecord::contacts, &WheelContacts::force_lon_N);
-  addPerElement(c, W, "lateral_N", &StepRecord::contacts, &WheelContacts::force_lat_N);
-  addPerElement(c, W, "torque_Nm", &StepRecord::contacts, &WheelContacts::resisting_torque_Nm);
-  addPerElement(c, W, "slip", &StepRecord::contacts, &WheelContacts::slip);
-  addPerElement(c, W, "passes", &StepRecord::contacts, &WheelContacts::passes);
-  addPerElement(c, W, "sensed_normal_N", &StepRecord::sensors, &SensorReadings::leg_normal_N);
-  addPerElement(c, W, "speed_cmd_rad_s", &StepRecord::commands, &ActuatorCommands::wheel_speed_rad_s);
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::position_x_m>(c, W, "x_m");
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::position_y_m>(c, W, "y_m");
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::v_lon_m_s>(c, W, "v_lon_m_s");
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::v_lat_m_s>(c, W, "v_lat_m_s");
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::omega_rad_s>(c, W, "omega_rad_s");
+  addPerElement<&StepRecord::kinematics, &WheelKinematics::sinkage_m>(c, W, "sinkage_m");
+  addPerElement<&StepRecord::contacts, &WheelContacts::force_normal_N>(c, W, "normal_N");
+  addPerElement<&StepRecord::contacts, &WheelContacts::force_lon_N>(c, W, "drawbar_N");
+  addPerElement<&StepRecord::contacts, &WheelContacts::force_lat_N>(c, W, "lateral_N");
+  addPerElement<&StepRecord::contacts, &WheelContacts::resisting_torque_Nm>(c, W, "torque_Nm");
+  addPerElement<&StepRecord::contacts, &WheelContacts::slip>(c, W, "slip");
+  addPerElement<&StepRecord::contacts, &WheelContacts::passes>(c, W, "passes");
+  addPerElement<&StepRecord::sensors, &SensorReadings::leg_normal_N>(c, W, "sensed_normal_N");
+  addPerElement<&StepRecord::commands, &ActuatorCommands::wheel_speed_rad_s>(c, W, "speed_cmd_rad_s");
   for (std::size_t b = 0; b < kBogieNames.size(); ++b) {  // bogie after bogie
     const std::string name(kBogieNames[b]);
-    c.push_back({name + "_angle_rad", false, [b](const StepRecord& r) { return r.sensors.bogie_angle_rad[b]; }});
-    c.push_back({name + "_torque_Nm", false, [b](const StepRecord& r) { return r.sensors.bogie_torque_Nm[b]; }});
-    c.push_back({name + "_torque_cmd_Nm", false, [b](const StepRecord& r) { return r.commands.bogie_torque_Nm[b]; }});
+    c.push_back({name + "_angle_rad", false, readElement<&StepRecord::sensors, &SensorReadings::bogie_angle_rad>, b});
+    c.push_back({name + "_torque_Nm", false, readElement<&StepRecord::sensors, &SensorReadings::bogie_torque_Nm>, b});
+    c.push_back({name + "_torque_cmd_Nm", false, readElement<&StepRecord::commands, &ActuatorCommands::bogie_torque_Nm>, b});
   }
-  addNamed(c, {"body_x_m", "body_y_m", "body_z_m"}, &StepRecord::sensors, &SensorReadings::body_position_m);
-  addNamed(c, {"body_qw", "body_qx", "body_qy", "body_qz"}, &StepRecord::sensors, &SensorReadings::body_orientation_wxyz);
-  addNamed(c, {"body_vx_m_s", "body_vy_m_s", "body_vz_m_s"}, &StepRecord::sensors, &SensorReadings::body_velocity_m_s);
-  addScalar(c, "winch_tension_N", &StepRecord::sensors, &SensorReadings::winch_tension_N);
-  addScalar(c, "payload_position_m", &StepRecord::sensors, &SensorReadings::payload_position_m);
-  c.push_back({"nfd_N", false, [](const StepRecord& r) { return normalForceDispersion(r.contacts.force_normal_N, false); }});
+  addNamed<&StepRecord::sensors, &SensorReadings::body_position_m>(c, {"body_x_m", "body_y_m", "body_z_m"});
+  addNamed<&StepRecord::sensors, &SensorReadings::body_orientation_wxyz>(c, {"body_qw", "body_qx", "body_qy", "body_qz"});
+  addNamed<&StepRecord::sensors, &SensorReadings::body_velocity_m_s>(c, {"body_vx_m_s", "body_vy_m_s", "body_vz_m_s"});
+  addScalar<&StepRecord::sensors, &SensorReadings::winch_tension_N>(c, "winch_tension_N");
+  addScalar<&StepRecord::sensors, &SensorReadings::payload_position_m>(c, "payload_position_m");
+  c.push_back({"nfd_N", false, [](const StepRecord& r, std::size_t) { return normalForceDispersion(r.contacts.force_normal_N, false); }});
   c.push_back({"nfd_sample_N", false,
-               [](const StepRecord& r) { return normalForceDispersion(r.contacts.force_normal_N, true); }});
+               [](const StepRecord& r, std::size_t) { return normalForceDispersion(r.contacts.force_normal_N, true); }});
   c.push_back({"total_drawbar_N", false, totalDrawbarPull});
   return c;
 }
@@ -125,19 +133,21 @@ void writeCsvHeader(std::ostream& out) {
 }
 
 void writeCsvRow(std::ostream& out, const StepRecord& r) {
-  char buf[32];
-  bool first = true;
-  for (const Column& c : stepColumns()) {
-    char* p = buf;
-    if (!first) *p++ = ',';
-    first = false;
+  // The whole row goes into one buffer and out in one write: an ostream::write per field cost
+  // as much as a quarter of the formatting.
+  constexpr std::size_t kMaxField = 1 + 24;  // comma, then "-1.2345678901234567e-308" at most
+  const auto& cols = stepColumns();
+  thread_local std::vector<char> row;
+  row.resize(cols.size() * kMaxField + 1);
+  char* p = row.data();
+  for (const Column& c : cols) {
+    if (p != row.data()) *p++ = ',';
     const double v = c.value(r);
     // Integers as integers; doubles in the shortest form that reads back to the same bits.
-    const auto res = c.integer ? std::to_chars(p, buf + sizeof buf, static_cast<long long>(v))
-                               : std::to_chars(p, buf + sizeof buf, v);
-    out.write(buf, res.ptr - buf);
+    p = (c.integer ? std::to_chars(p, p + kMaxField, static_cast<long long>(v)) : std::to_chars(p, p + kMaxField, v)).ptr;
   }
-  out << '\n';
+  *p++ = '\n';
+  out.write(row.data(), p - row.data());
 }
 
 CsvRecorder::CsvRecorder(const std::string& path) : out_(path) {

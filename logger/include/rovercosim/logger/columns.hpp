@@ -5,8 +5,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <fstream>
-#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -19,9 +19,15 @@ namespace rovercosim::logger {
 
 /// One column of the per-step table.
 struct Column {
+  /// Reads element `index` of one field of a record. A plain function pointer plus an index
+  /// rather than a std::function: the CSV recorder reads ~130 columns every step.
+  using Reader = double (*)(const StepRecord&, std::size_t index);
   std::string name;   ///< e.g. "FL_normal_N", "starboard_torque_Nm", "nfd_N"
   bool integer = false;  ///< written as an integer (step index, pass counts)
-  std::function<double(const StepRecord&)> value;  ///< the column's value in one step
+  Reader read = nullptr;
+  std::size_t index = 0;
+  /// The column's value in one step.
+  double value(const StepRecord& r) const { return read(r, index); }
 };
 
 /// Every column, in table order: step, time, per-wheel signals (wheel after wheel for each
