@@ -4,6 +4,8 @@
 # message schema only (messages/); protobuf types stay inside.
 find_package(Protobuf REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The CSV's shortest round-trip doubles take their digits from fmt's Dragonbox (src/shortest_double.cpp).
+find_package(fmt 9 REQUIRED)
 
 # Public protobuf: callers of buildFileDescriptorSet hold protobuf descriptors anyway.
 rovercosim_library(mcap
@@ -21,9 +23,9 @@ add_custom_target(rovercosim_build_commit ALL COMMAND ${_build_commit_cmd} BYPRO
                   COMMENT "build commit" VERBATIM)
 
 rovercosim_library(telemetry
-  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp src/scene.cpp src/scene_render.cpp ${_build_commit_cpp}
+  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp src/scene.cpp src/scene_render.cpp src/shortest_double.cpp ${_build_commit_cpp}
   PUBLIC rovercosim::messages rovercosim::mcap nlohmann_json::nlohmann_json
-  PRIVATE rovercosim::telemetry_proto rovercosim::foxglove_proto)
+  PRIVATE rovercosim::telemetry_proto rovercosim::foxglove_proto fmt::fmt)
 target_compile_definitions(rovercosim_telemetry PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(rovercosim_telemetry rovercosim_build_commit)
 

@@ -34,6 +34,7 @@ packages=(
   libeigen3-dev                      # rigid-body dynamics and linear algebra
   libcli11-dev                       # command-line parsing
   nlohmann-json3-dev                 # JSON reading/writing at the edges (CLI, summaries)
+  libfmt-dev                         # fast shortest round-trip doubles in the CSV time series
   libprotobuf-dev protobuf-compiler  # scenario schema, telemetry messages
   libnlopt-cxx-dev                   # constrained optimisation of the load distribution
   libwebsocketpp-dev libasio-dev     # Foxglove WebSocket live view (run --live)

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "shortest_double.hpp"
+
 namespace rovercosim::logger {
 namespace {
 
@@ -135,7 +137,7 @@ void writeCsvHeader(std::ostream& out) {
 void writeCsvRow(std::ostream& out, const StepRecord& r) {
   // The whole row goes into one buffer and out in one write: an ostream::write per field cost
   // as much as a quarter of the formatting.
-  constexpr std::size_t kMaxField = 1 + 24;  // comma, then "-1.2345678901234567e-308" at most
+  constexpr std::size_t kMaxField = 1 + detail::kMaxShortestChars;  // comma, value (an integer is shorter)
   const auto& cols = stepColumns();
   thread_local std::vector<char> row;
   row.resize(cols.size() * kMaxField + 1);
@@ -144,7 +146,7 @@ void writeCsvRow(std::ostream& out, const StepRecord& r) {
     if (p != row.data()) *p++ = ',';
     const double v = c.value(r);
     // Integers as integers; doubles in the shortest form that reads back to the same bits.
-    p = (c.integer ? std::to_chars(p, p + kMaxField, static_cast<long long>(v)) : std::to_chars(p, p + kMaxField, v)).ptr;
+    p = c.integer ? std::to_chars(p, p + kMaxField, static_cast<long long>(v)).ptr : detail::formatShortest(p, v);
   }
   *p++ = '\n';
   out.write(row.data(), p - row.data());
