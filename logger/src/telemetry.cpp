@@ -121,19 +121,10 @@ std::string encodeRunHeader(const RunHeaderInfo& header) {
 }
 
 void encodeStep(const StepRecord& r, std::array<std::string, 4>& out) {
-  // Protobuf messages are thread_local scratch: no allocation per step once warmed up.
-  thread_local pb::WheelKinematics kin;
-  thread_local pb::WheelContacts con;
-  thread_local pb::SensorReadings sen;
-  thread_local pb::ActuatorCommands cmd;
-  const auto put = [&]<class Topic, class Proto>(const Topic& sample, Proto& scratch, std::string& bytes) {
-    codec<Topic, Proto>().toProto(sample, scratch);
-    scratch.SerializeToString(&bytes);
-  };
-  put(r.kinematics, kin, out[0]);
-  put(r.contacts, con, out[1]);
-  put(r.sensors, sen, out[2]);
-  put(r.commands, cmd, out[3]);
+  codec<msg::WheelKinematics, pb::WheelKinematics>().serialize(r.kinematics, out[0]);
+  codec<msg::WheelContacts, pb::WheelContacts>().serialize(r.contacts, out[1]);
+  codec<msg::SensorReadings, pb::SensorReadings>().serialize(r.sensors, out[2]);
+  codec<msg::ActuatorCommands, pb::ActuatorCommands>().serialize(r.commands, out[3]);
 }
 
 std::uint64_t sceneEverySteps(double dt_s) {
