@@ -99,7 +99,7 @@ McapWriter::McapWriter(const std::string& path, std::string profile, std::string
   w.str(profile);
   w.str(library);
   w.endRecord(at);
-  writeToFile(scratch_, true);
+  writeData(scratch_);
   if (std::fflush(file_) != 0) throw std::runtime_error("McapWriter: fflush failed");
 }
 
@@ -222,13 +222,22 @@ void McapWriter::ensureChannelWritten(std::uint16_t channel_id) {
   channel_in_file_[channel_id - 1] = true;
 }
 
-void McapWriter::writeToFile(std::span<const std::uint8_t> bytes, bool data_section) {
+void McapWriter::writeToFile(std::span<const std::uint8_t> bytes) {
   if (bytes.empty()) return;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
     throw std::runtime_error("McapWriter: write failed at offset " + std::to_string(offset_));
   }
-  if (data_section && params_.compute_crcs) data_crc_ = crc32Update(data_crc_, bytes);
   offset_ += bytes.size();
+}
+
+void McapWriter::writeData(std::span<const std::uint8_t> bytes) {
+  writeToFile(bytes);
+  if (params_.compute_crcs) data_crc_ = crc32Update(data_crc_, bytes);
+}
+
+void McapWriter::writeData(std::span<const std::uint8_t> bytes, std::uint32_t bytes_crc) {
+  writeToFile(bytes);
+  if (params_.compute_crcs) data_crc_ = crc32Combine(data_crc_, bytes_crc, bytes.size());
 }
 
 void McapWriter::commitChunk() {
@@ -248,8 +257,8 @@ void McapWriter::commitChunk() {
   w.u32(records_crc);
   w.str("");
   w.u64(records_size);
-  writeToFile(scratch_, true);
-  writeToFile(chunk_records_, true);
+  writeData(scratch_);
+  writeData(chunk_records_, records_crc);
   const std::uint64_t chunk_length = offset_ - start;
 
   McapChunkIndex ci;
@@ -272,7 +281,7 @@ void McapWriter::commitChunk() {
     w.endRecord(at);
   }
   ci.message_index_length = scratch_.size();
-  writeToFile(scratch_, true);
+  writeData(scratch_);
   // The crash-safety promise: once a chunk is closed it is handed to the kernel.
   if (std::fflush(file_) != 0) throw std::runtime_error("McapWriter: fflush failed");
 
@@ -303,7 +312,7 @@ void McapWriter::close() {
     w.u32(params_.compute_crcs ? data_crc_ : 0u);
     w.endRecord(at);
   }
-  writeToFile(scratch_, false);
+  writeToFile(scratch_);
 
   // Summary section, grouped by opcode; offsets are absolute file positions.
   const std::uint64_t summary_start = offset_;
@@ -346,7 +355,7 @@ void McapWriter::close() {
   const std::uint32_t summary_crc = params_.compute_crcs ? crc32(scratch_) : 0u;
   w.u32(summary_crc);
   w.raw(kMcapMagic, sizeof kMcapMagic);
-  writeToFile(scratch_, false);
+  writeToFile(scratch_);
 
   std::FILE* f = std::exchange(file_, nullptr);
   const bool flushed = std::fflush(f) == 0;

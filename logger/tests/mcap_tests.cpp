@@ -159,6 +159,22 @@ TEST(McapCrc, MatchesStandardCheckValueAndChains) {
   EXPECT_EQ(whole, chained);
 }
 
+TEST(McapCrc, CombineEqualsTheCrcOfTheConcatenation) {
+  std::vector<std::uint8_t> data(200'000);
+  std::mt19937 rng(2);
+  for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+  const auto crcOf = [&](std::size_t from, std::size_t to) { return rl::crc32(std::span(data).subspan(from, to - from)); };
+  // Splits at the ends (empty parts), at every small length and at random places.
+  std::vector<std::size_t> cuts = {0, data.size()};
+  for (std::size_t n = 1; n <= 64; ++n) cuts.push_back(n);
+  for (int k = 0; k < 200; ++k) cuts.push_back(rng() % data.size());
+  for (std::size_t cut : cuts) {
+    const std::size_t end = cut + (rng() % (data.size() - cut + 1));
+    EXPECT_EQ(rl::crc32Combine(crcOf(0, cut), crcOf(cut, end), end - cut), crcOf(0, end)) << cut << ".." << end;
+  }
+  EXPECT_EQ(rl::crc32Combine(0x12345678u, 0u, 0), 0x12345678u);  // nothing appended
+}
+
 TEST(McapRoundTrip, ManyMessagesOnSeveralChannels) {
   const auto path = tempPath("rt.mcap");
   const Written w = writeRecording(path, 3000, smallChunks(4096));

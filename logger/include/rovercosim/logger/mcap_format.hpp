@@ -97,4 +97,8 @@ std::uint32_t crc32Update(std::uint32_t crc, std::span<const std::uint8_t> bytes
 /// CRC32 of `bytes` (the checksum the MCAP spec uses for chunks, data and summary).
 inline std::uint32_t crc32(std::span<const std::uint8_t> bytes) { return crc32Update(0, bytes); }
 
+/// CRC32 of A followed by B from crc32(A), crc32(B) and B's length, in O(log length): the writer
+/// CRCs a chunk's records once and derives the data-section CRC from it.
+std::uint32_t crc32Combine(std::uint32_t crc_a, std::uint32_t crc_b, std::uint64_t length_b);
+
 }  // namespace rovercosim::logger

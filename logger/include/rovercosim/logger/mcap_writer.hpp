@@ -82,7 +82,11 @@ class McapWriter {
   const McapStatistics& statistics() const { return stats_; }
 
  private:
-  void writeToFile(std::span<const std::uint8_t> bytes, bool data_section);
+  void writeToFile(std::span<const std::uint8_t> bytes);
+  /// writeToFile, and the bytes join the data-section CRC.
+  void writeData(std::span<const std::uint8_t> bytes);
+  /// Same, for bytes whose CRC is known (a chunk's records): combined, not recomputed.
+  void writeData(std::span<const std::uint8_t> bytes, std::uint32_t bytes_crc);
   void commitChunk();
   void ensureChannelWritten(std::uint16_t channel_id);
 
