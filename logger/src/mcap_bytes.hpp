@@ -61,8 +61,12 @@ class ByteWriter {
   std::size_t size() const { return out_.size(); }
 
  private:
+  // One resize for the n bytes, not n push_backs: the recorder writes ~30 bytes of integers
+  // per message.
   void le(std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) out_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    std::uint8_t b[8];
+    for (int i = 0; i < n; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    raw(b, static_cast<std::size_t>(n));
   }
   std::vector<std::uint8_t>& out_;
 };
