@@ -23,8 +23,8 @@ add_custom_target(rovercosim_build_commit ALL COMMAND ${_build_commit_cmd} BYPRO
                   COMMENT "build commit" VERBATIM)
 
 rovercosim_library(telemetry
-  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp src/scene.cpp src/scene_render.cpp src/shortest_double.cpp ${_build_commit_cpp}
-  PUBLIC rovercosim::messages rovercosim::mcap nlohmann_json::nlohmann_json
+  SOURCES src/columns.cpp src/summary.cpp src/telemetry.cpp src/gnuplot.cpp src/plots.cpp src/scene.cpp src/scene_render.cpp src/shortest_double.cpp src/async_sink.cpp ${_build_commit_cpp}
+  PUBLIC rovercosim::messages rovercosim::mcap nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE rovercosim::telemetry_proto rovercosim::foxglove_proto fmt::fmt)
 target_compile_definitions(rovercosim_telemetry PRIVATE ROVERCOSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(rovercosim_telemetry rovercosim_build_commit)

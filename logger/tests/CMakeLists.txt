@@ -24,7 +24,8 @@ target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_pr
   rovercosim_warnings)
 gtest_discover_tests(mcap_tests PROPERTIES LABELS logger)
 
-add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp proto_wire_test.cpp shortest_double_test.cpp)
+add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp proto_wire_test.cpp shortest_double_test.cpp
+  async_sink_test.cpp)
 # proto_wire_test and shortest_double_test check private parts of the logger (its protobuf codec,
 # its double formatter) against what they replace (protobuf's serialiser, std::to_chars).
 target_include_directories(telemetry_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
