@@ -3,7 +3,9 @@
 // machine; then run length (the scenario at 10 s and at 100 s simulated, recorders on: same
 // steps/s, flat memory). Prints numbers and ratios; not a test.
 //
-//   bench_monolithic [SCENARIO.json] [--reps N] [--no-length]   (default: slope-climb-case2, 5)
+//   bench_monolithic [SCENARIO.json] [--reps N] [--no-length] [--inline-recorders]
+//   (default: slope-climb-case2, 5; --inline-recorders: recorders on the logger's thread, not
+//   on a writer thread of their own)
 #include <unistd.h>
 
 #include <algorithm>
@@ -52,6 +54,9 @@ struct Run {
   double steps_per_s = 0.0;
 };
 
+/// Where the recorders run (RecorderOptions::writer_thread); set from the command line.
+bool g_writer_thread = true;
+
 /// One monolithic run; with `out_dir` non-empty, MCAP and CSV are written there (no plots, which
 /// come after the run).
 Run runOnce(const RunSetup& setup, const std::string& out_dir, rovercosim::runtime::RunOptions options = {}) {
@@ -60,6 +65,7 @@ Run runOnce(const RunSetup& setup, const std::string& out_dir, rovercosim::runti
     std::filesystem::create_directories(out_dir);
     rovercosim::runtime::RecorderOptions recorders;
     recorders.plots = false;
+    recorders.writer_thread = g_writer_thread;
     auto sinks = rovercosim::runtime::makeRecorders(setup, out_dir, recorders);
     for (auto& s : sinks) options.sinks.push_back(std::move(s));
   }
@@ -85,9 +91,9 @@ void compareRecorders(const RunSetup& setup, int reps, const std::string& dir) {
                 static_cast<unsigned long long>(a.steps), a.steps_per_s, b.steps_per_s);
   }
   const double m_bare = median(bare), m_rec = median(recorded);
-  std::printf("monolithic %s: no recorders median %.0f best %.0f steps/s (aim >= 100000); mcap+csv median %.0f "
+  std::printf("monolithic %s (recorders %s): no recorders median %.0f best %.0f steps/s (aim >= 100000); mcap+csv median %.0f "
               "best %.0f steps/s; recorders_over_bare %.2f (aim >= 0.70 of 100000: %.2f)\n",
-              setup.scenario_name.c_str(), m_bare, *std::max_element(bare.begin(), bare.end()), m_rec,
+              setup.scenario_name.c_str(), g_writer_thread ? "on a writer thread" : "inline", m_bare, *std::max_element(bare.begin(), bare.end()), m_rec,
               *std::max_element(recorded.begin(), recorded.end()), m_rec / m_bare, m_rec / 100000.0);
 }
 
@@ -121,11 +127,12 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg == "--help" || arg == "-h") {
-        std::printf("usage: bench_monolithic [SCENARIO.json] [--reps N] [--no-length]\n");
+        std::printf("usage: bench_monolithic [SCENARIO.json] [--reps N] [--no-length] [--inline-recorders]\n");
         return 0;
       }
       if (arg == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
       else if (arg == "--no-length") length = false;
+      else if (arg == "--inline-recorders") g_writer_thread = false;
       else if (arg.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + arg + " (see --help)");
       else path = arg;
     }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "rovercosim/logger/async_sink.hpp"
 #include "rovercosim/logger/columns.hpp"
 #include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/logger/plots.hpp"
@@ -53,6 +54,11 @@ std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& set
     sinks.push_back(std::make_unique<logger::McapRecorder>((fs::path(out_dir) / kTelemetryFileName).string(),
                                                            runHeaderOf(setup, options.vendors, options.mode),
                                                            logger::McapWriterParams{}, scene));
+  }
+  if (options.writer_thread && !sinks.empty()) {
+    std::vector<std::unique_ptr<logger::StepSink>> async;
+    async.push_back(std::make_unique<logger::AsyncStepSink>(std::move(sinks)));
+    return async;
   }
   return sinks;
 }

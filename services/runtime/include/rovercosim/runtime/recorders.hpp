@@ -19,6 +19,9 @@ struct RecorderOptions {
   bool mcap = true;   ///< DIR/telemetry.mcap
   bool plots = true;  ///< standard plots after the run (DIR/plots/*.png, *.svg; needs mcap)
   bool scene = true;  ///< the 3D scene in the recording (foxglove.SceneUpdate, FrameTransforms)
+  /// CSV and MCAP fed from a writer thread of their own (logger::AsyncStepSink), overlapping
+  /// the step; false: on the logger's thread, within the step. The bytes are the same.
+  bool writer_thread = true;
   std::string vendors = "memory";  ///< recorded in the run header
   std::string mode = "monolithic"; ///< recorded in the run header
 };
