@@ -2,8 +2,9 @@
 // (messages/topics.hpp) through protobuf reflection: the proto message of a topic has the same
 // field names in the same order (numbers 1, 2, ...), which messages_tests checks. Private to
 // the logger. The recorder's hot path, serialize(), writes the wire format directly from the
-// struct (filling a message by reflection and serialising it cost ~5 us per step); the bytes
-// are those protobuf's own serialiser writes for the message toProto() fills.
+// struct (filling a message by reflection and serialising it took ~20k instructions per step,
+// half the recorder); the bytes are those protobuf's own serialiser writes for the message
+// toProto() fills, which tests check.
 #pragma once
 
 #include <google/protobuf/descriptor.h>
@@ -72,6 +73,10 @@ template <class Topic> class ProtoCodec {
                                " (idl/telemetry.proto and messages/topics.hpp differ)");
       }
       checkWireShape(f, value);
+      // Protobuf writes fields in number order, serialize() in list order: they must agree.
+      if (!numbers_.empty() && static_cast<std::uint32_t>(f->number()) <= numbers_.back()) {
+        throw std::logic_error(f->full_name() + " is numbered out of the field list's order");
+      }
       fields_.push_back(f);
       numbers_.push_back(static_cast<std::uint32_t>(f->number()));
       max_size_ += wire::kMaxVarint + wire::kMaxVarint + maxValueBytes(value);
@@ -79,7 +84,7 @@ template <class Topic> class ProtoCodec {
   }
 
   /// The wire encoding of `sample` into `out` (replacing its contents; its capacity is kept):
-  /// fields in number order, proto3 defaults (0, +0.0) left out, arrays packed.
+  /// fields in number order, proto3 defaults (0, +0.0; not -0.0) left out, arrays packed.
   void serialize(const Topic& sample, std::string& out) const {
     out.resize(max_size_);
     char* p = out.data();
@@ -107,7 +112,8 @@ template <class Topic> class ProtoCodec {
     out.resize(static_cast<std::size_t>(p - out.data()));
   }
 
-  /// Fills `message` (of this codec's type) from `sample`.
+  /// Fills `message` (of this codec's type) from `sample`, by reflection: serialize() writes
+  /// what protobuf serialises from this.
   void toProto(const Topic& sample, google::protobuf::Message& message) const {
     const auto* refl = message.GetReflection();
     std::size_t i = 0;
