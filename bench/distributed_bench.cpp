@@ -61,8 +61,18 @@ int main(int argc, char** argv) {
                 duration_s);
     auto setup = rovercosim::runtime::setupFromScenarioFile(scen);
     setup.run_id = 1;
-    const auto mono = rovercosim::runtime::runMonolithic(setup, {});
-    const double mono_sps = static_cast<double>(mono.steps) / mono.wall_time_s;
+    // The best of three: the first run pays cold caches, and a faster compute makes the bound
+    // below stricter.
+    rovercosim::runtime::RunOutcome mono;
+    double mono_sps = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+      rovercosim::runtime::RunOutcome run = rovercosim::runtime::runMonolithic(setup, {});
+      const double sps = static_cast<double>(run.steps) / run.wall_time_s;
+      if (sps > mono_sps) {
+        mono_sps = sps;
+        mono = std::move(run);
+      }
+    }
     std::printf("monolithic steps=%llu wall_s=%.3f steps_per_s=%.0f\n", static_cast<unsigned long long>(mono.steps),
                 mono.wall_time_s, mono_sps);
     std::fflush(stdout);

@@ -33,7 +33,7 @@ run sweep "$build_dir/bench/bench_sweep" --rounds 2
 
 # Plot data: steps/s per mode and vendor; the distributed step split into compute, transport
 # (one round trip) and waiting (the rest), in microseconds.
-field() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p"; }
+field() { sed -n "s/.* $1=\([0-9.]*\).*/\1/p"; }  # " NAME=": not bound_NAME=
 {
   echo "# mode steps_per_s"
   echo "monolithic $(sed -n 's/.*no recorders median \([0-9]*\).*/\1/p' "$out/monolithic.txt")"
@@ -50,7 +50,8 @@ field() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p"; }
   done
 } >"$out/step_split.dat"
 gnuplot <<EOF
-set terminal pngcairo size 1100,420 font ",10"
+set terminal pngcairo size 1100,460 font ",10"
+set bmargin 6
 set output "$out/performance.png"
 set multiplot layout 1,2
 set style data histograms
@@ -66,6 +67,7 @@ unset logscale y
 set title "distributed step, split (µs)"
 set ylabel "µs per step"
 set style histogram rowstacked
+set key outside below
 plot "$out/step_split.dat" using 2:xtic(1) title "compute (monolithic step)" linecolor rgb "#70ad47", \
      "" using 3 title "transport (one round trip)" linecolor rgb "#4472c4", \
      "" using 4 title "waiting (the rest)" linecolor rgb "#ed7d31"
