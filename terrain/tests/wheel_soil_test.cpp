@@ -182,6 +182,21 @@ TEST(WheelSoil, LateralForceOpposesLateralSlipAndIsOdd) {
   EXPECT_LT(std::abs(big.lateral_force_N), bound);
 }
 
+/// Central differences in slip of drawbar pull, resisting torque and normal force.
+struct SlipDifferences {
+  double drawbar, torque, normal;
+};
+SlipDifferences slipDifferences(const SoilParams& soil, const ContactModelParams& model, const WheelSoilInput& in) {
+  const double h = 1e-6;
+  auto plus = in, minus = in;
+  plus.slip += h;
+  minus.slip -= h;
+  const auto fp = evaluateWheelSoil(soil, kWheel, model, plus);
+  const auto fm = evaluateWheelSoil(soil, kWheel, model, minus);
+  return {(fp.drawbar_pull_N - fm.drawbar_pull_N) / (2 * h), (fp.resisting_torque_Nm - fm.resisting_torque_Nm) / (2 * h),
+          (fp.normal_force_N - fm.normal_force_N) / (2 * h)};
+}
+
 TEST(WheelSoil, SlipDerivativesMatchFiniteDifferences) {
   ContactModelParams model = kModel;
   model.c2 = 0.0;  // theta_m fixed: the shear and stress share alone (the next test adds its shift)
@@ -190,22 +205,18 @@ TEST(WheelSoil, SlipDerivativesMatchFiniteDifferences) {
     for (double beta : {-0.3, 0.0, 0.4}) {
       const WheelSoilInput in{0.03, s, beta, 0.0};
       const auto f = evaluateWheelSoil(soil, kWheel, model, in);
-      const double h = 1e-6;
-      auto plus = in, minus = in;
-      plus.slip += h;
-      minus.slip -= h;
-      const auto fp = evaluateWheelSoil(soil, kWheel, model, plus);
-      const auto fm = evaluateWheelSoil(soil, kWheel, model, minus);
-      EXPECT_NEAR(f.d_drawbar_d_slip, (fp.drawbar_pull_N - fm.drawbar_pull_N) / (2 * h), 1e-3 * (1 + std::abs(f.d_drawbar_d_slip)));
-      EXPECT_NEAR(f.d_torque_d_slip, (fp.resisting_torque_Nm - fm.resisting_torque_Nm) / (2 * h), 1e-3 * (1 + std::abs(f.d_torque_d_slip)));
-      EXPECT_NEAR(f.d_normal_d_slip, (fp.normal_force_N - fm.normal_force_N) / (2 * h), 1e-3 * (1 + std::abs(f.d_normal_d_slip)));
+      const SlipDifferences fd = slipDifferences(soil, model, in);
+      EXPECT_NEAR(f.d_drawbar_d_slip, fd.drawbar, 1e-3 * (1 + std::abs(f.d_drawbar_d_slip)));
+      EXPECT_NEAR(f.d_torque_d_slip, fd.torque, 1e-3 * (1 + std::abs(f.d_torque_d_slip)));
+      EXPECT_NEAR(f.d_normal_d_slip, fd.normal, 1e-3 * (1 + std::abs(f.d_normal_d_slip)));
       if (beta != 0.0) {
+        const double h = 1e-6;
         auto bp = in, bm = in;
         bp.lateral_slip += h;
         bm.lateral_slip -= h;
-        const double fd = (evaluateWheelSoil(soil, kWheel, model, bp).lateral_force_N -
-                           evaluateWheelSoil(soil, kWheel, model, bm).lateral_force_N) / (2 * h);
-        EXPECT_NEAR(f.d_lateral_d_beta, fd, 1e-3 * (1 + std::abs(fd)));
+        const double fd_beta = (evaluateWheelSoil(soil, kWheel, model, bp).lateral_force_N -
+                                evaluateWheelSoil(soil, kWheel, model, bm).lateral_force_N) / (2 * h);
+        EXPECT_NEAR(f.d_lateral_d_beta, fd_beta, 1e-3 * (1 + std::abs(fd_beta)));
       }
     }
   }
@@ -224,21 +235,12 @@ TEST(WheelSoil, SlipDerivativesIncludeTheMovingMaximumStressAngle) {
         WheelSoilInput in{0.025, s, 0.0, 0.0};
         in.travel_factor = travel;
         const auto f = evaluateWheelSoil(soil, kWheel, kModel, in);
-        const double h = 1e-6;
-        auto plus = in, minus = in;
-        plus.slip += h;
-        minus.slip -= h;
-        const auto fp = evaluateWheelSoil(soil, kWheel, kModel, plus);
-        const auto fm = evaluateWheelSoil(soil, kWheel, kModel, minus);
-        const auto fd = [&](double WheelSoilForces::*field) { return (fp.*field - fm.*field) / (2 * h); };
+        const SlipDifferences fd = slipDifferences(soil, kModel, in);
         const std::string where = "n " + std::to_string(exponent) + " travel " + std::to_string(travel) +
                                   " slip " + std::to_string(s);
-        const double d_drawbar = fd(&WheelSoilForces::drawbar_pull_N);
-        const double d_torque = fd(&WheelSoilForces::resisting_torque_Nm);
-        const double d_normal = fd(&WheelSoilForces::normal_force_N);
-        EXPECT_NEAR(f.d_drawbar_d_slip, d_drawbar, 1e-4 * (1 + std::abs(d_drawbar))) << where;
-        EXPECT_NEAR(f.d_torque_d_slip, d_torque, 1e-4 * (1 + std::abs(d_torque))) << where;
-        EXPECT_NEAR(f.d_normal_d_slip, d_normal, 1e-4 * (1 + std::abs(d_normal))) << where;
+        EXPECT_NEAR(f.d_drawbar_d_slip, fd.drawbar, 1e-4 * (1 + std::abs(fd.drawbar))) << where;
+        EXPECT_NEAR(f.d_torque_d_slip, fd.torque, 1e-4 * (1 + std::abs(fd.torque))) << where;
+        EXPECT_NEAR(f.d_normal_d_slip, fd.normal, 1e-4 * (1 + std::abs(fd.normal))) << where;
       }
     }
   }
