@@ -81,22 +81,16 @@ template <class W, class R> class Endpoints {
     return participant_->create_topic(std::string(messages::TopicTraits<typename T::domain>::name),
                                       type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   }
-  static dds::DataWriterQos writerQos() {
-    dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  /// Reliable, volatile, keep-last 1: the same on both ends.
+  template <class Qos> static Qos pingPongQos(Qos qos) {
     qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
     qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1;
     return qos;
   }
-  static dds::DataReaderQos readerQos() {
-    dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-    qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 1;
-    return qos;
-  }
+  static dds::DataWriterQos writerQos() { return pingPongQos(dds::DATAWRITER_QOS_DEFAULT); }
+  static dds::DataReaderQos readerQos() { return pingPongQos(dds::DATAREADER_QOS_DEFAULT); }
 
   dds::DomainParticipant* participant_ = nullptr;
   dds::DataWriter* writer_ = nullptr;
