@@ -22,8 +22,6 @@ namespace {
 struct Sums {
   double drawbar = 0.0, normal = 0.0, torque = 0.0, lateral = 0.0;
   double d_drawbar = 0.0, d_normal = 0.0, d_torque = 0.0, d_lateral = 0.0;
-  // Derivatives in the maximum-stress angle theta_m (rear region only, see evaluateWheelSoil).
-  double dm_drawbar = 0.0, dm_normal = 0.0, dm_torque = 0.0;
 };
 
 // Everything the integrand needs that does not change along the rim.
@@ -71,15 +69,17 @@ struct Integrand {
   }
 };
 
-/// The quadrature over the contact arc [theta2, theta1], split at theta_m; with `tm_moves` also
-/// the derivatives in theta_m (Sums::dm_*).
+/// The quadrature over the contact arc [theta2, theta1], split at theta_m. The slip derivatives
+/// include theta_m's share when it moves with slip (dtm_ds = d theta_m / d slip, 0: fixed).
 Sums integrateRim(const Integrand& f, const GaussLegendreRule& rule, double theta1, double theta2, double theta_m,
-                  bool tm_moves) {
+                  double dtm_ds) {
   // Both regions are integrated in u in [0, 1] with theta quadratic in u, clustered at the end
   // where sigma -> 0 like (distance)^n: for n < 1 this removes the endpoint singularity of the
   // integrand, so the rule converges fast for every exponent (see the convergence test).
   Sums sums;
   const int np = rule.size();
+  const bool tm_moves = dtm_ds != 0.0;
+  double dm_drawbar = 0.0, dm_normal = 0.0, dm_torque = 0.0;  // d/d theta_m (rear region only)
   // Front-region stress and sin(theta) per node: the rear region's equivalent angle at node i,
   // theta1 - (theta - theta2) map, is the front region's angle at node i, so its stress is too.
   std::array<double, kMaxQuadraturePoints> sigma_front, base_front, sin_front;
@@ -112,11 +112,16 @@ Sums integrateRim(const Integrand& f, const GaussLegendreRule& rule, double thet
       if (tm_moves && base_front[i] > 0.0) {
         // sigma = kz base^n: d sigma / d theta_eq = -n sigma sin(theta_eq) / base.
         const double dsigma = -f.n * sigma * sin_front[i] / base_front[i] * u * u * d_map;
-        sums.dm_drawbar += weight * ds[0] * dsigma;
-        sums.dm_normal += weight * ds[1] * dsigma;
-        sums.dm_torque += weight * ds[2] * dsigma;
+        dm_drawbar += weight * ds[0] * dsigma;
+        dm_normal += weight * ds[1] * dsigma;
+        dm_torque += weight * ds[2] * dsigma;
       }
     }
+  }
+  if (tm_moves) {
+    sums.d_drawbar += dm_drawbar * dtm_ds;
+    sums.d_normal += dm_normal * dtm_ds;
+    sums.d_torque += dm_torque * dtm_ds;
   }
   return sums;
 }
@@ -198,14 +203,8 @@ WheelSoilForces evaluateWheelSoil(const SoilParams& soil, const WheelParams& whe
   // theta_m is exact and costs no extra rim evaluation: the stress is continuous at theta_m, so
   // the two moving limits cancel (Leibniz) and what is left is the rear region's stress mapping,
   // d sigma_rear / d theta_m, integrated with the same nodes.
-  const double dtm_ds = std::abs(s) < model.theta_m_slip_limit ? travel * model.c2 * theta1 : 0.0;
-  const bool tm_moves = dtm_ds != 0.0 && theta_m_law > theta2_rolling && theta_m_law < theta1;
-  Sums sums = integrateRim(f, rule, theta1, theta2, theta_m, tm_moves);
-  if (tm_moves) {
-    sums.d_drawbar += sums.dm_drawbar * dtm_ds;
-    sums.d_normal += sums.dm_normal * dtm_ds;
-    sums.d_torque += sums.dm_torque * dtm_ds;
-  }
+  const bool tm_free = std::abs(s) < model.theta_m_slip_limit && theta_m_law > theta2_rolling && theta_m_law < theta1;
+  const Sums sums = integrateRim(f, rule, theta1, theta2, theta_m, tm_free ? travel * model.c2 * theta1 : 0.0);
   const double rb = r * b;
   out.drawbar_pull_N = rb * sums.drawbar;
   out.resisting_torque_Nm = r * rb * sums.torque;
