@@ -94,10 +94,6 @@ void crba(const PlantModel& model, PlantWorkspace& ws) {
 }
 
 // Contact frame of wheel w from the kinematics in ws.
-struct ContactFrame {
-  Vec3 centre_m, axle, n, e_lon, e_lat;
-};
-
 ContactFrame contactFrame(const PlantWorkspace& ws, int wheel) {
   const int b = kFirstWheelBody + wheel;
   ContactFrame cf;
@@ -112,9 +108,9 @@ ContactFrame contactFrame(const PlantWorkspace& ws, int wheel) {
   return cf;
 }
 
-// Fills ws.G[w] (w = G u) and ws.B[w] (tau = B F) for one wheel.
+// Fills ws.contact_frames[w], ws.G[w] (w = G u) and ws.B[w] (tau = B F) for one wheel.
 void wheelMap(const PlantModel& model, PlantWorkspace& ws, int wheel) {
-  const ContactFrame cf = contactFrame(ws, wheel);
+  const ContactFrame& cf = ws.contact_frames[wheel] = contactFrame(ws, wheel);
   pointJacobian(model, ws, kFirstWheelBody + wheel, cf.centre_m, ws.J);
   const auto Jc = ws.J.topRows<3>();
   const auto Jw = ws.J.bottomRows<3>();
@@ -406,7 +402,7 @@ void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const P
   wheelMaps(model, ws);
   const double r = model.params.rover.wheel_radius_m;
   for (int w = 0; w < kWheelCount; ++w) {
-    const ContactFrame cf = contactFrame(ws, w);
+    const ContactFrame& cf = ws.contact_frames[w];
     const Eigen::Vector4d kin = ws.G[w] * state.u;
     out.position_x_m[w] = cf.centre_m.x();
     out.position_y_m[w] = cf.centre_m.y();

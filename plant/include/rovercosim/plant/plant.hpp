@@ -123,6 +123,12 @@ struct PlantState {
   double time_s = 0.0;                                ///< simulation time
 };
 
+/// A wheel's contact frame in G: its centre, axle, the ground normal, the rolling and lateral
+/// directions in the ground plane.
+struct ContactFrame {
+  spatial::Vec3 centre_m, axle, n, e_lon, e_lat;
+};
+
 /// Preallocated scratch for the algorithms (no heap use in the hot path).
 struct PlantWorkspace {
   std::array<spatial::Mat3, kNumBodies> R_G{};     ///< body -> G rotations
@@ -141,6 +147,7 @@ struct PlantWorkspace {
   VecV tau = VecV::Zero();                         ///< step: generalised forces but the wheel servos
   std::array<Eigen::Matrix<double, 4, kNv>, kWheelCount> G{};   ///< wheel kinematic maps w = G u
   std::array<Eigen::Matrix<double, kNv, 4>, kWheelCount> B{};   ///< generalised-force maps tau = B F
+  std::array<ContactFrame, kWheelCount> contact_frames{};        ///< with G and B
   PointJacobian J = PointJacobian::Zero();         ///< point Jacobian scratch
   FixedLu<kNv> lu;                                 ///< factorisation of the step matrix
   /// What the kinematics above (R_G ... I, Ir) and the wheel maps G, B were computed for: a step
@@ -150,7 +157,7 @@ struct PlantWorkspace {
     const void* model = nullptr;
     VecQ q = VecQ::Constant(std::numeric_limits<double>::quiet_NaN());
     double payload_position_m = std::numeric_limits<double>::quiet_NaN();
-    bool wheel_maps = false;  ///< G and B are filled for this key too
+    bool wheel_maps = false;  ///< G, B and the contact frames are filled for this key too
   } kinematics_key;
 };
 
