@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "ddsperf_baseline.hpp"
 #include "fastdds_pingpong.hpp"
 #include "rovercosim/runtime/process.hpp"
@@ -225,11 +226,6 @@ std::vector<Ratio> ratiosOf(const std::vector<Row>& rows) {
   return ratios;
 }
 
-double medianOf(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
 /// One "ratio" line per pair: the round's ratio with one round, else the median over the rounds
 /// (each round measures ours next to its baseline, so the machine's drift cancels within it).
 void printRatios(const std::vector<std::vector<Ratio>>& rounds) {
@@ -248,8 +244,8 @@ void printRatios(const std::vector<std::vector<Ratio>>& rounds) {
       medians.push_back(round[i].median);
       p99s.push_back(round[i].p99);
     }
-    std::printf("ratio %s %.2f %.2f %.1f\n", rounds.front()[i].name.c_str(), medianOf(medians), medianOf(p99s),
-                rounds.front()[i].limit);
+    std::printf("ratio %s %.2f %.2f %.1f\n", rounds.front()[i].name.c_str(), rovercosim::bench::median(medians),
+                rovercosim::bench::median(p99s), rounds.front()[i].limit);
   }
 }
 

@@ -11,16 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "rovercosim/runtime/process.hpp"
 
 namespace rovercosim::bench {
 namespace {
-
-/// Median of a non-empty vector.
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 
 /// ddsperf reports half the round trip ("latency" = (now - ping's source timestamp) / 2 in its
 /// process_pong, checked: mean x 2 x cnt ~ 1 s), ours is the whole one.
@@ -66,12 +61,8 @@ DdsperfResult runDdsperf(int domain, std::size_t size, int seconds, const std::s
   const pid_t child = runtime::spawnProcess(pong);
   const std::string ping = "/usr/bin/ddsperf -D " + std::to_string(seconds) + " -i " + id + " ping size " +
                            std::to_string(size) + " " + mode + " 2>&1";
-  std::string output;
-  if (FILE* p = ::popen(ping.c_str(), "r")) {
-    char buf[4096];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) output.append(buf, n);
-    ::pclose(p);
-  }
+  int status = 0;  // ddsperf's own exit code says nothing the parse does not
+  const std::string output = commandOutput(ping, status);
   ::kill(child, SIGTERM);
   ::waitpid(child, nullptr, 0);
   return parse(output, seconds);

@@ -18,18 +18,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "bench_util.hpp"
 #include "rovercosim/runtime/runner.hpp"
 
 namespace {
 
 /// Runs a command, returns its standard output; throws on a non-zero exit.
 std::string capture(const std::string& cmd) {
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run " + cmd);
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = ::pclose(p);
+  int status = 0;
+  std::string out = rovercosim::bench::commandOutput(cmd, status);
   if (status != 0) throw std::runtime_error(cmd + " failed (status " + std::to_string(status) + ")");
   return out;
 }

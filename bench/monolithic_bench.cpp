@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_setup.hpp"
 #include "rovercosim/runtime/runner.hpp"
@@ -74,11 +75,6 @@ Run runOnce(const RunSetup& setup, const std::string& out_dir, rovercosim::runti
   return {out.steps, static_cast<double>(out.steps) / out.wall_time_s};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 /// Throughput with and without recorders, interleaved.
 void compareRecorders(const RunSetup& setup, int reps, const std::string& dir) {
   std::vector<double> bare, recorded;
@@ -90,7 +86,7 @@ void compareRecorders(const RunSetup& setup, int reps, const std::string& dir) {
     std::printf("run %d: %llu steps, no recorders %.0f steps/s, mcap+csv %.0f steps/s\n", rep,
                 static_cast<unsigned long long>(a.steps), a.steps_per_s, b.steps_per_s);
   }
-  const double m_bare = median(bare), m_rec = median(recorded);
+  const double m_bare = rovercosim::bench::median(bare), m_rec = rovercosim::bench::median(recorded);
   std::printf("monolithic %s (recorders %s): no recorders median %.0f best %.0f steps/s (aim >= 100000); mcap+csv median %.0f "
               "best %.0f steps/s; recorders_over_bare %.2f (aim >= 0.70 of 100000: %.2f)\n",
               setup.scenario_name.c_str(), g_writer_thread ? "on a writer thread" : "inline", m_bare, *std::max_element(bare.begin(), bare.end()), m_rec,
