@@ -12,7 +12,9 @@
 #                                          dds.sec.* properties (FASTRTPS_DEFAULT_PROFILES_FILE)
 #   OUTDIR/ROLE/fastdds-loopback.xml       the same on shared memory + UDP 127.0.0.1 only
 #   OUTDIR/ROLE/cyclonedds.xml             Cyclone DDS <Security> section (CYCLONEDDS_URI)
-# for ROLE in coordinator plant terrain controller logger. Everything is valid from one day
+# for ROLE in coordinator plant terrain controller logger, and for `observer`: an identity for
+# monitoring tools whose permissions allow reading rovercosim/node_status and nothing else (it
+# can watch a run's heartbeats, it cannot publish into it). Everything is valid from one day
 # ago for N days (default 30). Private keys are mode 0600. Re-running replaces OUTDIR's files.
 # Domains 0..230: Cyclone rejects governance/permissions naming a domain id above 230.
 set -euo pipefail
@@ -110,7 +112,17 @@ cat > governance.xml <<XML
 XML
 sign governance.xml governance.p7s
 
-for role in $ROLES; do
+# rule_of ROLE: the allow rule of an identity's permissions.
+rule_of() {
+  if [ "$1" = observer ]; then
+    echo '        <subscribe><topics><topic>rovercosim/node_status</topic></topics></subscribe>'
+  else
+    echo '        <publish><topics><topic>rovercosim/*</topic></topics></publish>'
+    echo '        <subscribe><topics><topic>rovercosim/*</topic></topics></subscribe>'
+  fi
+}
+
+for role in $ROLES observer; do
   mkdir -p "$role"
   subject="CN=$role,O=rovercosim,C=NL"
   openssl ecparam -name prime256v1 -genkey -noout -out "$role/key.pem" 2>/dev/null
@@ -128,8 +140,7 @@ for role in $ROLES; do
       <validity><not_before>$NOT_BEFORE</not_before><not_after>$NOT_AFTER</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>230</max></id_range></domains>
-        <publish><topics><topic>rovercosim/*</topic></topics></publish>
-        <subscribe><topics><topic>rovercosim/*</topic></topics></subscribe>
+$(rule_of "$role")
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -196,4 +207,4 @@ XML
 done
 # Public parts readable by the run's user only is enough; keys stay 0600.
 rm -f ca.srl
-echo "make_pki: CA, governance and credentials for: $ROLES in $OUT (valid until $NOT_AFTER UTC)"
+echo "make_pki: CA, governance and credentials for: $ROLES observer in $OUT (valid until $NOT_AFTER UTC)"

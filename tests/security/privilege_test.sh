@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Least privilege under DDS Security (issue 18, item 4), one vendor set: a participant with a
+# valid certificate of the run's CA whose permissions allow only reading NodeStatus (make_pki.sh's
+# `observer`) cannot publish actuator commands or wheel contacts into a run: the run completes
+# with the monolithic series byte for byte and the plant rejected nothing. Control: the same
+# injector with the plant's credentials (allowed to publish everything) does reach the plant.
+#
+#   privilege_test.sh ROVERCOSIM SCENARIOS WORK INJECTOR MAKE_PKI DDS DOMAIN
+# (DDS mixed: the injector alternates vendors between the two runs.)
+source "$(dirname "$0")/../distributed/lib.sh" "$1" "$2" "$3"
+injector="$4"; make_pki="$5"; dds="$6"; domain="$7"
+v1="$dds"; v2="$dds"
+[ "$dds" = mixed ] && { v1=cyclonedds; v2=fastdds; }
+
+rm -rf "${WORK:?}"/*
+bash "$make_pki" "$WORK/pki" --days 2 >/dev/null || fail "make_pki.sh"
+grep -q 'rovercosim/node_status' "$WORK/pki/observer/permissions.xml" || fail "make_pki.sh made no observer"
+
+cyclone_loop='<CycloneDDS><Domain Id="any"><General><Interfaces><NetworkInterface address="127.0.0.1" multicast="true"/></Interfaces><AllowMulticast>spdp</AllowMulticast></General></Domain></CycloneDDS>'
+# inject IDENTITY VENDOR OUT: the injector with DIR/IDENTITY's credentials, in the background.
+inject() {
+  local id="$WORK/pki/$1"
+  FASTRTPS_DEFAULT_PROFILES_FILE="$id/fastdds-loopback.xml" ROVERCOSIM_DDS_LOOPBACK=0 \
+    CYCLONEDDS_URI="$cyclone_loop,file://$id/cyclonedds.xml" \
+    "$injector" --domain "$domain" --dds "$2" --seconds 3 >"$3" 2>"$3.err" &
+}
+rejected() { json_get "$1/summary.json" rejected_samples; }
+
+slope_scenario "$WORK/rt.json" 5.0
+run_mono "$WORK/rt.json" "$WORK/mono"
+
+# secure_run NAME IDENTITY VENDOR: a secure real-time run with the injector beside it.
+secure_run() {
+  ROVERCOSIM_SECURITY_DIR="$WORK/pki" run_dist "$WORK/rt.json" "$WORK/$1" "$dds" "$domain" --realtime &
+  local run=$!
+  track "$run"
+  inject "$2" "$3" "$WORK/$1.injector"
+  local ipid=$!
+  track "$ipid"
+  set +e; wait "$ipid"; local icode=$?; set -e
+  cat "$WORK/$1.injector" "$WORK/$1.injector.err"
+  [ "$icode" -eq 0 ] || fail "$1: the injector ($2 credentials, $3) failed: it must at least read the heartbeats"
+  wait_launcher "$run"
+  [ "$CODE" -eq 0 ] || { tail -20 "$WORK/$1.log"; fail "$1: secure run exit $CODE"; }
+  expect_status "$WORK/$1" completed
+}
+
+secure_run observer observer "$v1"
+n="$(rejected "$WORK/observer")"
+[ "$n" = 0 ] || fail "observer: the plant rejected $n samples: the observer's samples reached it ($(json_get "$WORK/observer/summary.json" first_rejections | head -c 300))"
+same_series "$WORK/mono" "$WORK/observer"
+echo "observer ($v1): run complete, nothing rejected, series equal to monolithic"
+
+secure_run control plant "$v2"
+n="$(rejected "$WORK/control")"
+if [ "$n" = 0 ] && cmp -s "$WORK/mono/timeseries.csv" "$WORK/control/timeseries.csv"; then
+  fail "control: with the plant's credentials the injector did not reach the plant either (the check above proves nothing)"
+fi
+echo "control ($v2, plant credentials): $n samples rejected$(cmp -s "$WORK/mono/timeseries.csv" "$WORK/control/timeseries.csv" || echo ', series changed')"
+no_orphans "$domain"
+echo "PASS: $dds least privilege: an observer identity reads heartbeats and cannot publish into a run"
