@@ -21,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace rovercosim::examples {
 
@@ -56,7 +57,16 @@ template <class Q> void applyQos(Q& q, dds::DataRepresentationQosPolicy& represe
       break;
     case Qos::kStepData:
       q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-      q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      if constexpr (std::is_same_v<Q, dds::DataWriterQos>) {
+        // Keep-last, as the nodes' writers: a reader that does not acknowledge (a stopped
+        // monitoring tool) loses its oldest samples instead of holding this writer.
+        q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+        q.history().depth = 2048;
+        q.resource_limits().max_samples = 2048;
+        q.resource_limits().max_samples_per_instance = 2048;
+      } else {
+        q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      }
       break;
     case Qos::kStatus:
       q.durability().kind = dds::VOLATILE_DURABILITY_QOS;

@@ -28,8 +28,15 @@ class Heartbeat {
   Heartbeat& operator=(const Heartbeat&) = delete;
 
   void setRunId(std::uint64_t run_id);
-  /// Cheap: an atomic store (hot loop).
-  void setStep(std::uint64_t step) { step_.store(step, std::memory_order_relaxed); }
+  /// Cheap: an atomic store (hot loop), and a beat at once when the step crosses a multiple of
+  /// reportEverySteps().
+  void setStep(std::uint64_t step) {
+    const std::uint64_t before = step_.exchange(step, std::memory_order_relaxed);
+    if (report_every_ != 0 && before / report_every_ != step / report_every_) kick();
+  }
+  /// Also beat whenever the step crosses a multiple of `steps` (0: only periodically). The
+  /// logger's beats are the plant's window (messages::kLoggerWindowSteps).
+  void reportEverySteps(std::uint64_t steps) { report_every_ = steps; }
   /// New state, with the report that goes with it; published at once.
   void setState(NodeState state, std::string report);
   /// New report (same state); published with the next beat.
@@ -46,6 +53,7 @@ class Heartbeat {
   std::chrono::milliseconds period_;
   NodeStatus status_;
   std::atomic<std::uint64_t> step_{0};
+  std::uint64_t report_every_ = 0;
   std::mutex mutex_;
   std::condition_variable cv_;
   bool kicked_ = false;

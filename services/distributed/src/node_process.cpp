@@ -4,6 +4,7 @@
 
 #include <csignal>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -79,17 +80,18 @@ class ControlWatch {
         reason_ = c.reason;
       }
     }
-    NodeStatus s;
-    while (status_->take(s)) {
-      if (s.role == Role::kCoordinator && s.run_id == run_id_) {
-        coordinator_seen_ = Clock::now();
-        step_at_coordinator_seen_ = step_;
-      }
-    }
+    takeStatus();
     if (end_ != End::kNone) return end_;
     if (secondsSince(coordinator_seen_) > timeout_s_) return End::kCoordinatorLost;
     return End::kNone;
   }
+  /// Waits up to `timeout` for a heartbeat, then takes what came (the logger's step).
+  void waitForStatus(std::chrono::nanoseconds timeout) {
+    status_->waitForData(timeout);
+    takeStatus();
+  }
+  /// The step the logger of this run last said it reached (0 before it said anything).
+  std::uint64_t loggerStep() const { return logger_step_; }
   bool started() const { return started_; }
   /// This node's step, for stepAtCoordinatorSeen() (cheap, every loop).
   void noteStep(std::uint64_t step) { step_ = step; }
@@ -109,6 +111,19 @@ class ControlWatch {
   }
 
  private:
+  void takeStatus() {
+    NodeStatus s;
+    while (status_->take(s)) {
+      if (s.run_id != run_id_) continue;
+      if (s.role == Role::kCoordinator) {
+        coordinator_seen_ = Clock::now();
+        step_at_coordinator_seen_ = step_;
+      } else if (s.role == Role::kLogger) {
+        logger_step_ = std::max(logger_step_, s.step);
+      }
+    }
+  }
+
   std::unique_ptr<transport::Reader<RunControl>> control_;
   std::unique_ptr<transport::Reader<NodeStatus>> status_;
   double timeout_s_;
@@ -117,6 +132,7 @@ class ControlWatch {
   bool started_ = false;
   std::uint64_t step_ = 0;
   std::uint64_t step_at_coordinator_seen_ = 0;
+  std::uint64_t logger_step_ = 0;
   End end_ = End::kNone;
   std::string reason_;
 };
@@ -253,9 +269,16 @@ End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fau
   auto next_check = Clock::now();
   auto next_report = Clock::now();
   bool finished = false;
+  // The plant stays within kLoggerWindowSteps of the logger's last word, so the step writers'
+  // keep-last history (kStepHistoryDepth) still holds every sample the logger has not received.
+  const bool windowed = node.role() == Role::kPlant;
   while (end == End::kNone) {
     if (!finished) {
-      if (!node.poll()) node.waitForInput(20ms);
+      if (windowed && node.step() > p.control.loggerStep() + messages::kLoggerWindowSteps) {
+        p.control.waitForStatus(10ms);
+      } else if (!node.poll()) {
+        node.waitForInput(20ms);
+      }
       p.heartbeat.setStep(node.step());
       detail::maybeInjectFault(fault, node.step());  // tests only (ROVERCOSIM_FAULT)
       p.control.noteStep(node.step());
@@ -398,6 +421,7 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
           "run " + setup.scenario_name, setup.total_steps, setup.summary.dt_s, setup.summary.wheel_radius_m));
     }
   }
+  if (o.role == Role::kLogger) p.heartbeat.reportEverySteps(messages::kLoggerReportEverySteps);
   const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
   End end = waitForStart(p, *node, setup.run_id, may_rejoin);
   if (end == End::kRejoin) return kRejoinCode;

@@ -186,13 +186,15 @@ TEST_P(TransportPairTest, DurableRunConfigReachesLateJoiningReader) {
   EXPECT_FALSE(reader->waitForData(300ms)) << "only the last configuration is durable";
 }
 
-TEST_P(TransportPairTest, KeepAllBurstOf10000StepSamplesArrivesInOrder) {
+// A burst of a whole step-writer history (what the plant may be ahead of the logger, and more)
+// reaches a reader that takes as fast as it can, in order, none lost.
+TEST_P(TransportPairTest, BurstOfAStepHistoryArrivesInOrder) {
   Pair pair(GetParam().writer, GetParam().reader, testDomainId());
   const std::uint64_t run_id = testRunId();
   auto writer = pair.writer_side->writer<messages::WheelKinematics>();
   auto reader = pair.reader_side->reader<messages::WheelKinematics>();
   ASSERT_TRUE(waitMatched(*writer, *reader));
-  constexpr std::uint64_t kSamples = 10000;
+  constexpr auto kSamples = static_cast<std::uint64_t>(messages::kStepHistoryDepth);
   std::thread producer([&] {
     messages::WheelKinematics sample;
     sample.run_id = run_id;
@@ -212,6 +214,39 @@ TEST_P(TransportPairTest, KeepAllBurstOf10000StepSamplesArrivesInOrder) {
   }
   producer.join();
   EXPECT_EQ(expected, kSamples);
+}
+
+// A step writer never waits for a reader that stops acknowledging (one whose history is full
+// and that takes nothing: an outside reader, docs/distributed.md): writing three histories'
+// worth finishes. A keep-all Cyclone writer blocked here for its 10 s and threw (a keep-all
+// Fast DDS writer would only have blocked after its 100,000-sample bound).
+TEST_P(TransportPairTest, StepWriterDoesNotWaitForAFullReader) {
+  if (GetParam().writer == "memory") GTEST_SKIP() << "memory readers have no history bound";
+  // Two Cyclone transports of one process share one domain, and Cyclone delivers to a reader of
+  // its own process synchronously, waiting for room in it. Outside readers are other processes:
+  // distributed.outside_readers.cyclonedds tests that path.
+  if (GetParam().writer == "cyclonedds" && GetParam().reader == "cyclonedds") {
+    GTEST_SKIP() << "in-process Cyclone delivery waits for a full local reader";
+  }
+  const int domain = testDomainId();
+  auto writer_side = makeTransport(GetParam().writer, domain, DdsOptions{.loopback_only = true});
+  auto reader_side = makeTransport(GetParam().reader, domain, DdsOptions{.loopback_only = true, .step_reader_max_samples = 8});
+  auto writer = writer_side->writer<messages::WheelKinematics>();
+  auto reader = reader_side->reader<messages::WheelKinematics>();
+  ASSERT_TRUE(waitMatched(*writer, *reader));
+  messages::WheelKinematics sample;
+  sample.run_id = testRunId();
+  const auto start = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 0; k < 3 * static_cast<std::uint64_t>(messages::kStepHistoryDepth); ++k) {
+    sample.step = k;
+    ASSERT_NO_THROW(writer->write(sample)) << "at sample " << k;
+    std::this_thread::sleep_for(std::chrono::microseconds(100));  // a run's pace, not a burst
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Sleeping alone takes about 0.6 s; a blocked write would take 10 s (its max_blocking_time).
+  EXPECT_LT(seconds, 5.0) << "the writer waited for a reader that does not acknowledge";
+  messages::WheelKinematics got;
+  EXPECT_TRUE(reader->take(got)) << "the full reader got nothing: it was not matched";
 }
 
 double cpuSeconds() {

@@ -212,10 +212,25 @@ ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELD_VISITOR_)
 /// Quality of service classes. Each transport backend maps them to vendor QoS in one place.
 enum class QosClass {
   kConfiguration,  ///< reliable, transient-local (durable), keep-last 1
-  kStepData,       ///< reliable, volatile, keep-all: the logger must not lose a sample
+  kStepData,       ///< reliable, volatile; writers keep the last kStepHistoryDepth, readers keep all
   kStatus,         ///< reliable, volatile, keep-last 32 (heartbeats)
   kObserver,       ///< best-effort, volatile, keep-last 1: a slow or absent reader never slows a writer
 };
+
+/// Step topics (kStepData): what a writer keeps for its readers, in samples. A reader that is
+/// not one of the run's roles (a monitoring tool, a stopped process) and falls this far behind
+/// loses the oldest samples instead of holding the writer (docs/distributed.md, "Outside
+/// readers"). The run's roles never fall that far: plant, terrain and controller are in lock
+/// step, and the plant waits while the logger's recorded step is kLoggerWindowSteps behind.
+inline constexpr std::int32_t kStepHistoryDepth = 2048;
+/// The most steps the plant of a distributed run may be ahead of the step the logger last said
+/// it recorded. Less than kStepHistoryDepth, with room for the steps in flight.
+inline constexpr std::uint64_t kLoggerWindowSteps = 1024;
+/// The logger says which step it recorded (a NodeStatus heartbeat) at least every this many
+/// steps, besides its periodic heartbeat, so a plant at full speed rarely meets the window.
+inline constexpr std::uint64_t kLoggerReportEverySteps = 128;
+static_assert(kLoggerWindowSteps + 2 * kLoggerReportEverySteps < static_cast<std::uint64_t>(kStepHistoryDepth),
+              "the logger's window must fit in the step writers' history");
 
 /// Compile-time description of a topic: its type name, topic name and QoS class.
 template <class T> struct TopicTraits;

@@ -19,7 +19,7 @@ namespace {
 
 /// Longest a reliable write may block on flow control before it is reported as an error.
 constexpr dds_duration_t kMaxBlocking = DDS_SECS(10);
-/// History bound of keep-all topics (samples), as on Fast DDS.
+/// History bound of keep-all readers (samples), as on Fast DDS.
 constexpr int32_t kKeepAllMaxSamples = 100000;
 
 /// Repair timing for lock-step runs under packet loss (as docker/cyclonedds-udp.xml, which
@@ -95,7 +95,9 @@ class Entity {
 using Qos = std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)>;
 
 // --- QoS: the one place where QosClass maps to Cyclone DDS policies (see qosDescription()).
-Qos makeQos(QosClass qos_class) {
+enum class End { kWriter, kReader };
+
+Qos makeQos(QosClass qos_class, End end) {
   Qos qos(dds_create_qos(), &dds_delete_qos);
   dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, kMaxBlocking);
   // XCDR1 for @final types, as Fast DDS 2.9 writes and expects (interop).
@@ -108,8 +110,14 @@ Qos makeQos(QosClass qos_class) {
       break;
     case QosClass::kStepData:
       dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
-      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
-      dds_qset_resource_limits(qos.get(), kKeepAllMaxSamples, DDS_LENGTH_UNLIMITED, kKeepAllMaxSamples);
+      if (end == End::kWriter) {
+        // Keep-last: a write never waits for a reader that does not acknowledge (an outside
+        // reader, stopped or slow, loses its oldest samples instead; messages::kStepHistoryDepth).
+        dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, messages::kStepHistoryDepth);
+      } else {
+        dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+        dds_qset_resource_limits(qos.get(), kKeepAllMaxSamples, DDS_LENGTH_UNLIMITED, kKeepAllMaxSamples);
+      }
       break;
     case QosClass::kStatus:
       dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
@@ -173,9 +181,12 @@ struct CycloneDdsTransport::Impl {
   std::mutex mutex;  // guards topics
   std::map<std::string, Entity, std::less<>> topics;
   bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
+  int step_reader_max_samples = 0;          ///< DdsOptions::step_reader_max_samples
 
   Impl(int domain, const DdsOptions& options)
-      : domain_id(domain), best_effort_status_readers(options.best_effort_status_readers) {
+      : domain_id(domain),
+        best_effort_status_readers(options.best_effort_status_readers),
+        step_reader_max_samples(options.step_reader_max_samples) {
     // A user's CYCLONEDDS_URI is applied as given (implicit domain in dds_create_participant).
     if (options.loopback_only || !userConfigGiven()) {
       DomainRegistry::instance().acquire(domain_id, options.loopback_only ? loopbackConfig() : repairOnlyConfig());
@@ -217,7 +228,7 @@ namespace {
 template <class T> class CycloneWriter final : public Writer<T> {
  public:
   explicit CycloneWriter(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
-    const Qos qos = makeQos(TopicTraits<T>::qos);
+    const Qos qos = makeQos(TopicTraits<T>::qos, End::kWriter);
     writer_ = Entity(check(dds_create_writer(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_writer(" + std::string(TopicTraits<T>::name) + ")"));
   }
@@ -243,9 +254,12 @@ template <class T> class CycloneReader final : public Reader<T> {
  public:
   explicit CycloneReader(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     const std::string name(TopicTraits<T>::name);
-    const Qos qos = makeQos(TopicTraits<T>::qos);
+    const Qos qos = makeQos(TopicTraits<T>::qos, End::kReader);
     if (impl_->best_effort_status_readers && TopicTraits<T>::qos == QosClass::kStatus) {
       dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    }
+    if (const int limit = impl_->step_reader_max_samples; limit > 0 && TopicTraits<T>::qos == QosClass::kStepData) {
+      dds_qset_resource_limits(qos.get(), limit, DDS_LENGTH_UNLIMITED, limit);
     }
     reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_reader(" + name + ")"));

@@ -20,6 +20,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "fastdds_convert.hpp"
 
@@ -32,7 +33,7 @@ namespace {
 
 /// Longest a reliable write may block on flow control before it is reported as an error.
 const eprosima::fastrtps::Duration_t kMaxBlocking{10, 0};
-/// History bound of keep-all topics (samples). Writers block once this many are unacknowledged.
+/// History bound of keep-all readers (samples): what a node has received and not taken yet.
 constexpr int32_t kKeepAllMaxSamples = 100000;
 
 // Fast DDS 2.9 keeps the data representation of readers inside TypeConsistencyQos.
@@ -78,11 +79,20 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
       break;
     case QosClass::kStepData:
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-      qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-      qos.resource_limits().max_samples = kKeepAllMaxSamples;
       qos.resource_limits().max_instances = 1;
-      qos.resource_limits().max_samples_per_instance = kKeepAllMaxSamples;
       qos.resource_limits().allocated_samples = 256;
+      if constexpr (std::is_same_v<Qos, dds::DataWriterQos>) {
+        // Keep-last: a write never waits for a reader that does not acknowledge (an outside
+        // reader, stopped or slow, loses its oldest samples instead; messages::kStepHistoryDepth).
+        qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+        qos.history().depth = messages::kStepHistoryDepth;
+        qos.resource_limits().max_samples = messages::kStepHistoryDepth;
+        qos.resource_limits().max_samples_per_instance = messages::kStepHistoryDepth;
+      } else {
+        qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+        qos.resource_limits().max_samples = kKeepAllMaxSamples;
+        qos.resource_limits().max_samples_per_instance = kKeepAllMaxSamples;
+      }
       break;
     case QosClass::kStatus:
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
@@ -202,9 +212,12 @@ struct FastDdsTransport::Impl {
   std::mutex mutex;  // guards topic creation
   std::map<std::string, dds::Topic*, std::less<>> topics;
   bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
+  int step_reader_max_samples = 0;          ///< DdsOptions::step_reader_max_samples
 
   Impl(int domain, const DdsOptions& options)
-      : domain_id(domain), best_effort_status_readers(options.best_effort_status_readers) {
+      : domain_id(domain),
+        best_effort_status_readers(options.best_effort_status_readers),
+        step_reader_max_samples(options.step_reader_max_samples) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     participant = factory->create_participant(domain_id, participantQos(options));
     if (participant == nullptr) {
@@ -289,6 +302,11 @@ template <class T> class FastDdsReader final : public Reader<T> {
     applyQos(qos, TopicTraits<T>::qos);
     if (impl_->best_effort_status_readers && TopicTraits<T>::qos == QosClass::kStatus) {
       qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+    }
+    if (impl_->step_reader_max_samples > 0 && TopicTraits<T>::qos == QosClass::kStepData) {
+      qos.resource_limits().max_samples = impl_->step_reader_max_samples;
+      qos.resource_limits().max_samples_per_instance = impl_->step_reader_max_samples;
+      qos.resource_limits().allocated_samples = impl_->step_reader_max_samples;
     }
     reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos);
     if (reader_ == nullptr) {

@@ -22,6 +22,10 @@ struct DdsOptions {
   /// a stopped observer holds no acknowledgement a node's writer waits on. Readers of the other
   /// classes keep their QoS.
   bool best_effort_status_readers = false;
+  /// Readers of kStepData topics keep at most this many samples not yet taken (0: the class's
+  /// bound, 100,000). Outside tools that read slowly, and the tests that play one: a full
+  /// reader stops acknowledging, which the step writers' keep-last history makes harmless.
+  int step_reader_max_samples = 0;
 };
 
 /// Options from the environment: ROVERCOSIM_DDS_LOOPBACK=1 (default when unset) or 0, and
