@@ -5,8 +5,8 @@
 #   every    reads every topic and takes everything (a monitoring tool)
 #   slow     reads every topic, takes one sample a second, keeps at most 8 (stops acknowledging)
 #   stopped  reads every topic, SIGSTOPped once it matched the step writers, until the run ends
-# Each run must complete with the monolithic run's series byte for byte, in at most 1.1 times
-# the wall time of the run without a reader (summary.json wall_time_s, measured side by side).
+# Each run must complete, its logger recording every step with nothing rejected, in at most
+# 1.1 times the wall time of the run without a reader (summary.json wall_time_s, side by side).
 #
 #   outside_readers_test.sh ROVERCOSIM SCENARIOS WORK READER DDS DOMAIN [KINDS...]
 # READER: the security_intruder tool. DDS mixed: the readers alternate vendors.
@@ -21,6 +21,18 @@ slope_scenario "$WORK/rt.json" 4.0
 run_mono "$WORK/rt.json" "$WORK/mono"
 
 wall() { json_get "$1/summary.json" wall_time_s; }
+# lossless OUT: the logger recorded every step and nothing was rejected. (Not the monolithic
+# series byte for byte: a real-time run holds a command that misses its deadline, which on a
+# loaded machine happens with or without an outside reader.)
+steps="$(json_get "$WORK/mono/summary.json" steps)"
+lossless() {
+  local rows rejected
+  rows=$(($(wc -l <"$1/timeseries.csv") - 1))
+  rejected="$(json_get "$1/summary.json" rejected_samples)"
+  [ "$rows" = "$steps" ] && [ "$(json_get "$1/summary.json" steps)" = "$steps" ] ||
+    fail "$1: $rows rows / $(json_get "$1/summary.json" steps) steps recorded, $steps expected"
+  [ "$rejected" = 0 ] || fail "$1: $rejected samples rejected ($(json_get "$1/summary.json" first_rejections | head -c 300))"
+}
 run_rt() { run_dist "$WORK/rt.json" "$WORK/$1" "$dds" "$domain" --realtime; }
 
 # reader_vendor I: the vendor of the I-th reader (mixed: alternate).
@@ -30,7 +42,7 @@ reader_vendor() {
 
 run_rt base || { tail -20 "$WORK/base.log"; fail "$dds real-time run without a reader failed"; }
 expect_status "$WORK/base" completed
-same_series "$WORK/mono" "$WORK/base"
+lossless "$WORK/base"
 base_wall="$(wall "$WORK/base")"
 echo "$dds, no outside reader: wall time $base_wall s"
 
@@ -60,7 +72,7 @@ for kind in "${kinds[@]}"; do
   set +e; wait "$rpid"; rcode=$?; set -e
   [ "$CODE" -eq 0 ] || { tail -20 "$WORK/$kind.log"; fail "$dds run with a '$kind' $rv reader: exit $CODE"; }
   expect_status "$WORK/$kind" completed
-  same_series "$WORK/mono" "$WORK/$kind"
+  lossless "$WORK/$kind"
   if [ "$kind" != stopped ]; then
     [ "$rcode" -eq 0 ] || { cat "$WORK/$kind.reader.err"; fail "$kind reader failed (exit $rcode)"; }
     read -r n <<<"$(sed -nE 's/^intruder: samples ([0-9]+) .*/\1/p' "$WORK/$kind.reader")"

@@ -212,7 +212,7 @@ ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELD_VISITOR_)
 /// Quality of service classes. Each transport backend maps them to vendor QoS in one place.
 enum class QosClass {
   kConfiguration,  ///< reliable, transient-local (durable), keep-last 1
-  kStepData,       ///< reliable, volatile; writers keep the last kStepHistoryDepth, readers keep all
+  kStepData,       ///< reliable, transient-local; writers keep the last kStepHistoryDepth, readers keep all
   kStatus,         ///< reliable, volatile, keep-last 32 (heartbeats)
   kObserver,       ///< best-effort, volatile, keep-last 1: a slow or absent reader never slows a writer
 };

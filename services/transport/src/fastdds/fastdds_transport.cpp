@@ -78,7 +78,9 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
       qos.history().depth = 1;
       break;
     case QosClass::kStepData:
-      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      // Transient-local: a reader the writer matches late (discovery is not symmetric: the
+      // reader may see the writer first) still gets what is in the writer's history.
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
       qos.resource_limits().max_instances = 1;
       qos.resource_limits().allocated_samples = 256;
       if constexpr (std::is_same_v<Qos, dds::DataWriterQos>) {
