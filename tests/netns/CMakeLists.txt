@@ -36,3 +36,12 @@ rovercosim_netns_test(cleanup_on_sigterm 77 cleanup_test.sh)
 # The Fast DDS loss-injection variables themselves (no root needed).
 add_test(NAME netns.fastdds_loss_env COMMAND bash ${_d}/loss_env_test.sh ${_exe} ${_scen} ${_work}/loss_env 78)
 set_tests_properties(netns.fastdds_loss_env PROPERTIES LABELS "netns" TIMEOUT 60)
+# Partitions (issue 18): one node's host cut off mid-run; 0.5 s heals bit for bit, 4 s aborts
+# naming it. They share the multicast tests' domain ids, never at the same time (lock: the
+# leftover check looks for processes by domain id).
+rovercosim_netns_test(partition.fastdds 68 partition_test.sh fastdds terrain)
+rovercosim_netns_test(partition.cyclonedds 69 partition_test.sh cyclonedds plant)
+rovercosim_netns_test(partition.mixed 70 partition_test.sh mixed controller)
+set_tests_properties(netns.multicast.fastdds netns.partition.fastdds PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_68)
+set_tests_properties(netns.multicast.cyclonedds netns.partition.cyclonedds PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_69)
+set_tests_properties(netns.multicast.mixed netns.partition.mixed PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_70)

@@ -20,9 +20,14 @@
 #                    DATA, HEARTBEAT and ACKNACK (ROVERCOSIM_FASTDDS_TEST_DROP_*_PCT), Cyclone
 #                    Internal/Test/XmitLossiness drops PCT % of everything it sends
 #   --hold-s S       (tests) sleep S seconds after the nodes started instead of waiting
+#   --partition ROLE,AFTER_S,FOR_S  cut ROLE's host off, both directions, for FOR_S seconds,
+#                    AFTER_S seconds after the logger's first recorded row: nftables in the
+#                    bridge's namespace drops every frame to and from ROLE's port (a silent
+#                    wire cut: nobody's sendmsg fails). DIR/partition: "start UNIX_S", "end UNIX_S".
 # Output: DIR/run (the logger's --out: timeseries.csv, summary.json, ...), DIR/coordinator
 # (result.json), DIR/logs/ROLE.log, DIR/wall_s (seconds from the first node start to the
-# coordinator's exit), DIR/drops (packets dropped by nftables, per namespace).
+# coordinator's exit), DIR/t_end (unix time of the coordinator's exit), DIR/drops (packets
+# dropped by nftables, per namespace).
 # Exit: the coordinator's exit code (0 completed, 1 aborted); 77 when namespaces are not
 # permitted here (SKIP); 3 on a bed failure (timeout, a node failed to start).
 # Everything created (namespaces, links, bridge, processes) is removed on exit, also on failure
@@ -34,7 +39,7 @@ project="$(cd "$here/../.." && pwd)"
 docker_dir="$project/docker"
 
 exe="" scenario="" out="" domain="" dds="fastdds" net="multicast" loss=0 vendor_loss=0
-timeout_s=90 prefix="" hold_s="" loss_hook="${ROVERCOSIM_BED_LOSS_HOOK:-output}"
+timeout_s=90 prefix="" hold_s="" partition="" loss_hook="${ROVERCOSIM_BED_LOSS_HOOK:-output}"
 while [ $# -gt 0 ]; do
   case "$1" in
     --exe) exe="$2"; shift 2 ;;
@@ -48,6 +53,7 @@ while [ $# -gt 0 ]; do
     --timeout) timeout_s="$2"; shift 2 ;;
     --prefix) prefix="$2"; shift 2 ;;
     --hold-s) hold_s="$2"; shift 2 ;;
+    --partition) partition="$2"; shift 2 ;;
     *) echo "bed.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -63,6 +69,16 @@ for v in loss vendor_loss; do
   [[ "${!v}" =~ ^[0-9]+$ ]] && [ "${!v}" -le 100 ] || usage_error "--${v/_/-} '${!v}', allowed 0..100 (%)"
 done
 [[ "$timeout_s" =~ ^[0-9]+$ ]] && [ "$timeout_s" -ge 1 ] || usage_error "--timeout '$timeout_s', allowed integer >= 1 (s)"
+part_role="" part_after="" part_for=""
+if [ -n "$partition" ]; then
+  IFS=, read -r part_role part_after part_for <<<"$partition"
+  case "$part_role" in coordinator|plant|terrain|controller|logger) ;;
+    *) usage_error "--partition '$partition': ROLE must be coordinator, plant, terrain, controller or logger" ;; esac
+  for v in "$part_after" "$part_for"; do
+    [[ "$v" =~ ^[0-9]+(\.[0-9]+)?$ ]] || usage_error "--partition '$partition': AFTER_S and FOR_S must be seconds >= 0"
+  done
+  command -v nft >/dev/null || skip "nft (Debian nftables) not installed"
+fi
 # A Fast DDS discovery server is not seen by Cyclone participants (docs/distributed.md).
 [ "$net" = discovery ] && [ "$dds" = mixed ] && usage_error "--net discovery with --dds mixed: use --net multicast for mixed vendors"
 
@@ -77,7 +93,7 @@ need_nft=0
 scenario="$(realpath "$scenario")"
 mkdir -p "$out"
 out="$(realpath "$out")"
-rm -rf "$out/run" "$out/coordinator" "$out/logs" "$out/wall_s" "$out/drops"
+rm -rf "$out/run" "$out/coordinator" "$out/logs" "$out/wall_s" "$out/t_end" "$out/drops" "$out/partition"
 mkdir -p "$out/logs"
 
 # --- clean-up: always, bounded ----------------------------------------------------------------
@@ -151,8 +167,10 @@ loss_rules() {
 }
 
 i=0
+declare -A port_of
 for host in "${hosts[@]}"; do
   ns="$prefix-$host"
+  port_of[$host]="p$i"
   ip netns add "$ns"
   namespaces+=("$ns")
   mkdir -p "/etc/netns/$ns"
@@ -247,6 +265,24 @@ for role in "${roles[@]}"; do
   pids+=($!)
 done
 
+# The partition, in the background: wait for the logger's first row (bounded by the run's own
+# timeout), wait AFTER_S, drop everything through ROLE's bridge port for FOR_S, heal.
+if [ -n "$part_role" ]; then
+  (
+    rows="$out/run/timeseries.csv"
+    for _ in $(seq $((timeout_s * 20))); do [ -s "$rows" ] && [ "$(wc -l <"$rows")" -gt 1 ] && break; sleep 0.05; done
+    sleep "$part_after"
+    port="${port_of[$part_role]}"
+    printf 'table bridge rovercosim_partition {\n  chain cut {\n    type filter hook forward priority 0; policy accept;\n    iifname "%s" counter drop\n    oifname "%s" counter drop\n  }\n}\n' "$port" "$port" |
+      ip netns exec "$sw" nft -f -
+    echo "start $(date +%s.%N)" >>"$out/partition"
+    sleep "$part_for"
+    ip netns exec "$sw" nft delete table bridge rovercosim_partition
+    echo "end $(date +%s.%N)" >>"$out/partition"
+  ) >"$out/logs/partition.log" 2>&1 &
+  pids+=($!)
+fi
+
 if [ -n "$hold_s" ]; then
   # In the background: bash runs a signal trap only between foreground commands.
   sleep "$hold_s" &
@@ -267,6 +303,7 @@ wait "$coord"
 code=$?
 set -e
 t1=$(date +%s.%N)
+echo "$t1" >"$out/t_end"
 awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }' >"$out/wall_s"
 
 # The others leave on STOP (or give up 5 s after the coordinator went silent); bounded, then
