@@ -30,15 +30,12 @@ foreach(dds fastdds cyclonedds mixed)
 endforeach()
 # Outside readers (issue 18): a reader of every topic, a slow one, a stopped one beside a
 # real-time run. They share the equal tests' domain ids, one test at a time on each (lock).
-# Not the slow (full-history) reader on Fast DDS: its writers still lose real time to it
-# (docs/NOTES.md, "Outside readers"); mixed: a Fast DDS reader of every topic, a slow Cyclone one.
+# Mixed: the readers alternate vendors (a Fast DDS reader of every topic, a slow Cyclone DDS
+# one, a stopped Fast DDS one).
 set(_domain 41)
-set(_kinds_fastdds every stopped)
-set(_kinds_cyclonedds every slow stopped)
-set(_kinds_mixed every slow)
 foreach(dds fastdds cyclonedds mixed)
   rovercosim_distributed_test(outside_readers.${dds} ${_d}/outside_readers_test.sh ${_exe} ${_scen}
-    ${_work}/outside-${dds} $<TARGET_FILE:security_intruder> ${dds} ${_domain} ${_kinds_${dds}})
+    ${_work}/outside-${dds} $<TARGET_FILE:security_intruder> ${dds} ${_domain})
   set_tests_properties(distributed.equal.${dds} distributed.outside_readers.${dds}
     PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_${_domain})
   math(EXPR _domain "${_domain} + 1")

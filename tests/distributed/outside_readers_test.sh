@@ -58,6 +58,9 @@ for kind in "${kinds[@]}"; do
   run_rt "$kind" &
   run=$!
   track "$run"
+  # Once the run steps (its logger has written rows): a reader matched before START is counted
+  # as a peer by the readiness check (docs/distributed.md, "Outside readers").
+  for _ in $(seq 1 400); do [ -s "$WORK/$kind/timeseries.csv" ] && [ "$(wc -l <"$WORK/$kind/timeseries.csv")" -gt 1 ] && break; sleep 0.05; done
   "$reader" --domain "$domain" --dds "$rv" "${flags[@]}" >"$WORK/$kind.reader" 2>"$WORK/$kind.reader.err" &
   rpid=$!
   track "$rpid"

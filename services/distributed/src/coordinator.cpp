@@ -55,7 +55,9 @@ class Coordinator {
         config_writer_(t_->writer<messages::RunConfig>()),
         control_writer_(t_->writer<messages::RunControl>()),
         result_writer_(t_->writer<messages::RunResult>()),
-        hb_(*t_, Role::kCoordinator),
+        // The nodes note their step whenever they hear the coordinator: where a lost
+        // coordinator left the run. Every 20 ms keeps that within ~100 steps at full speed.
+        hb_(*t_, Role::kCoordinator, std::chrono::milliseconds(20)),
         // Heartbeats come every 100 ms: silences within 3 periods of the longest are shared, and
         // a shared one is waited out for 6 periods (still well inside the 2 s faults must take).
         judge_(o.heartbeat_timeout_s, 0.3, 0.6) {

@@ -35,7 +35,8 @@ class Heartbeat {
     if (report_every_ != 0 && before / report_every_ != step / report_every_) kick();
   }
   /// Also beat whenever the step crosses a multiple of `steps` (0: only periodically). The
-  /// logger's beats are the plant's window (messages::kLoggerWindowSteps).
+  /// logger's beats are the plant's window (messages::kLoggerWindowSteps); everyone's keep the
+  /// step a coordinator names for a failed node fresh.
   void reportEverySteps(std::uint64_t steps) { report_every_ = steps; }
   /// New state, with the report that goes with it; published at once.
   void setState(NodeState state, std::string report);

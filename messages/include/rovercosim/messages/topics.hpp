@@ -212,7 +212,7 @@ ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELD_VISITOR_)
 /// Quality of service classes. Each transport backend maps them to vendor QoS in one place.
 enum class QosClass {
   kConfiguration,  ///< reliable, transient-local (durable), keep-last 1
-  kStepData,       ///< reliable, transient-local; writers keep the last kStepHistoryDepth, readers keep all
+  kStepData,       ///< reliable, volatile; writers keep the last kStepHistoryDepth, readers keep all
   kStatus,         ///< reliable, volatile, keep-last 32 (heartbeats)
   kObserver,       ///< best-effort, volatile, keep-last 1: a slow or absent reader never slows a writer
 };
@@ -226,10 +226,12 @@ inline constexpr std::int32_t kStepHistoryDepth = 2048;
 /// The most steps the plant of a distributed run may be ahead of the step the logger last said
 /// it recorded. Less than kStepHistoryDepth, with room for the steps in flight.
 inline constexpr std::uint64_t kLoggerWindowSteps = 1024;
-/// The logger says which step it recorded (a NodeStatus heartbeat) at least every this many
-/// steps, besides its periodic heartbeat, so a plant at full speed rarely meets the window.
-inline constexpr std::uint64_t kLoggerReportEverySteps = 128;
-static_assert(kLoggerWindowSteps + 2 * kLoggerReportEverySteps < static_cast<std::uint64_t>(kStepHistoryDepth),
+/// Every node of a distributed run beats (NodeStatus, with its step) at least every this many
+/// steps, besides its periodic heartbeat: the logger's beats are the plant's window (so a plant
+/// at full speed rarely meets it), and the step a coordinator names for a failed node is that
+/// fresh even at thousands of steps per second.
+inline constexpr std::uint64_t kStatusEverySteps = 128;
+static_assert(kLoggerWindowSteps + 2 * kStatusEverySteps < static_cast<std::uint64_t>(kStepHistoryDepth),
               "the logger's window must fit in the step writers' history");
 
 /// Compile-time description of a topic: its type name, topic name and QoS class.

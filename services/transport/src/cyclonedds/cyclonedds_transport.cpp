@@ -109,16 +109,11 @@ Qos makeQos(QosClass qos_class, End end) {
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
       break;
     case QosClass::kStepData:
-      // Transient-local: a reader the writer matches late (discovery is not symmetric: the
-      // reader may see the writer first) still gets what is in the writer's history.
-      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
       if (end == End::kWriter) {
         // Keep-last: a write never waits for a reader that does not acknowledge (an outside
         // reader, stopped or slow, loses its oldest samples instead; messages::kStepHistoryDepth).
         dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, messages::kStepHistoryDepth);
-        // What a late-matched reader gets (Cyclone's default keeps 1 for it).
-        dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, messages::kStepHistoryDepth,
-                                    DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
       } else {
         dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
         dds_qset_resource_limits(qos.get(), kKeepAllMaxSamples, DDS_LENGTH_UNLIMITED, kKeepAllMaxSamples);

@@ -33,6 +33,8 @@ namespace {
 
 /// Longest a reliable write may block on flow control before it is reported as an error.
 const eprosima::fastrtps::Duration_t kMaxBlocking{10, 0};
+/// How long a writer waits for its readers' acknowledgements before it is deleted.
+const eprosima::fastrtps::Duration_t kDeleteAckWait{0, 300'000'000};
 /// History bound of keep-all readers (samples): what a node has received and not taken yet.
 constexpr int32_t kKeepAllMaxSamples = 100000;
 
@@ -53,9 +55,17 @@ const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
 // node (heartbeat timeout 1 s), so 5 % packet loss aborted every run. 10 ms bounds the stall per
 // loss like Cyclone DDS's adaptive heartbeats do; periodic heartbeats are sent only while
 // something is unacknowledged, so a clean network sees few of them.
+//
+// No heartbeat piggybacked on data: a reader that cannot store what it gets (an outside
+// reader with a full history) answers every heartbeat with a request for up to 256 samples,
+// and with heartbeats on every write that made each step cost hundreds of resends: a 4 s
+// real-time run took 8-9 s beside one such reader (docs/distributed.md, "Outside readers").
+// Lock-step repair does not need them: the next sample comes only after the answer, so the
+// periodic heartbeat is what finds a loss anyway.
 void applyRepairTimes(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
+  qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
 }
 void applyRepairTimes(dds::DataReaderQos& qos) { qos.reliable_reader_qos().times.heartbeatResponseDelay = kRepairDelay; }
 
@@ -78,9 +88,7 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
       qos.history().depth = 1;
       break;
     case QosClass::kStepData:
-      // Transient-local: a reader the writer matches late (discovery is not symmetric: the
-      // reader may see the writer first) still gets what is in the writer's history.
-      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.resource_limits().max_instances = 1;
       qos.resource_limits().allocated_samples = 256;
       if constexpr (std::is_same_v<Qos, dds::DataWriterQos>) {
@@ -271,7 +279,14 @@ template <class T> class FastDdsWriter final : public Writer<T> {
       throw std::runtime_error("Fast DDS: cannot create writer on " + std::string(TopicTraits<T>::name));
     }
   }
-  ~FastDdsWriter() override { impl_->publisher->delete_datawriter(writer_); }
+  ~FastDdsWriter() override {
+    // Fast DDS 2.9 deletes a writer change by change while its periodic heartbeat, active as
+    // long as a reader has not acknowledged everything, walks the history under the same lock:
+    // with a full keep-last history that took minutes of CPU (1 in 10 runs hung at exit until
+    // the launcher's 60 s). Waiting briefly for the acknowledgements first stops the heartbeat.
+    writer_->wait_for_acknowledgments(kDeleteAckWait);
+    impl_->publisher->delete_datawriter(writer_);
+  }
   FastDdsWriter(const FastDdsWriter&) = delete;
   FastDdsWriter& operator=(const FastDdsWriter&) = delete;
 
