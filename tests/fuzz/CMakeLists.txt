@@ -52,7 +52,14 @@ add_test(NAME fuzz_short
           --budget ${ROVERCOSIM_FUZZ_BUDGET_S} --build-dir ${CMAKE_CURRENT_BINARY_DIR}/clang-build
           --work-dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(fuzz_short PROPERTIES LABELS "fuzz" TIMEOUT ${_fuzz_timeout}
-  SKIP_REGULAR_EXPRESSION "fuzz: SKIP")
+  SKIP_REGULAR_EXPRESSION "fuzz: SKIP" RESOURCE_LOCK rovercosim_fuzz_tree)
+# The unit tests once under AddressSanitizer (with leak checks) and UndefinedBehaviorSanitizer,
+# in the same clang tree after the fuzzers (its instrumented libraries are reused).
+add_test(NAME sanitize_units
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh --units --build-dir ${CMAKE_CURRENT_BINARY_DIR}/clang-build
+          --work-dir ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(sanitize_units PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 1800 DEPENDS fuzz_short
+  SKIP_REGULAR_EXPRESSION "fuzz: SKIP" RESOURCE_LOCK rovercosim_fuzz_tree)
 
 # Minimal reproducers (GoogleTest) of bugs the fuzzers found; inputs in regressions/<target>/.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/CMakeLists.txt)

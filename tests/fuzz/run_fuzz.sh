@@ -7,8 +7,12 @@
 # kept as WORK_DIR/artifacts/<target>-crash-..., reproduce with: <fuzzer binary> <artifact>.
 # Skips (exit 0, "fuzz: SKIP ...") only when clang or libFuzzer is not installed.
 #
+# With --units it fuzzes nothing: it builds the unit-test executables in the same tree (the
+# libraries are the fuzzers' instrumented ones) and runs each once under AddressSanitizer, its
+# leak check and UndefinedBehaviorSanitizer; any report fails it.
+#
 # Usage: tests/fuzz/run_fuzz.sh [--budget S] [--build-dir DIR] [--work-dir DIR] [--jobs N]
-#                               [--keep-corpus] [TARGET...]
+#                               [--keep-corpus] [--units] [TARGET...]
 #   --budget S      seconds per target (default 20; env FUZZ_BUDGET_S)
 #   --build-dir DIR clang build tree (default build-fuzz-clang in the project root)
 #   --work-dir DIR  corpus copies, new inputs and crash artifacts (default DIR/../fuzz-work)
@@ -22,6 +26,7 @@ build_dir="$root/build-fuzz-clang"
 work_dir=""
 jobs="${JOBS:-$(nproc)}"
 keep_corpus=0
+units=0
 targets=()
 while (($#)); do
   case "$1" in
@@ -30,9 +35,10 @@ while (($#)); do
     --work-dir) work_dir="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --keep-corpus) keep_corpus=1; shift ;;
-    -h|--help) sed -n '2,19p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    --units) units=1; shift ;;
+    -h|--help) sed -n '2,23p' "${BASH_SOURCE[0]}"; exit 0 ;;
     scenario|samples|mcap) targets+=("$1"); shift ;;
-    *) echo "run_fuzz: unknown argument '$1' (allowed: --budget S, --build-dir DIR, --work-dir DIR, --jobs N, --keep-corpus, scenario|samples|mcap)" >&2; exit 2 ;;
+    *) echo "run_fuzz: unknown argument '$1' (allowed: --budget S, --build-dir DIR, --work-dir DIR, --jobs N, --keep-corpus, --units, scenario|samples|mcap)" >&2; exit 2 ;;
   esac
 done
 ((${#targets[@]})) || targets=(scenario samples mcap)
@@ -60,6 +66,37 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWith
   -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >"$build_dir.configure.log" 2>&1 \
   || { cat "$build_dir.configure.log" >&2; echo "run_fuzz: configure failed" >&2; exit 1; }
+# Leak checks need ptrace-like access some sandboxes deny; LSan then reports "LeakSanitizer
+# has encountered a fatal error", which we treat as a failure too (not silently ignored).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:allocator_may_return_null=0}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+if ((units)); then
+  # The GoogleTest executables of the libraries (not the multi-process tests: those run in the
+  # normal build). A leak inside a DDS vendor's own library at exit would be theirs, not ours.
+  unit_tests=(messages_tests terrain_tests plant_tests controller_tests telemetry_unit_tests mcap_tests
+              runtime_tests transport_tests fault_params_test)
+  echo "fuzz: building the unit tests with the sanitizers (-j$jobs): ${unit_tests[*]}"
+  unit_targets=()
+  for t in "${unit_tests[@]}"; do unit_targets+=(--target "$t"); done
+  cmake --build "$build_dir" -j "$jobs" "${unit_targets[@]}" >"$build_dir.units.log" 2>&1 \
+    || { tail -50 "$build_dir.units.log" >&2; echo "run_fuzz: unit-test build failed (log: $build_dir.units.log)" >&2; exit 1; }
+  mkdir -p "$work_dir"
+  status=0
+  for t in "${unit_tests[@]}"; do
+    bin="$(find "$build_dir" -name "$t" -type f -perm -u+x | head -1)"
+    [ -n "$bin" ] || { echo "fuzz: unit test $t not built" >&2; status=1; continue; }
+    log="$work_dir/$t.sanitized.log"
+    if (cd "$(dirname "$bin")" && "$bin" --gtest_brief=1) >"$log" 2>&1; then
+      echo "fuzz: $t clean under ASan+LSan+UBSan: $(grep -Eo '[0-9]+ tests? from [0-9]+ test suites? ran' "$log" | tail -1)"
+    else
+      status=1
+      echo "fuzz: $t FAILED under the sanitizers (log $log):" >&2
+      grep -E 'ERROR|SUMMARY|runtime error|FAILED' "$log" | head -30 >&2 || true
+      tail -30 "$log" >&2
+    fi
+  done
+  exit "$status"
+fi
 echo "fuzz: building ${targets[*]/#/fuzz_} (-j$jobs)"
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
@@ -69,10 +106,6 @@ cmake --build "$build_dir" -j "$jobs" "${build_targets[@]}" >"$build_dir.build.l
 # Largest input per target [bytes]: scenarios are a few KiB of JSON, a sample at most
 # 1 + 1 + 8 + 8 + 147 * 9 bytes, MCAP seeds a few KiB.
 declare -A max_len=([scenario]=8192 [samples]=1400 [mcap]=16384)
-# Leak checks need ptrace-like access some sandboxes deny; LSan then reports "LeakSanitizer
-# has encountered a fatal error", which we treat as a failure too (not silently ignored).
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:allocator_may_return_null=0}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 for t in "${targets[@]}"; do
   bin="$build_dir/tests/fuzz/fuzz_$t"

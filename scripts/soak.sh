@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Soak check (issue 18, item 6): a long distributed run, the resident memory (RSS) of every
+# process sampled along it, and its growth between two points of simulated time.
+#
+#   scripts/soak.sh [--minutes M] [--from M0] [--dds fastdds|cyclonedds|mixed] [--limit PCT]
+#                   [--every S] [--out DIR] [--build-dir DIR]
+#   --minutes M   simulated minutes of the run (default 30; slope-climb-case2, unpaced)
+#   --from M0     growth is measured from simulated minute M0 (default 5) to the end
+#   --dds         vendor set (default fastdds)
+#   --limit PCT   exit 1 when any process grew by PCT % or more (default 5)
+#   --every S     sampling period in seconds of wall time (default 5)
+#   --out DIR     run folder (default /tmp/rovercosim-soak; the recording is ~4 kB per step)
+# Not part of the test suite: 30 simulated minutes take about 15-20 minutes here. Prints one
+# line per sample (simulated time, each role's RSS in MiB), then per role the RSS at M0 and at
+# the end and the growth. The run writes no CSV (--no-csv); MCAP and summary as usual.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak
+build_dir="${BUILD_DIR:-$root/build}"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --minutes) minutes="${2:?}"; shift 2 ;;
+    --from) from="${2:?}"; shift 2 ;;
+    --dds) dds="${2:?}"; shift 2 ;;
+    --limit) limit="${2:?}"; shift 2 ;;
+    --every) every="${2:?}"; shift 2 ;;
+    --out) out="${2:?}"; shift 2 ;;
+    --build-dir) build_dir="${2:?}"; shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "soak: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+exe="$build_dir/services/rovercosim"
+[ -x "$exe" ] || { echo "soak: $exe not built (scripts/setup.sh)" >&2; exit 2; }
+awk -v a="$from" -v b="$minutes" 'BEGIN { exit !(a >= 0 && b > a) }' || { echo "soak: need 0 <= --from < --minutes" >&2; exit 2; }
+
+rm -rf "$out"
+mkdir -p "$out"
+node -e '
+  const fs = require("fs");
+  const [src, dst, minutes] = process.argv.slice(1);
+  const j = JSON.parse(fs.readFileSync(src, "utf8"));
+  j.duration_s = 60 * Number(minutes);
+  j.steady_state = {start_s: 1, end_s: j.duration_s};
+  fs.writeFileSync(dst, JSON.stringify(j, null, 1));
+' "$root/scenarios/slope-climb-case2.json" "$out/soak.json" "$minutes"
+
+domain=$((30 + RANDOM % 10))  # an automatic-pick id, as the launcher's
+"$exe" run "$out/soak.json" --mode distributed --dds "$dds" --domain "$domain" --no-csv --out "$out/run" 2>"$out/run.log" &
+run=$!
+"$exe" monitor --domain "$domain" --json --interval 1 --timeout 60 >"$out/monitor.jsonl" 2>/dev/null &
+mon=$!
+trap 'kill "$run" "$mon" 2>/dev/null || true' EXIT
+
+roles=(coordinator plant terrain controller logger)
+rss_of() {  # rss_of ROLE: VmRSS in kB of the node process of ROLE on our domain, or 0
+  local pid
+  pid="$(pgrep -f -- "node --role $1 --domain $domain " | head -1 || true)"
+  [ -n "$pid" ] && awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2>/dev/null || echo 0
+}
+echo "soak: $minutes simulated minutes, $dds, domain $domain; samples every $every s (t = simulated s, RSS MiB)"
+printf '%8s' "t_s"; printf ' %11s' "${roles[@]}"; echo
+: >"$out/samples"
+while kill -0 "$run" 2>/dev/null; do
+  sleep "$every"
+  t="$(tail -n 50 "$out/monitor.jsonl" 2>/dev/null | sed -nE 's/.*"time_s":([0-9.eE+-]+).*/\1/p' | tail -1)"
+  [ -n "$t" ] || continue
+  line="$t"
+  for r in "${roles[@]}"; do line+=" $(rss_of "$r")"; done
+  echo "$line" >>"$out/samples"
+  awk '{ printf "%8.0f", $1; for (i = 2; i <= NF; i++) printf " %11.1f", $i / 1024; print "" }' <<<"$line"
+done
+set +e; wait "$run"; code=$?; set -e
+[ "$code" -eq 0 ] || { tail -5 "$out/run.log"; echo "soak: the run failed (exit $code)" >&2; exit 1; }
+awk -v from="$((from * 60))" -v limit="$limit" -v names="${roles[*]}" '
+  BEGIN { n = split(names, role, " ") }
+  $1 >= from && !have_start { for (i = 2; i <= NF; i++) start[i] = $i; have_start = 1 }
+  { for (i = 2; i <= NF; i++) if ($i > 0) last[i] = $i; t_end = $1 }
+  END {
+    if (!have_start) { print "soak: no sample after the start of the measured span"; exit 1 }
+    bad = 0
+    for (i = 2; i <= n + 1; i++) {
+      g = start[i] > 0 ? 100 * (last[i] - start[i]) / start[i] : 0
+      printf "soak: %-11s %7.1f MiB at %4.1f min, %7.1f MiB at %4.1f min: %+5.1f %%\n", role[i - 1], start[i] / 1024, from / 60, last[i] / 1024, t_end / 60, g
+      if (g >= limit) bad = 1
+    }
+    if (bad) { printf "soak: growth of %s %% or more\n", limit; exit 1 }
+    printf "soak: every process within %s %%\n", limit
+  }' "$out/samples"

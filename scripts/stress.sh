@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Runs CTest labels again and again with CPU hogs beside them and counts the failures: the
+# check that the multi-process tests do not flake under load (issue 18, item 5).
+#
+#   scripts/stress.sh [--rounds N] [--hogs N] [--labels REGEX] [--tests REGEX] [--jobs N]
+#                     [--build-dir DIR]
+#   --rounds N       how many times (default 10)
+#   --hogs N         busy loops running meanwhile (default 2, one per core here)
+#   --labels REGEX   ctest -L (default "distributed|faults|security|netns|controllers")
+#   --tests REGEX    ctest -R instead of labels (e.g. one flaky test)
+#   --jobs N         ctest -j (default 2, as scripts/test.sh)
+#   --build-dir DIR  default: build (BUILD_DIR)
+# Prints per round how many ran and which failed (their output is in DIR/stress/round-K.log),
+# then the total. Exit 0 only with no failure. The hogs stop with the script, also on Ctrl-C.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+rounds=10 hogs=2 jobs=2 labels="distributed|faults|security|netns|controllers" tests=""
+build_dir="${BUILD_DIR:-$root/build}"
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rounds) rounds="${2:?}"; shift 2 ;;
+    --hogs) hogs="${2:?}"; shift 2 ;;
+    --labels) labels="${2:?}"; shift 2 ;;
+    --tests) tests="${2:?}"; shift 2 ;;
+    --jobs) jobs="${2:?}"; shift 2 ;;
+    --build-dir) build_dir="${2:?}"; shift 2 ;;
+    -h|--help) usage 0 ;;
+    *) echo "stress: unknown option $1" >&2; usage ;;
+  esac
+done
+for v in rounds hogs jobs; do
+  [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "stress: --$v '${!v}': a whole number" >&2; exit 2; }
+done
+[ "$rounds" -ge 1 ] || { echo "stress: --rounds must be at least 1" >&2; exit 2; }
+[ -f "$build_dir/CTestTestfile.cmake" ] || { echo "stress: $build_dir is not a build folder (run scripts/setup.sh)" >&2; exit 2; }
+
+hog_pids=()
+stop_hogs() { for p in "${hog_pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap stop_hogs EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+for _ in $(seq 1 "$hogs"); do
+  bash -c 'while :; do :; done' &
+  hog_pids+=($!)
+done
+
+select_args=(-L "$labels")
+[ -z "$tests" ] || select_args=(-R "$tests")
+log_dir="$build_dir/stress"
+mkdir -p "$log_dir"
+total_failed=0 total_ran=0
+declare -A failed_names
+t0=$SECONDS
+echo "stress: $rounds rounds of ctest ${select_args[*]} -j$jobs beside $hogs CPU hogs (logs in $log_dir)"
+for round in $(seq 1 "$rounds"); do
+  log="$log_dir/round-$round.log"
+  start=$SECONDS
+  # The container image build is not what this checks (and runs alone): keep its fixture out.
+  (cd "$build_dir" && ctest "${select_args[@]}" -j"$jobs" -FS rovercosim_image --output-on-failure) >"$log" 2>&1 || true
+  ran="$(sed -nE 's/.*tests passed, ([0-9]+) tests failed out of ([0-9]+)/\2/p' "$log" | tail -1)"
+  mapfile -t fails < <(sed -nE 's/^[[:space:]]*[0-9]+ - ([^ ]+) \((Failed|Timeout|Exception|SEGFAULT|Child aborted|Not Run)\).*/\1/p' "$log")
+  total_ran=$((total_ran + ${ran:-0}))
+  total_failed=$((total_failed + ${#fails[@]}))
+  for f in "${fails[@]}"; do failed_names[$f]=$((${failed_names[$f]:-0} + 1)); done
+  echo "round $round: ${ran:-0} tests, ${#fails[@]} failed${fails:+: ${fails[*]}} ($((SECONDS - start)) s)"
+done
+echo "stress: $total_failed failures in $total_ran test runs, $rounds rounds, $(((SECONDS - t0) / 60)) min $(((SECONDS - t0) % 60)) s"
+for f in "${!failed_names[@]}"; do echo "  $f: failed ${failed_names[$f]} of $rounds"; done
+[ "$total_failed" = 0 ]
