@@ -3,6 +3,7 @@
 #include "rovercosim/distributed/node_process.hpp"
 
 #include <csignal>
+#include <cstdlib>
 
 #include <algorithm>
 #include <chrono>
@@ -396,6 +397,23 @@ int finishNode(Process& p, StepNode& node, End end) {
   return end == End::kStop ? 0 : 1;
 }
 
+/// How long a node's DDS teardown may take once its run is over.
+constexpr auto kTeardownLimit = 3s;
+
+/// The run is over for this node and `code` is its exit code: from here on only the DDS
+/// teardown (deleting the node's endpoints and the participant) is left. Fast DDS 2.9 can take
+/// up to a minute deleting a writer with a full history while a reader has not acknowledged it
+/// (a stopped outside reader: docs/NOTES.md), so past kTeardownLimit the process leaves without.
+void limitTeardown(Role role, int code) {
+  std::thread([role, code] {
+    std::this_thread::sleep_for(kTeardownLimit);
+    std::cerr << messages::roleName(role) << ": DDS teardown still running after "
+              << std::chrono::duration_cast<std::chrono::seconds>(kTeardownLimit).count()
+              << " s; leaving without it\n";
+    std::_Exit(code);
+  }).detach();
+}
+
 int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* results,
             std::optional<detail::FaultParams> fault, bool may_rejoin) {
   const NodeProcessOptions& o = p.options;
@@ -426,12 +444,16 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
   End end = waitForStart(p, *node, setup.run_id, may_rejoin);
   if (end == End::kRejoin) return kRejoinCode;
   if (end == End::kNone) end = stepLoop(p, *node, fault);
+  int code = 0;
   if (o.role != Role::kLogger) {
     node->close();  // e.g. the terrain saves its soil state
-    return finishNode(p, *node, end);
+    code = finishNode(p, *node, end);
+  } else {
+    end = finishLogger(p, *node, *summary, setup, *results, end);
+    code = end == End::kStop ? 0 : 1;
   }
-  end = finishLogger(p, *node, *summary, setup, *results, end);
-  return end == End::kStop ? 0 : 1;
+  limitTeardown(o.role, code);
+  return code;
 }
 
 }  // namespace
