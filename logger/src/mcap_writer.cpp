@@ -285,7 +285,10 @@ void McapWriter::commitChunk() {
   // The crash-safety promise: once a chunk is closed it is handed to the kernel.
   if (std::fflush(file_) != 0) throw std::runtime_error("McapWriter: fflush failed");
 
-  chunk_indexes_.push_back(std::move(ci));
+  // Kept as the record bytes (about 170 bytes a chunk) rather than as a struct with a map
+  // (about 1.4 kB with the allocator's overhead): the index of a long run grows with it.
+  ByteWriter index_writer(chunk_index_records_);
+  appendChunkIndex(index_writer, ci);
   written_chunks_.push_back({start, chunk_length, chunk_messages_});
   ++stats_.chunk_count;
 
@@ -337,7 +340,7 @@ void McapWriter::close() {
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
   group(McapOpcode::kStatistics, [&] { appendStatistics(w, stats_); });
   group(McapOpcode::kChunkIndex, [&] {
-    for (const auto& c : chunk_indexes_) appendChunkIndex(w, c);
+    scratch_.insert(scratch_.end(), chunk_index_records_.begin(), chunk_index_records_.end());
   });
   const std::uint64_t summary_offset_start = summary_start + scratch_.size();
   for (const auto& g : groups) {

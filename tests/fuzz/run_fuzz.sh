@@ -86,7 +86,12 @@ if ((units)); then
     bin="$(find "$build_dir" -name "$t" -type f -perm -u+x | head -1)"
     [ -n "$bin" ] || { echo "fuzz: unit test $t not built" >&2; status=1; continue; }
     log="$work_dir/$t.sanitized.log"
-    if (cd "$(dirname "$bin")" && "$bin" --gtest_brief=1) >"$log" 2>&1; then
+    asan="$ASAN_OPTIONS"
+    # Fast DDS 2.9's own RTPSReader::~RTPSReader deletes a 64-byte object through a 56-byte
+    # type (new-delete-type-mismatch inside libfastrtps, reached from delete_datareader); the
+    # check stays on for every other executable.
+    [ "$t" = transport_tests ] && asan="$asan:new_delete_type_mismatch=0"
+    if (cd "$(dirname "$bin")" && ASAN_OPTIONS="$asan" "$bin" --gtest_brief=1) >"$log" 2>&1; then
       echo "fuzz: $t clean under ASan+LSan+UBSan: $(grep -Eo '[0-9]+ tests? from [0-9]+ test suites? ran' "$log" | tail -1)"
     else
       status=1

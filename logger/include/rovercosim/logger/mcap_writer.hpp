@@ -99,7 +99,7 @@ class McapWriter {
   std::vector<bool> schema_in_file_;  // schema record already emitted in data section
   std::vector<bool> channel_in_file_; // channel record already emitted in data section
   McapStatistics stats_;
-  std::vector<McapChunkIndex> chunk_indexes_;
+  std::vector<std::uint8_t> chunk_index_records_;  ///< the summary's ChunkIndex records, serialised
   std::vector<McapWrittenChunk> written_chunks_;
 
   // Open chunk (workspace, reused between chunks).
