@@ -12,7 +12,8 @@
 #   --out DIR     run folder (default /tmp/rovercosim-soak; the recording is ~4 kB per step)
 # Not part of the test suite: 30 simulated minutes take about 15-20 minutes here. Prints one
 # line per sample (simulated time, each role's RSS in MiB), then per role the RSS at M0 and at
-# the end and the growth. The run writes no CSV (--no-csv); MCAP and summary as usual.
+# the end of the run and the growth (and, apart, what a process held afterwards while writing
+# its outputs). The run writes no CSV (--no-csv); MCAP and summary as usual.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak
@@ -74,14 +75,19 @@ set +e; wait "$run"; code=$?; set -e
 [ "$code" -eq 0 ] || { tail -5 "$out/run.log"; echo "soak: the run failed (exit $code)" >&2; exit 1; }
 awk -v from="$((from * 60))" -v limit="$limit" -v names="${roles[*]}" '
   BEGIN { n = split(names, role, " ") }
+  # Once the plant has left, the run is over and the logger is writing its outputs (it reads
+  # the recording back for the plots): reported apart, not as growth.
+  $3 == 0 { for (i = 2; i <= NF; i++) if ($i > after[i]) after[i] = $i; next }
   $1 >= from && !have_start { for (i = 2; i <= NF; i++) start[i] = $i; have_start = 1 }
-  { for (i = 2; i <= NF; i++) if ($i > 0) last[i] = $i; t_end = $1 }
+  { for (i = 2; i <= NF; i++) last[i] = $i; t_end = $1 }
   END {
     if (!have_start) { print "soak: no sample after the start of the measured span"; exit 1 }
     bad = 0
     for (i = 2; i <= n + 1; i++) {
       g = start[i] > 0 ? 100 * (last[i] - start[i]) / start[i] : 0
-      printf "soak: %-11s %7.1f MiB at %4.1f min, %7.1f MiB at %4.1f min: %+5.1f %%\n", role[i - 1], start[i] / 1024, from / 60, last[i] / 1024, t_end / 60, g
+      printf "soak: %-11s %7.1f MiB at %4.1f min, %7.1f MiB at %4.1f min: %+5.1f %%", role[i - 1], start[i] / 1024, from / 60, last[i] / 1024, t_end / 60, g
+      if (after[i] > 0) printf " (after the run, writing its outputs: up to %.1f MiB)", after[i] / 1024
+      printf "\n"
       if (g >= limit) bad = 1
     }
     if (bad) { printf "soak: growth of %s %% or more\n", limit; exit 1 }

@@ -63,6 +63,11 @@ std::vector<std::unique_ptr<logger::StepSink>> makeRecorders(const RunSetup& set
   return sinks;
 }
 
+namespace {
+/// Largest recording the end-of-run plots are drawn from (about 300 simulated seconds at 1 ms).
+constexpr std::uintmax_t kMaxPlottedRecordingBytes = 1024ull * 1024 * 1024;
+}  // namespace
+
 void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const RecorderOptions& options) {
   if (!options.plots) return;
   try {
@@ -73,6 +78,14 @@ void writeRunOutputs(const RunSetup& setup, const std::string& out_dir, const Re
     }
     if (logger::findGnuplot().empty()) {
       std::cerr << "plots: skipped, gnuplot not found on PATH (apt-get install gnuplot-nox)\n";
+      return;
+    }
+    // The plots read the whole recording back into memory (about twice its size): a long
+    // run's would not fit (docs/NOTES.md, "Soak and memory").
+    if (const auto bytes = fs::file_size(recording); bytes > kMaxPlottedRecordingBytes) {
+      std::cerr << "plots: skipped, " << recording.string() << " is " << bytes / (1024 * 1024)
+                << " MiB; they are drawn for recordings up to " << kMaxPlottedRecordingBytes / (1024 * 1024)
+                << " MiB (reading one back takes about twice its size in memory)\n";
       return;
     }
     const logger::Recording rec = logger::readRecording(recording.string());
