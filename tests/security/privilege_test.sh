@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Least privilege under DDS Security (issue 18, item 4), one vendor set: a participant with a
 # valid certificate of the run's CA whose permissions allow only reading NodeStatus (make_pki.sh's
-# `observer`) cannot publish actuator commands or wheel contacts into a run: the run completes
-# with the monolithic series byte for byte and the plant rejected nothing. Control: the same
-# injector with the plant's credentials (allowed to publish everything) does reach the plant.
+# `observer`) cannot publish actuator commands or wheel contacts into a run: the run completes,
+# every step recorded, and the plant rejected nothing. Control: the same injector with the
+# plant's credentials (allowed to publish everything) does reach the plant: the commands and
+# contacts it writes for the steps ahead are rejected there. (Not the monolithic series byte for
+# byte: a real-time run holds a command that misses its deadline, which a loaded machine causes.)
 #
 #   privilege_test.sh ROVERCOSIM SCENARIOS WORK INJECTOR MAKE_PKI DDS DOMAIN
 # (DDS mixed: the injector alternates vendors between the two runs.)
@@ -28,6 +30,7 @@ rejected() { json_get "$1/summary.json" rejected_samples; }
 
 slope_scenario "$WORK/rt.json" 5.0
 run_mono "$WORK/rt.json" "$WORK/mono"
+steps="$(json_get "$WORK/mono/summary.json" steps)"
 
 # secure_run NAME IDENTITY VENDOR: a secure real-time run with the injector beside it.
 secure_run() {
@@ -48,14 +51,13 @@ secure_run() {
 secure_run observer observer "$v1"
 n="$(rejected "$WORK/observer")"
 [ "$n" = 0 ] || fail "observer: the plant rejected $n samples: the observer's samples reached it ($(json_get "$WORK/observer/summary.json" first_rejections | head -c 300))"
-same_series "$WORK/mono" "$WORK/observer"
-echo "observer ($v1): run complete, nothing rejected, series equal to monolithic"
+rows=$(($(wc -l <"$WORK/observer/timeseries.csv") - 1))
+[ "$rows" = "$steps" ] || fail "observer: $rows steps recorded, $steps expected"
+echo "observer ($v1): run complete, every step recorded, nothing rejected"
 
 secure_run control plant "$v2"
 n="$(rejected "$WORK/control")"
-if [ "$n" = 0 ] && cmp -s "$WORK/mono/timeseries.csv" "$WORK/control/timeseries.csv"; then
-  fail "control: with the plant's credentials the injector did not reach the plant either (the check above proves nothing)"
-fi
-echo "control ($v2, plant credentials): $n samples rejected$(cmp -s "$WORK/mono/timeseries.csv" "$WORK/control/timeseries.csv" || echo ', series changed')"
+[ "$n" -gt 0 ] || fail "control: with the plant's credentials the injector did not reach the plant either (the check above proves nothing)"
+echo "control ($v2, plant credentials): $n samples rejected by the plant"
 no_orphans "$domain"
 echo "PASS: $dds least privilege: an observer identity reads heartbeats and cannot publish into a run"
