@@ -31,7 +31,9 @@ class Heartbeat {
   /// Cheap: an atomic store (hot loop), and a beat at once when the step crosses a multiple of
   /// reportEverySteps().
   void setStep(std::uint64_t step) {
-    const std::uint64_t before = step_.exchange(step, std::memory_order_relaxed);
+    // One thread stores the step: a load and a store, no read-modify-write in the step loop.
+    const std::uint64_t before = step_.load(std::memory_order_relaxed);
+    step_.store(step, std::memory_order_relaxed);
     if (report_every_ != 0 && before / report_every_ != step / report_every_) kick();
   }
   /// Also beat whenever the step crosses a multiple of `steps` (0: only periodically). The
