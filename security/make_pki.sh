@@ -10,7 +10,8 @@
 #   OUTDIR/ROLE/permissions.xml, .p7s      what that identity may publish/subscribe (signed)
 #   OUTDIR/ROLE/fastdds.xml                Fast DDS default participant profile with the
 #                                          dds.sec.* properties (FASTRTPS_DEFAULT_PROFILES_FILE)
-#   OUTDIR/ROLE/fastdds-loopback.xml       the same on shared memory + UDP 127.0.0.1 only
+#   OUTDIR/ROLE/fastdds-loopback.xml       the same on UDP 127.0.0.1 (+ shared memory, used only
+#                                          with ROVERCOSIM_FASTDDS_SHM=1: docs/distributed.md)
 #   OUTDIR/ROLE/cyclonedds.xml             Cyclone DDS <Security> section (CYCLONEDDS_URI)
 # for ROLE in coordinator plant terrain controller logger, and for `observer`: an identity for
 # monitoring tools whose permissions allow reading rovercosim/node_status and nothing else (it
@@ -150,7 +151,8 @@ XML
   sign "$role/permissions.xml" "$role/permissions.p7s"
   d="$OUT/$role"
   # Fast DDS: one profile with the vendor's transports (several hosts), one for a local run on
-  # the loopback interface (shared memory + UDP on 127.0.0.1, as the transport's own default).
+  # the loopback interface (UDP on 127.0.0.1, as the transport's own default; the shared-memory
+  # transport listed here is dropped by the nodes unless ROVERCOSIM_FASTDDS_SHM=1).
   props="$(cat <<XML
           <properties>
             <property><name>dds.sec.auth.plugin</name><value>builtin.PKI-DH</value></property>

@@ -87,8 +87,9 @@ dds::DomainParticipantQos participantQos(const std::string& name) {
     q.transport().use_builtin_transports = false;
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    // Shared memory only when asked for, as the nodes (a stopped peer can stall it).
     const char* shm = std::getenv("ROVERCOSIM_FASTDDS_SHM");
-    if (shm == nullptr || std::string(shm) != "0") {
+    if (shm != nullptr && std::string(shm) == "1") {
       q.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
     }
     q.transport().user_transports.push_back(udp);

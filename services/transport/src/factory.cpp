@@ -37,8 +37,8 @@ void validateDomainId(int domain_id, std::string_view field) {
   }
 }
 
-std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus) {
-  return std::make_unique<MemoryTransport>(std::move(bus));
+std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus, std::string endpoint_tag) {
+  return std::make_unique<MemoryTransport>(std::move(bus), std::move(endpoint_tag));
 }
 
 std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
@@ -47,7 +47,7 @@ std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
   if (vendor == "cyclonedds") return std::make_unique<CycloneDdsTransport>(domain_id, options);
   if (vendor == "memory") {
     if (!bus) throw std::invalid_argument("vendor = \"memory\" needs a MemoryBus (use makeMemoryTransport)");
-    return makeMemoryTransport(std::move(bus));
+    return makeMemoryTransport(std::move(bus), options.endpoint_tag);
   }
   throw std::invalid_argument("vendor = \"" + std::string(vendor) +
                               "\", allowed: \"fastdds\", \"cyclonedds\" or \"memory\"");

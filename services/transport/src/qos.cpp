@@ -13,4 +13,17 @@ std::string qosDescription(QosClass qos) {
   return "unknown";
 }
 
+std::vector<unsigned char> userDataOfTag(std::string_view tag) {
+  if (tag.empty()) return {};
+  std::vector<unsigned char> bytes(kEndpointTagPrefix.begin(), kEndpointTagPrefix.end());
+  bytes.insert(bytes.end(), tag.begin(), tag.end());
+  return bytes;
+}
+
+std::string tagOfUserData(const unsigned char* bytes, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes), bytes == nullptr ? 0 : size);
+  if (text.size() <= kEndpointTagPrefix.size() || text.substr(0, kEndpointTagPrefix.size()) != kEndpointTagPrefix) return {};
+  return std::string(text.substr(kEndpointTagPrefix.size()));
+}
+
 }  // namespace rovercosim::transport

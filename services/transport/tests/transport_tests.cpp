@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -299,6 +300,59 @@ TEST_P(TransportPairTest, BestEffortStatusReaderHearsReliableStatusWriter) {
   EXPECT_EQ(got.run_id, status.run_id);
 }
 
+/// The sorted tags, for comparison.
+std::vector<std::string> sorted(std::vector<std::string> tags) {
+  std::sort(tags.begin(), tags.end());
+  return tags;
+}
+
+TEST_P(TransportPairTest, EndpointsReportTheirPeersTags) {
+  // A writer tagged "plant" and two readers, one tagged "logger" and one without a tag (another
+  // program's): each side reports the tags of what it matched, the untagged one as "".
+  auto bus = std::make_shared<MemoryBus>();
+  const int domain = testDomainId();
+  auto writer_side = makeTransport(GetParam().writer, domain, bus, DdsOptions{.loopback_only = true, .endpoint_tag = "plant"});
+  auto tagged_side = makeTransport(GetParam().reader, domain, bus, DdsOptions{.loopback_only = true, .endpoint_tag = "logger"});
+  auto untagged_side = makeTransport(GetParam().reader, domain, bus, DdsOptions{.loopback_only = true});
+  auto writer = writer_side->writer<messages::WheelKinematics>();
+  auto tagged = tagged_side->reader<messages::WheelKinematics>();
+  auto untagged = untagged_side->reader<messages::WheelKinematics>();
+  const auto deadline = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < deadline &&
+         (sorted(writer->matchedReaderTags()) != std::vector<std::string>{"", "logger"} ||
+          tagged->matchedWriterTags() != std::vector<std::string>{"plant"} ||
+          untagged->matchedWriterTags() != std::vector<std::string>{"plant"})) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(sorted(writer->matchedReaderTags()), (std::vector<std::string>{"", "logger"}));
+  EXPECT_EQ(writer->matchedReaders(), 2u);
+  EXPECT_EQ(tagged->matchedWriterTags(), std::vector<std::string>{"plant"});
+  EXPECT_EQ(untagged->matchedWriterTags(), std::vector<std::string>{"plant"});
+  // A participant that leaves takes its reader off the writer's list. (Only the participant:
+  // Fast DDS 2.9 does not unmatch a single Cyclone DDS reader that is deleted, as tried.)
+  untagged.reset();
+  untagged_side.reset();
+  const auto gone = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < gone &&
+         (writer->matchedReaderTags() != std::vector<std::string>{"logger"} || writer->matchedReaders() != 1u)) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(writer->matchedReaderTags(), std::vector<std::string>{"logger"});
+  EXPECT_EQ(writer->matchedReaders(), 1u);
+}
+
+TEST(EndpointTags, UserDataRoundTripsAndForeignUserDataIsUntagged) {
+  const auto bytes = userDataOfTag("terrain");
+  EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "rovercosim:role=terrain");
+  EXPECT_EQ(tagOfUserData(bytes.data(), bytes.size()), "terrain");
+  EXPECT_TRUE(userDataOfTag("").empty());
+  const std::string foreign = "vendor-x:robot=7";
+  EXPECT_EQ(tagOfUserData(reinterpret_cast<const unsigned char*>(foreign.data()), foreign.size()), "");
+  EXPECT_EQ(tagOfUserData(nullptr, 0), "");
+  const std::string prefix_only = "rovercosim:role=";
+  EXPECT_EQ(tagOfUserData(reinterpret_cast<const unsigned char*>(prefix_only.data()), prefix_only.size()), "");
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
                          ::testing::Values(VendorPair{"memory", "memory"}, VendorPair{"fastdds", "fastdds"},
                                            VendorPair{"cyclonedds", "cyclonedds"},
@@ -306,10 +360,10 @@ INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,
                                            VendorPair{"cyclonedds", "fastdds"}),
                          pairName);
 
-TEST(FastDdsTransport, RoundTripOverUdpOnlyWithoutSharedMemory) {
-  const DdsOptions udp_only{.loopback_only = true, .fastdds_shared_memory = false};
-  FastDdsTransport a(testDomainId(), udp_only);
-  FastDdsTransport b(testDomainId(), udp_only);
+TEST(FastDdsTransport, RoundTripOverSharedMemoryWhenAskedFor) {
+  const DdsOptions shm{.loopback_only = true, .fastdds_shared_memory = true};
+  FastDdsTransport a(testDomainId(), shm);
+  FastDdsTransport b(testDomainId(), shm);
   Randomizer random{std::mt19937_64(11)};
   auto writer = a.writer<messages::WheelContacts>();
   auto reader = b.reader<messages::WheelContacts>();
@@ -396,12 +450,12 @@ TEST(DdsOptions, EnvironmentParsing) {
   EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
   ::unsetenv("ROVERCOSIM_DDS_LOOPBACK");
   EXPECT_TRUE(ddsOptionsFromEnvironment().loopback_only);
-  ::setenv("ROVERCOSIM_FASTDDS_SHM", "0", 1);
-  EXPECT_FALSE(ddsOptionsFromEnvironment().fastdds_shared_memory);
+  ::setenv("ROVERCOSIM_FASTDDS_SHM", "1", 1);
+  EXPECT_TRUE(ddsOptionsFromEnvironment().fastdds_shared_memory);
   ::setenv("ROVERCOSIM_FASTDDS_SHM", "2", 1);
   EXPECT_THROW(ddsOptionsFromEnvironment(), std::invalid_argument);
   ::unsetenv("ROVERCOSIM_FASTDDS_SHM");
-  EXPECT_TRUE(ddsOptionsFromEnvironment().fastdds_shared_memory);
+  EXPECT_FALSE(ddsOptionsFromEnvironment().fastdds_shared_memory);
 }
 
 /// An enum octet out of range from a peer is rejected naming the field, on both vendors.

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cyclonedds_convert.hpp"
 
@@ -182,11 +183,13 @@ struct CycloneDdsTransport::Impl {
   std::map<std::string, Entity, std::less<>> topics;
   bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
   int step_reader_max_samples = 0;          ///< DdsOptions::step_reader_max_samples
+  std::vector<unsigned char> user_data;     ///< of every endpoint: DdsOptions::endpoint_tag
 
   Impl(int domain, const DdsOptions& options)
       : domain_id(domain),
         best_effort_status_readers(options.best_effort_status_readers),
-        step_reader_max_samples(options.step_reader_max_samples) {
+        step_reader_max_samples(options.step_reader_max_samples),
+        user_data(userDataOfTag(options.endpoint_tag)) {
     // A user's CYCLONEDDS_URI is applied as given (implicit domain in dds_create_participant).
     if (options.loopback_only || !userConfigGiven()) {
       DomainRegistry::instance().acquire(domain_id, options.loopback_only ? loopbackConfig() : repairOnlyConfig());
@@ -221,14 +224,49 @@ struct CycloneDdsTransport::Impl {
     topics.emplace(topic_name, std::move(created));
     return handle;
   }
+
+  /// Sets this participant's endpoint tag on an endpoint's QoS.
+  void tag(dds_qos_t* qos) const {
+    if (!user_data.empty()) dds_qset_userdata(qos, user_data.data(), user_data.size());
+  }
 };
 
 namespace {
+
+/// The tags of the endpoints matched with `entity` (a writer: its readers; a reader: its writers).
+std::vector<std::string> matchedTags(dds_entity_t entity, bool writer) {
+  std::vector<dds_instance_handle_t> handles(16);
+  dds_return_t n = 0;
+  for (;;) {
+    n = writer ? dds_get_matched_subscriptions(entity, handles.data(), handles.size())
+               : dds_get_matched_publications(entity, handles.data(), handles.size());
+    if (n < 0) return {};
+    if (static_cast<std::size_t>(n) <= handles.size()) break;
+    handles.resize(static_cast<std::size_t>(n));
+  }
+  std::vector<std::string> tags;
+  for (dds_return_t i = 0; i < n; ++i) {
+    dds_builtintopic_endpoint_t* e = writer ? dds_get_matched_subscription_data(entity, handles[i])
+                                            : dds_get_matched_publication_data(entity, handles[i]);
+    if (e == nullptr) continue;  // unmatched meanwhile
+    void* value = nullptr;
+    std::size_t size = 0;
+    std::string tag;
+    if (e->qos != nullptr && dds_qget_userdata(e->qos, &value, &size)) {
+      tag = tagOfUserData(static_cast<const unsigned char*>(value), size);
+      dds_free(value);
+    }
+    dds_builtintopic_free_endpoint(e);
+    tags.push_back(std::move(tag));
+  }
+  return tags;
+}
 
 template <class T> class CycloneWriter final : public Writer<T> {
  public:
   explicit CycloneWriter(std::shared_ptr<CycloneDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     const Qos qos = makeQos(TopicTraits<T>::qos, End::kWriter);
+    impl_->tag(qos.get());
     writer_ = Entity(check(dds_create_writer(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_writer(" + std::string(TopicTraits<T>::name) + ")"));
   }
@@ -244,6 +282,7 @@ template <class T> class CycloneWriter final : public Writer<T> {
     if (dds_get_publication_matched_status(writer_.get(), &status) < 0) return 0;
     return status.current_count;
   }
+  std::vector<std::string> matchedReaderTags() const override { return matchedTags(writer_.get(), true); }
 
  private:
   std::shared_ptr<CycloneDdsTransport::Impl> impl_;  // declared first: destroyed last
@@ -261,6 +300,7 @@ template <class T> class CycloneReader final : public Reader<T> {
     if (const int limit = impl_->step_reader_max_samples; limit > 0 && TopicTraits<T>::qos == QosClass::kStepData) {
       dds_qset_resource_limits(qos.get(), limit, DDS_LENGTH_UNLIMITED, limit);
     }
+    impl_->tag(qos.get());
     reader_ = Entity(check(dds_create_reader(impl_->participant.get(), impl_->template topic<T>(), qos.get(), nullptr),
                            "dds_create_reader(" + name + ")"));
     // Every sample we hold is unread: take() removes them.
@@ -310,6 +350,7 @@ template <class T> class CycloneReader final : public Reader<T> {
     if (dds_get_subscription_matched_status(reader_.get(), &status) < 0) return 0;
     return status.current_count;
   }
+  std::vector<std::string> matchedWriterTags() const override { return matchedTags(reader_.get(), false); }
 
  private:
   std::shared_ptr<CycloneDdsTransport::Impl> impl_;  // declared first: destroyed last

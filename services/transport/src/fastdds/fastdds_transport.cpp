@@ -2,9 +2,12 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -14,13 +17,16 @@
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "fastdds_convert.hpp"
 
@@ -48,6 +54,8 @@ dds::DataRepresentationQosPolicy& representationOf(dds::DataReaderQos& qos) {
 const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 10'000'000};
 /// Delay before a writer repairs on a NACK / a reader answers a heartbeat (default 5 ms each).
 const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
+/// How long after sending a sample to a reader its NACKs for it are ignored (default 0).
+const eprosima::fastrtps::Duration_t kNackSuppression{0, 25'000'000};
 
 // Repair timing. A Fast DDS reader asks for a lost sample only when a heartbeat announces it, and
 // the run is lock-step (the next sample comes only after the answer): with the default 3 s
@@ -62,9 +70,17 @@ const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
 // real-time run took 8-9 s beside one such reader (docs/distributed.md, "Outside readers").
 // Lock-step repair does not need them: the next sample comes only after the answer, so the
 // periodic heartbeat is what finds a loss anyway.
+//
+// NACK suppression 25 ms: such a reader still asked again at every periodic heartbeat, 256
+// resends per writer every 10 ms, and a 4 s real-time run beside one took 1.15-1.25 x under two
+// CPU hogs (docs/NOTES.md); now it asks at most once per 25 ms + 10 ms (1.00-1.05 x). The
+// price is paid on lossy networks only: a lost sample is repaired after 25-35 ms instead of
+// about 10 ms (800 steps at 5 % loss: 1.6 s -> 2.0 s; at 20 %: 14 s -> 21 s, measured side by
+// side with the vendor's loss injection).
 void applyRepairTimes(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
+  qos.reliable_writer_qos().times.nackSupressionDuration = kNackSuppression;
   qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
 }
 void applyRepairTimes(dds::DataReaderQos& qos) { qos.reliable_reader_qos().times.heartbeatResponseDelay = kRepairDelay; }
@@ -175,6 +191,27 @@ void applyLossInjection(const LossInjection& loss, bool loopback_only, dds::Doma
   qos.transport().user_transports.push_back(lossy);
 }
 
+/// Without shared memory (DdsOptions::fastdds_shared_memory false, the default): removes the
+/// SHM transport from what a profile configured, and replaces the vendor's built-in transports
+/// (UDPv4 + SHM) by UDPv4 alone. Why: a Fast DDS 2.9 process stopped or killed while it holds
+/// the mutex of a shared-memory port (its own, which its receive thread takes for every
+/// message, or a peer's, while it pushes) blocks every push to that port for the 1 s interprocess
+/// lock timeout, more than once, and each push holds the sender participant's one send mutex, so
+/// every writer of every peer stalls with it, heartbeats included (docs/distributed.md, "Shared
+/// memory"). UDP has no lock a peer can hold.
+void dropSharedMemory(dds::DomainParticipantQos& qos) {
+  auto& transports = qos.transport().user_transports;
+  const auto is_shm = [](const std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>& t) {
+    return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+  };
+  const bool had_shm = std::any_of(transports.begin(), transports.end(), is_shm);
+  transports.erase(std::remove_if(transports.begin(), transports.end(), is_shm), transports.end());
+  if (qos.transport().use_builtin_transports || (had_shm && transports.empty())) {
+    qos.transport().use_builtin_transports = false;
+    transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
+}
+
 dds::DomainParticipantQos participantQos(const DdsOptions& options) {
   // The factory's default includes an XML profile (FASTRTPS_DEFAULT_PROFILES_FILE), e.g. a
   // discovery-server setup for multi-host runs.
@@ -185,10 +222,11 @@ dds::DomainParticipantQos participantQos(const DdsOptions& options) {
   // and the profile file was silently ignored. Loopback runs keep the built-in default.
   if (!options.loopback_only) factory->load_profiles();
   factory->get_default_participant_qos(qos);
-  qos.name("rovercosim");
+  // The name says which node it is, to people and tools (discovery reports, Fast DDS Monitor).
+  qos.name(options.endpoint_tag.empty() ? "rovercosim" : "rovercosim/" + options.endpoint_tag);
   if (options.loopback_only) {
-    // Shared memory between Fast DDS processes, UDP on 127.0.0.1 for everything else
-    // (Cyclone DDS peers only speak UDP).
+    // UDP on 127.0.0.1 (Cyclone DDS peers only speak UDP), and shared memory between Fast DDS
+    // processes only when asked for.
     qos.transport().use_builtin_transports = false;
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
@@ -197,6 +235,8 @@ dds::DomainParticipantQos participantQos(const DdsOptions& options) {
           std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
     }
     qos.transport().user_transports.push_back(udp);
+  } else if (!options.fastdds_shared_memory) {
+    dropSharedMemory(qos);
   }
   if (const LossInjection loss = lossInjectionFromEnvironment(); loss.enabled) {
     applyLossInjection(loss, options.loopback_only, qos);
@@ -214,8 +254,139 @@ eprosima::fastrtps::Duration_t toDuration(std::chrono::nanoseconds timeout) {
 
 }  // namespace
 
+namespace {
+
+using eprosima::fastrtps::rtps::GUID_t;
+
+/// What one participant's discovery reports: the tags of endpoints by GUID (this participant's
+/// own, set when made, and the remote ones, from their USER_DATA), and the participants it
+/// discovered and, under DDS Security, authenticated. Fast DDS 2.9 has no
+/// get_matched_subscription_data (RETCODE_UNSUPPORTED), so the writers and readers keep their
+/// matched GUIDs themselves and look the tags up here.
+class EndpointTags final : public dds::DomainParticipantListener {
+ public:
+  /// "discovered N participants[, authenticated M]", for a node that waits for its peers.
+  std::string participants(bool secure) const {
+    const std::lock_guard lock(mutex_);
+    std::string text = "discovered " + std::to_string(discovered_.size()) + " participant(s)";
+    if (secure) {
+      text += ", authenticated " + std::to_string(authorized_.size());
+      std::string pending;
+      for (const auto& [guid, name] : discovered_) {
+        if (authorized_.count(guid) == 0) pending += (pending.empty() ? "" : ", ") + name;
+      }
+      if (!pending.empty()) text += " (not yet: " + pending + ")";
+      if (refused_ > 0) text += ", refused " + std::to_string(refused_);
+    }
+    return text;
+  }
+
+  /// The longest a participant discovered has waited for authentication (s; 0 if none waits).
+  double longestUnauthenticatedS() const {
+    const std::lock_guard lock(mutex_);
+    double longest = 0.0;
+    const auto now = std::chrono::steady_clock::now();
+    for (const auto& [guid, when] : discovered_at_) {
+      if (authorized_.count(guid) == 0) longest = std::max(longest, std::chrono::duration<double>(now - when).count());
+    }
+    return longest;
+  }
+
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::lock_guard lock(mutex_);
+    if (info.status == Info::DISCOVERED_PARTICIPANT) {
+      discovered_[info.info.m_guid] = info.info.m_participantName.to_string();
+      discovered_at_[info.info.m_guid] = std::chrono::steady_clock::now();
+    }
+    if (info.status == Info::REMOVED_PARTICIPANT || info.status == Info::DROPPED_PARTICIPANT) {
+      discovered_.erase(info.info.m_guid);
+      discovered_at_.erase(info.info.m_guid);
+      authorized_.erase(info.info.m_guid);
+    }
+  }
+  void onParticipantAuthentication(dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    const std::lock_guard lock(mutex_);
+    if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+      authorized_.insert(info.guid);
+    } else {
+      ++refused_;
+    }
+  }
+
+  void set(const GUID_t& guid, std::string tag) {
+    const std::lock_guard lock(mutex_);
+    tags_[guid] = std::move(tag);
+  }
+  /// The tag of each GUID ("" for one without a tag, or not discovered yet).
+  std::vector<std::string> of(const std::set<GUID_t>& guids) const {
+    const std::lock_guard lock(mutex_);
+    std::vector<std::string> out;
+    for (const GUID_t& g : guids) {
+      const auto it = tags_.find(g);
+      out.push_back(it == tags_.end() ? std::string() : it->second);
+    }
+    return out;
+  }
+
+  void on_subscriber_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    note(info.info.guid(), info.info.m_qos.m_userData.data_vec(),
+         info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::REMOVED_READER);
+  }
+  void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    note(info.info.guid(), info.info.m_qos.m_userData.data_vec(),
+         info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::REMOVED_WRITER);
+  }
+
+ private:
+  void note(const GUID_t& guid, const std::vector<eprosima::fastrtps::rtps::octet>& user_data, bool removed) {
+    const std::lock_guard lock(mutex_);
+    if (removed) tags_.erase(guid);
+    else tags_[guid] = tagOfUserData(user_data.data(), user_data.size());
+  }
+
+  mutable std::mutex mutex_;
+  std::map<GUID_t, std::string> tags_;
+  std::map<GUID_t, std::string> discovered_;  ///< by participant name
+  std::map<GUID_t, std::chrono::steady_clock::time_point> discovered_at_;
+  std::set<GUID_t> authorized_;
+  std::size_t refused_ = 0;
+};
+
+/// The GUIDs matched with one writer or reader, from its matched-status callbacks (the only
+/// consumer of the status, so each callback carries its own change of +1 or -1).
+class MatchedGuids final : public dds::DataWriterListener, public dds::DataReaderListener {
+ public:
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
+    change(s.last_subscription_handle, s.current_count_change);
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+    change(s.last_publication_handle, s.current_count_change);
+  }
+  std::set<GUID_t> get() const {
+    const std::lock_guard lock(mutex_);
+    return guids_;
+  }
+
+ private:
+  void change(const eprosima::fastrtps::rtps::InstanceHandle_t& handle, int32_t delta) {
+    GUID_t guid;
+    eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
+    const std::lock_guard lock(mutex_);
+    if (delta > 0) guids_.insert(guid);
+    else if (delta < 0) guids_.erase(guid);
+  }
+
+  mutable std::mutex mutex_;
+  std::set<GUID_t> guids_;
+};
+
+}  // namespace
+
 struct FastDdsTransport::Impl {
   int domain_id = 0;
+  EndpointTags tags;  // declared before the participant: outlives it
   dds::DomainParticipant* participant = nullptr;
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
@@ -223,13 +394,22 @@ struct FastDdsTransport::Impl {
   std::map<std::string, dds::Topic*, std::less<>> topics;
   bool best_effort_status_readers = false;  ///< DdsOptions::best_effort_status_readers
   int step_reader_max_samples = 0;          ///< DdsOptions::step_reader_max_samples
+  std::string endpoint_tag;                 ///< DdsOptions::endpoint_tag
+  std::vector<eprosima::fastrtps::rtps::octet> user_data;  ///< its USER_DATA
+  bool secure = false;  ///< DDS Security (an authentication plugin in the profile's properties)
 
   Impl(int domain, const DdsOptions& options)
       : domain_id(domain),
         best_effort_status_readers(options.best_effort_status_readers),
-        step_reader_max_samples(options.step_reader_max_samples) {
+        step_reader_max_samples(options.step_reader_max_samples),
+        endpoint_tag(options.endpoint_tag) {
+    const auto bytes = userDataOfTag(options.endpoint_tag);
+    user_data.assign(bytes.begin(), bytes.end());
     auto* factory = dds::DomainParticipantFactory::get_instance();
-    participant = factory->create_participant(domain_id, participantQos(options));
+    const dds::DomainParticipantQos qos = participantQos(options);
+    for (const auto& property : qos.properties().properties()) secure = secure || property.name() == "dds.sec.auth.plugin";
+    // The listener only hears discovery (endpoint tags, participants): no status goes to it.
+    participant = factory->create_participant(domain_id, qos, &tags, dds::StatusMask::none());
     if (participant == nullptr) {
       throw std::runtime_error("Fast DDS: cannot create a participant on domain " + std::to_string(domain_id));
     }
@@ -274,10 +454,13 @@ template <class T> class FastDdsWriter final : public Writer<T> {
   explicit FastDdsWriter(std::shared_ptr<FastDdsTransport::Impl> impl) : impl_(std::move(impl)) {
     dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
     applyQos(qos, TopicTraits<T>::qos);
-    writer_ = impl_->publisher->create_datawriter(impl_->template topic<T>(), qos);
+    if (!impl_->user_data.empty()) qos.user_data().data_vec(impl_->user_data);
+    writer_ = impl_->publisher->create_datawriter(impl_->template topic<T>(), qos, &matched_,
+                                                  dds::StatusMask::publication_matched());
     if (writer_ == nullptr) {
       throw std::runtime_error("Fast DDS: cannot create writer on " + std::string(TopicTraits<T>::name));
     }
+    impl_->tags.set(writer_->guid(), impl_->endpoint_tag);
   }
   ~FastDdsWriter() override {
     // Fast DDS 2.9 deletes a writer change by change while its periodic heartbeat, active as
@@ -299,14 +482,14 @@ template <class T> class FastDdsWriter final : public Writer<T> {
     }
   }
 
-  std::size_t matchedReaders() const override {
-    dds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return static_cast<std::size_t>(std::max(status.current_count, 0));
-  }
+  // From the listener, the one consumer of the matched status (get_publication_matched_status
+  // would reset the change the listener reads).
+  std::size_t matchedReaders() const override { return matched_.get().size(); }
+  std::vector<std::string> matchedReaderTags() const override { return impl_->tags.of(matched_.get()); }
 
  private:
   std::shared_ptr<FastDdsTransport::Impl> impl_;
+  MatchedGuids matched_;  // outlives writer_ (deleted in the destructor's body)
   dds::DataWriter* writer_ = nullptr;
   std::mutex mutex_;  // guards scratch_
   typename fastdds::IdlOf<T>::Sample scratch_;
@@ -325,10 +508,13 @@ template <class T> class FastDdsReader final : public Reader<T> {
       qos.resource_limits().max_samples_per_instance = impl_->step_reader_max_samples;
       qos.resource_limits().allocated_samples = impl_->step_reader_max_samples;
     }
-    reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos);
+    if (!impl_->user_data.empty()) qos.user_data().data_vec(impl_->user_data);
+    reader_ = impl_->subscriber->create_datareader(impl_->template topic<T>(), qos, &matched_,
+                                                  dds::StatusMask::subscription_matched());
     if (reader_ == nullptr) {
       throw std::runtime_error("Fast DDS: cannot create reader on " + std::string(TopicTraits<T>::name));
     }
+    impl_->tags.set(reader_->guid(), impl_->endpoint_tag);
   }
   ~FastDdsReader() override { impl_->subscriber->delete_datareader(reader_); }
   FastDdsReader(const FastDdsReader&) = delete;
@@ -354,14 +540,12 @@ template <class T> class FastDdsReader final : public Reader<T> {
     return reader_->wait_for_unread_message(toDuration(timeout));
   }
 
-  std::size_t matchedWriters() const override {
-    dds::SubscriptionMatchedStatus status;
-    reader_->get_subscription_matched_status(status);
-    return static_cast<std::size_t>(std::max(status.current_count, 0));
-  }
+  std::size_t matchedWriters() const override { return matched_.get().size(); }
+  std::vector<std::string> matchedWriterTags() const override { return impl_->tags.of(matched_.get()); }
 
  private:
   std::shared_ptr<FastDdsTransport::Impl> impl_;
+  MatchedGuids matched_;  // outlives reader_ (deleted in the destructor's body)
   dds::DataReader* reader_ = nullptr;
   std::mutex mutex_;  // guards scratch_
   typename fastdds::IdlOf<T>::Sample scratch_;
@@ -377,6 +561,12 @@ FastDdsTransport::FastDdsTransport(int domain_id, DdsOptions options) {
 FastDdsTransport::~FastDdsTransport() = default;
 
 int FastDdsTransport::domainId() const { return impl_->domain_id; }
+
+std::string FastDdsTransport::discoveryReport() const { return impl_->tags.participants(impl_->secure); }
+
+double FastDdsTransport::unauthenticatedForS() const {
+  return impl_->secure ? impl_->tags.longestUnauthenticatedS() : 0.0;
+}
 
 #define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                                    \
   std::unique_ptr<Writer<messages::Type>> FastDdsTransport::createWriter(const messages::Type*) { \

@@ -40,21 +40,36 @@ template <class T> struct ReaderQueue {
   }
 };
 
+/// One reader of a channel: its queue and its transport's tag.
+template <class T> struct ReaderEntry {
+  std::weak_ptr<ReaderQueue<T>> queue;
+  std::string tag;
+};
+
 /// All readers and writers of one topic.
 template <class T> struct Channel {
   std::mutex mutex;
-  std::vector<std::weak_ptr<ReaderQueue<T>>> readers;
+  std::vector<ReaderEntry<T>> readers;
   /// Durable topics: last sample of each live writer, replayed to late joiners.
   std::map<std::uint64_t, T> durable;
   std::uint64_t next_writer_id = 0;
-  std::size_t writers = 0;
+  std::map<std::uint64_t, std::string> writers;  ///< live writers' tags by id
 
   static std::shared_ptr<void> make() { return std::make_shared<Channel<T>>(); }
 
-  std::size_t liveReaders() {
+  std::vector<std::string> liveReaderTags() {
     const std::lock_guard lock(mutex);
-    return static_cast<std::size_t>(std::count_if(readers.begin(), readers.end(),
-                                                   [](const auto& r) { return !r.expired(); }));
+    std::vector<std::string> tags;
+    for (const auto& r : readers) {
+      if (!r.queue.expired()) tags.push_back(r.tag);
+    }
+    return tags;
+  }
+  std::vector<std::string> writerTags() {
+    const std::lock_guard lock(mutex);
+    std::vector<std::string> tags;
+    for (const auto& [id, tag] : writers) tags.push_back(tag);
+    return tags;
   }
 };
 
@@ -64,14 +79,14 @@ template <class T> std::shared_ptr<Channel<T>> channelOf(MemoryBus& bus) {
 
 template <class T> class MemoryWriter final : public Writer<T> {
  public:
-  explicit MemoryWriter(std::shared_ptr<Channel<T>> channel) : channel_(std::move(channel)) {
+  MemoryWriter(std::shared_ptr<Channel<T>> channel, const std::string& tag) : channel_(std::move(channel)) {
     const std::lock_guard lock(channel_->mutex);
     id_ = channel_->next_writer_id++;
-    ++channel_->writers;
+    channel_->writers.emplace(id_, tag);
   }
   ~MemoryWriter() override {
     const std::lock_guard lock(channel_->mutex);
-    --channel_->writers;
+    channel_->writers.erase(id_);
     channel_->durable.erase(id_);
   }
   MemoryWriter(const MemoryWriter&) = delete;
@@ -83,14 +98,15 @@ template <class T> class MemoryWriter final : public Writer<T> {
     const std::lock_guard lock(channel_->mutex);
     if constexpr (TopicTraits<T>::qos == QosClass::kConfiguration) channel_->durable[id_] = sample;
     auto& readers = channel_->readers;
-    readers.erase(std::remove_if(readers.begin(), readers.end(), [](const auto& r) { return r.expired(); }),
+    readers.erase(std::remove_if(readers.begin(), readers.end(), [](const auto& r) { return r.queue.expired(); }),
                   readers.end());
-    for (const auto& weak : readers) {
-      if (auto queue = weak.lock()) queue->push(sample);
+    for (const auto& r : readers) {
+      if (auto queue = r.queue.lock()) queue->push(sample);
     }
   }
 
-  std::size_t matchedReaders() const override { return channel_->liveReaders(); }
+  std::size_t matchedReaders() const override { return channel_->liveReaderTags().size(); }
+  std::vector<std::string> matchedReaderTags() const override { return channel_->liveReaderTags(); }
 
  private:
   std::shared_ptr<Channel<T>> channel_;
@@ -99,11 +115,11 @@ template <class T> class MemoryWriter final : public Writer<T> {
 
 template <class T> class MemoryReader final : public Reader<T> {
  public:
-  explicit MemoryReader(std::shared_ptr<Channel<T>> channel)
+  MemoryReader(std::shared_ptr<Channel<T>> channel, const std::string& tag)
       : channel_(std::move(channel)), queue_(std::make_shared<ReaderQueue<T>>()) {
     const std::lock_guard lock(channel_->mutex);
     for (const auto& [id, sample] : channel_->durable) queue_->push(sample);
-    channel_->readers.push_back(queue_);
+    channel_->readers.push_back({queue_, tag});
   }
 
   bool take(T& sample) override {
@@ -128,8 +144,9 @@ template <class T> class MemoryReader final : public Reader<T> {
 
   std::size_t matchedWriters() const override {
     const std::lock_guard lock(channel_->mutex);
-    return channel_->writers;
+    return channel_->writers.size();
   }
+  std::vector<std::string> matchedWriterTags() const override { return channel_->writerTags(); }
 
  private:
   std::shared_ptr<Channel<T>> channel_;
@@ -145,16 +162,17 @@ std::shared_ptr<void> MemoryBus::channel(std::string_view topic, std::shared_ptr
   return it->second;
 }
 
-MemoryTransport::MemoryTransport(std::shared_ptr<MemoryBus> bus) : bus_(std::move(bus)) {
+MemoryTransport::MemoryTransport(std::shared_ptr<MemoryBus> bus, std::string endpoint_tag)
+    : bus_(std::move(bus)), tag_(std::move(endpoint_tag)) {
   if (!bus_) throw std::invalid_argument("MemoryTransport: bus = null, allowed: a MemoryBus");
 }
 
 #define ROVERCOSIM_MEMORY_FACTORY(Type)                                                           \
   std::unique_ptr<Writer<messages::Type>> MemoryTransport::createWriter(const messages::Type*) { \
-    return std::make_unique<MemoryWriter<messages::Type>>(channelOf<messages::Type>(*bus_));      \
+    return std::make_unique<MemoryWriter<messages::Type>>(channelOf<messages::Type>(*bus_), tag_); \
   }                                                                                               \
   std::unique_ptr<Reader<messages::Type>> MemoryTransport::createReader(const messages::Type*) { \
-    return std::make_unique<MemoryReader<messages::Type>>(channelOf<messages::Type>(*bus_));      \
+    return std::make_unique<MemoryReader<messages::Type>>(channelOf<messages::Type>(*bus_), tag_); \
   }
 ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_MEMORY_FACTORY)
 #undef ROVERCOSIM_MEMORY_FACTORY

@@ -16,8 +16,8 @@ namespace rovercosim::transport {
 std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,
                                                    DdsOptions options = ddsOptionsFromEnvironment());
 
-/// A transport attached to `bus` (must not be null).
-std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus);
+/// A transport attached to `bus` (must not be null), its endpoints tagged `endpoint_tag`.
+std::unique_ptr<Transport> makeMemoryTransport(std::shared_ptr<MemoryBus> bus, std::string endpoint_tag = {});
 
 /// Like makeTransport, but "memory" attaches to `bus` (which must then not be null).
 std::unique_ptr<Transport> makeTransport(std::string_view vendor, int domain_id,

@@ -17,6 +17,8 @@ class FastDdsTransport final : public Transport {
 
   std::string vendor() const override { return "fastdds"; }
   int domainId() const override;
+  std::string discoveryReport() const override;
+  double unauthenticatedForS() const override;
 
 #define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                       \
   std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) override; \

@@ -33,8 +33,8 @@ class MemoryBus {
 /// A participant on a MemoryBus. Writers and readers keep the bus alive.
 class MemoryTransport final : public Transport {
  public:
-  /// Attaches to `bus` (must not be null).
-  explicit MemoryTransport(std::shared_ptr<MemoryBus> bus);
+  /// Attaches to `bus` (must not be null); its endpoints carry `endpoint_tag` (transport.hpp).
+  explicit MemoryTransport(std::shared_ptr<MemoryBus> bus, std::string endpoint_tag = {});
 
   std::string vendor() const override { return "memory"; }
   int domainId() const override { return 0; }
@@ -47,6 +47,7 @@ class MemoryTransport final : public Transport {
 
  private:
   std::shared_ptr<MemoryBus> bus_;
+  std::string tag_;
 };
 
 }  // namespace rovercosim::transport

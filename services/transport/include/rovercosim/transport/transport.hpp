@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rovercosim/messages/topics.hpp"
 
@@ -15,6 +16,19 @@ namespace rovercosim::transport {
 
 using messages::QosClass;
 using messages::TopicTraits;
+
+/// Every endpoint a transport creates carries its tag (DdsOptions::endpoint_tag; on DDS the
+/// endpoint's USER_DATA, "rovercosim:role=" + tag), so that a node can tell the run's own peers
+/// from anyone else on the domain: a writer counts the roles of its matched readers, not their
+/// number (an outside reader must not stand in for the logger). An endpoint of a program that
+/// sets no such USER_DATA (an external controller written against the IDL only, ddsperf, a
+/// monitoring tool) reports the empty tag.
+inline constexpr std::string_view kEndpointTagPrefix = "rovercosim:role=";
+
+/// The USER_DATA bytes of `tag` (empty for the empty tag).
+std::vector<unsigned char> userDataOfTag(std::string_view tag);
+/// The tag in USER_DATA `bytes`: "" unless they start with kEndpointTagPrefix.
+std::string tagOfUserData(const unsigned char* bytes, std::size_t size);
 
 /// Writes samples of one topic.
 template <class T> class Writer {
@@ -24,6 +38,8 @@ template <class T> class Writer {
   virtual void write(const T& sample) = 0;
   /// Number of matched readers right now.
   virtual std::size_t matchedReaders() const = 0;
+  /// The tags of the matched readers right now, one entry per reader ("" for untagged ones).
+  virtual std::vector<std::string> matchedReaderTags() const = 0;
 };
 
 /// Reads samples of one topic, in the order they were written by each writer.
@@ -36,6 +52,8 @@ template <class T> class Reader {
   virtual bool waitForData(std::chrono::nanoseconds timeout) = 0;
   /// Number of matched writers right now.
   virtual std::size_t matchedWriters() const = 0;
+  /// The tags of the matched writers right now, one entry per writer ("" for untagged ones).
+  virtual std::vector<std::string> matchedWriterTags() const = 0;
 };
 
 /// A participant on one domain. Creates typed writers and readers.
@@ -46,6 +64,12 @@ class Transport {
   virtual std::string vendor() const = 0;
   /// Domain id of this participant (0 for memory).
   virtual int domainId() const = 0;
+  /// What discovery found so far, for people waiting on peers (Fast DDS: "discovered N
+  /// participant(s), authenticated M" under DDS Security); "" where the backend does not say.
+  virtual std::string discoveryReport() const { return {}; }
+  /// Under DDS Security: the longest a participant this one discovered has been waiting for
+  /// authentication, s (0 when none waits, or the backend does not say).
+  virtual double unauthenticatedForS() const { return 0.0; }
 
 #define ROVERCOSIM_DECLARE_FACTORY(Type)                                                    \
   virtual std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) = 0;  \
