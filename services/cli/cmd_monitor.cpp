@@ -99,6 +99,7 @@ std::string reportError(const std::string& message) {
 transport::DdsOptions observerOptions() {
   transport::DdsOptions options = transport::ddsOptionsFromEnvironment();
   options.best_effort_status_readers = true;
+  options.endpoint_tag = "observer";  // never counted as one of the run's roles
   return options;
 }
 

@@ -106,7 +106,8 @@ void registerNode(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--rejoin-after", n.rejoin_after_s,
                   "nodes: no run configuration this long after joining, or endpoints not matched this long after "
-                  "the configuration (s): join again with a new participant, at most 3 times")
+                  "the configuration (s): join again with a new participant, at most 3 times (under DDS Security "
+                  "also after 10 s waiting for one discovered participant's authentication)")
       ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
   cmd->callback([o, &action] { action = [o] { return runNode(*o); }; });

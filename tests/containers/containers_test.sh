@@ -164,8 +164,9 @@ if [ "$what" = compose ]; then
   "$exe" run "$out/scenario.json" --mode monolithic --out "$work/$name-mono" >"$out/logs/mono.log" 2>&1 ||
     { cat "$out/logs/mono.log"; fail "monolithic reference run"; }
   cmp "$work/$name-mono/timeseries.csv" "$out/run/timeseries.csv" || fail "timeseries.csv differs from the monolithic run's"
-  # summary.json byte for byte without the lines that name the run (run_id, mode, dds) or time it.
-  stable() { grep -v -E '^  "(run_id|mode|dds|wall_time_s|steps_per_s|deadline_misses)":' "$1"; }
+  # summary.json byte for byte without the lines that name the run (run_id, mode, dds), time it or
+  # exist in distributed runs only (rejoins, shared_silence_max_s, ready_s).
+  stable() { grep -v -E '^  "(run_id|mode|dds|wall_time_s|steps_per_s|deadline_misses|rejoins|shared_silence_max_s|ready_s)":' "$1"; }
   diff <(stable "$work/$name-mono/summary.json") <(stable "$out/run/summary.json") ||
     fail "summary.json differs from the monolithic run's (beyond run_id, mode, dds, timing)"
   echo "summary.json and timeseries.csv ($(wc -l <"$out/run/timeseries.csv") lines) equal the monolithic run's"

@@ -5,8 +5,11 @@
 #   every    reads every topic and takes everything (a monitoring tool)
 #   slow     reads every topic, takes one sample a second, keeps at most 8 (stops acknowledging)
 #   stopped  reads every topic, SIGSTOPped once it matched the step writers, until the run ends
-# Each run must complete, its logger recording every step with nothing rejected, in at most
-# 1.1 times the wall time of the run without a reader (summary.json wall_time_s, side by side).
+# Each reader starts before the run, so it matches the run's writers before START: readiness
+# counts roles, not readers, and an outside reader must change nothing. Each run must complete,
+# its logger recording every step with nothing rejected, in at most 1.1 times the wall time of
+# the runs without a reader just before and just after it (summary.json wall_time_s; the mean of
+# the two: a loaded machine's speed drifts, and both neighbours saw about the same load).
 #
 #   outside_readers_test.sh ROVERCOSIM SCENARIOS WORK READER DDS DOMAIN [KINDS...]
 # READER: the security_intruder tool. DDS mixed: the readers alternate vendors.
@@ -40,30 +43,34 @@ reader_vendor() {
   if [ "$dds" = mixed ]; then (( $1 % 2 )) && echo cyclonedds || echo fastdds; else echo "$dds"; fi
 }
 
-run_rt base || { tail -20 "$WORK/base.log"; fail "$dds real-time run without a reader failed"; }
-expect_status "$WORK/base" completed
-lossless "$WORK/base"
-base_wall="$(wall "$WORK/base")"
-echo "$dds, no outside reader: wall time $base_wall s"
+# base NAME: a real-time run without an outside reader; its wall time in BASE_WALL.
+base() {
+  run_rt "$1" || { tail -20 "$WORK/$1.log"; fail "$dds real-time run without a reader failed"; }
+  expect_status "$WORK/$1" completed
+  lossless "$WORK/$1"
+  BASE_WALL="$(wall "$WORK/$1")"
+  echo "$dds, no outside reader ($1): wall time $BASE_WALL s"
+}
+base base-0
+before_wall="$BASE_WALL"
 
 i=0
 for kind in "${kinds[@]}"; do
   rv="$(reader_vendor $i)"; i=$((i + 1))
   case "$kind" in
-    every) flags=(--seconds 8) ;;
-    slow) flags=(--seconds 8 --take-every 1 --history 8) ;;
+    every) flags=(--seconds 60) ;;
+    slow) flags=(--seconds 60 --take-every 1 --history 8) ;;
     stopped) flags=(--seconds 60) ;;
     *) fail "unknown reader kind '$kind' (every, slow, stopped)" ;;
   esac
-  run_rt "$kind" &
-  run=$!
-  track "$run"
-  # Once the run steps (its logger has written rows): a reader matched before START is counted
-  # as a peer by the readiness check (docs/distributed.md, "Outside readers").
-  for _ in $(seq 1 400); do [ -s "$WORK/$kind/timeseries.csv" ] && [ "$(wc -l <"$WORK/$kind/timeseries.csv")" -gt 1 ] && break; sleep 0.05; done
+  # The reader first: it is on the domain before any node, and matches their writers as they
+  # appear, before START (the run that once lost 72 samples to a reader counted as a peer).
   "$reader" --domain "$domain" --dds "$rv" "${flags[@]}" >"$WORK/$kind.reader" 2>"$WORK/$kind.reader.err" &
   rpid=$!
   track "$rpid"
+  run_rt "$kind" &
+  run=$!
+  track "$run"
   if [ "$kind" = stopped ]; then
     # Stop it once it matched the plant's, terrain's and controller's step writers.
     for _ in $(seq 1 200); do grep -q '^intruder: matched' "$WORK/$kind.reader" && break; sleep 0.05; done
@@ -71,7 +78,8 @@ for kind in "${kinds[@]}"; do
     kill -STOP "$rpid"
   fi
   wait_launcher "$run"
-  if [ "$kind" = stopped ]; then kill -KILL "$rpid" 2>/dev/null; kill -CONT "$rpid" 2>/dev/null || true; fi
+  if [ "$kind" = stopped ]; then kill -KILL "$rpid" 2>/dev/null; kill -CONT "$rpid" 2>/dev/null || true;
+  else kill -TERM "$rpid" 2>/dev/null || true; fi
   set +e; wait "$rpid"; rcode=$?; set -e
   [ "$CODE" -eq 0 ] || { tail -20 "$WORK/$kind.log"; fail "$dds run with a '$kind' $rv reader: exit $CODE"; }
   expect_status "$WORK/$kind" completed
@@ -80,10 +88,13 @@ for kind in "${kinds[@]}"; do
     [ "$rcode" -eq 0 ] || { cat "$WORK/$kind.reader.err"; fail "$kind reader failed (exit $rcode)"; }
     read -r n <<<"$(sed -nE 's/^intruder: samples ([0-9]+) .*/\1/p' "$WORK/$kind.reader")"
     [ "${n:-0}" -gt 0 ] || { cat "$WORK/$kind.reader"; fail "$kind reader received nothing: it tested nothing"; }
+    grep -q '^intruder: matched' "$WORK/$kind.reader" || fail "$kind reader never matched the step writers: it tested nothing"
   fi
   w="$(wall "$WORK/$kind")"
-  ratio="$(node -e 'console.log((Number(process.argv[1]) / Number(process.argv[2])).toFixed(3))' "$w" "$base_wall")"
-  echo "$dds with a '$kind' $rv reader: wall time $w s, $ratio x the run without ($(head -c 160 "$WORK/$kind.reader" | tr '\n' ' '))"
+  base "base-$i"
+  ratio="$(node -e 'console.log((2 * Number(process.argv[1]) / (Number(process.argv[2]) + Number(process.argv[3]))).toFixed(3))' "$w" "$before_wall" "$BASE_WALL")"
+  echo "$dds with a '$kind' $rv reader: wall time $w s, $ratio x the runs without before and after ($(head -c 160 "$WORK/$kind.reader" | tr '\n' ' '))"
+  before_wall="$BASE_WALL"
   node -e 'process.exit(Number(process.argv[1]) <= Number(process.argv[2]) ? 0 : 1)' "$ratio" "$limit_ratio" ||
     fail "$dds: a '$kind' outside reader slowed the run to $ratio x (limit $limit_ratio)"
 done

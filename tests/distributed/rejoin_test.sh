@@ -54,11 +54,11 @@ late_run() {
   no_orphans "$domain"
 }
 
-late_run late-terrain terrain plant "endpoints not matched $REJOIN_S s after the configuration; joining the domain again"
+late_run late-terrain terrain plant "endpoints not matched $REJOIN_S s after the configuration"
 # The logger starts long before the coordinator: no configuration within REJOIN_S, it joins
 # again (a participant whose secure handshakes never finish heals the same way), and the run
 # completes with the logger's recording.
-late_run late-coordinator coordinator logger "no run configuration $REJOIN_S s after joining; joining the domain again"
+late_run late-coordinator coordinator logger "no run configuration $REJOIN_S s after joining"
 
 # Without a terrain at all: the plant rejoins 3 times, then waits on until the coordinator's
 # ready timeout names the roles that never got ready.

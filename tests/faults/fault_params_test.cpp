@@ -54,41 +54,78 @@ TEST(FaultParams, NotDueBeforeItsStep) {
 }
 
 // Timeout 1 s, silences within 0.3 s of the longest are shared, a shared one waits 0.6 s.
-TEST(SilenceJudge, BlamesALoneSilenceAtOnce) {
-  SilenceJudge judge(1.0, 0.3, 0.6);
-  EXPECT_FALSE(judge.judge({0.05, 0.99, 0.02, 0.08}, 10.0).has_value());
-  const auto lost = judge.judge({0.05, 1.01, 0.02, 0.60}, 10.02);
-  ASSERT_TRUE(lost.has_value());
-  EXPECT_EQ(*lost, 1u);
+SilenceTimes times() {
+  SilenceTimes t;  // the coordinator's, with a 1 s heartbeat timeout
+  t.timeout_s = 1.0;
+  t.fresh_s = 0.3;
+  t.shared_window_s = 0.3;
+  t.grace_s = 0.6;
+  t.blind_limit_s = 3.0;
+  return t;
 }
 
-TEST(SilenceJudge, WaitsOutASharedSilenceAndBlamesTheNodeThatStaysSilent) {
-  // Node 3 died; its death stalled what the coordinator hears from everybody for about 1 s.
-  SilenceJudge judge(1.0, 0.3, 0.6);
-  EXPECT_FALSE(judge.judge({1.00, 0.99, 1.00, 1.01}, 20.0).has_value());  // plant is not the longest
-  EXPECT_FALSE(judge.judge({1.20, 1.19, 1.20, 1.21}, 20.2).has_value());  // still within the grace
-  const auto lost = judge.judge({0.02, 0.05, 0.01, 1.31}, 20.3);           // the others speak again
-  ASSERT_TRUE(lost.has_value());
-  EXPECT_EQ(*lost, 3u);
+using Kind = SilenceVerdict::Kind;
+
+TEST(SilenceJudge, BlamesALoneSilenceWhileOthersAreHeard) {
+  SilenceJudge judge(times());
+  EXPECT_EQ(judge.judge({0.05, 0.99, 0.02, 0.08}, 10.0).kind, Kind::kNone);
+  const SilenceVerdict v = judge.judge({0.05, 1.01, 0.02, 0.60}, 10.02);
+  ASSERT_EQ(v.kind, Kind::kLost);
+  EXPECT_EQ(v.node, 1u);
+  EXPECT_EQ(v.silent, 1u);
 }
 
-TEST(SilenceJudge, ASilenceThatStaysSharedBlamesTheLongestAfterTheGrace) {
-  SilenceJudge judge(1.0, 0.3, 0.6);
-  EXPECT_FALSE(judge.judge({1.01, 1.05, 0.90, 0.95}, 5.0).has_value());
-  EXPECT_FALSE(judge.judge({1.50, 1.54, 1.39, 1.44}, 5.49).has_value());
-  const auto lost = judge.judge({1.61, 1.65, 1.50, 1.55}, 5.61);
-  ASSERT_TRUE(lost.has_value());
-  EXPECT_EQ(*lost, 1u);
-  EXPECT_EQ(judge.sharedBy({1.61, 1.65, 1.50, 1.55}, 1), 4u);
+TEST(SilenceJudge, BlamesNobodyWhileNobodyIsHeardAndTheVictimOnceTheOthersSpeak) {
+  // The logger (3) died; its death stalled what the coordinator hears from everybody for 1.6 s
+  // (the old Fast DDS shared-memory stall). The longest silence is not evidence: the plant's.
+  SilenceJudge judge(times());
+  EXPECT_EQ(judge.judge({1.02, 0.99, 1.00, 1.01}, 20.0).kind, Kind::kNone);
+  EXPECT_EQ(judge.judge({1.62, 1.59, 1.60, 1.61}, 20.6).kind, Kind::kNone);  // past the grace: still nobody heard
+  EXPECT_EQ(judge.judge({1.32, 1.61, 1.62, 1.63}, 20.62).kind, Kind::kNone);  // the stall ends...
+  const SilenceVerdict v = judge.judge({0.02, 0.05, 0.01, 1.71}, 20.7);      // ...and they speak again
+  ASSERT_EQ(v.kind, Kind::kLost);
+  EXPECT_EQ(v.node, 3u);
+}
+
+TEST(SilenceJudge, NobodyHeardPastTheBlindLimitIsTheCoordinatorsOwnLoss) {
+  SilenceJudge judge(times());
+  EXPECT_EQ(judge.judge({2.90, 2.95, 2.99, 2.97}, 7.0).kind, Kind::kNone);
+  const SilenceVerdict v = judge.judge({3.01, 3.05, 3.10, 3.02}, 7.02);
+  EXPECT_EQ(v.kind, Kind::kBlind);
+  EXPECT_EQ(v.silent, 4u);
+}
+
+TEST(SilenceJudge, OfSeveralSilentTheOneThatStoppedFirstByAClearMargin) {
+  // Terrain (1) stopped first; the plant (0) stopped 0.5 s later; the controller is heard.
+  SilenceJudge judge(times());
+  const SilenceVerdict v = judge.judge({1.05, 1.55, 0.02, 0.5}, 3.0);
+  ASSERT_EQ(v.kind, Kind::kLost);
+  EXPECT_EQ(v.node, 1u);
+  EXPECT_EQ(v.silent, 2u);
+}
+
+TEST(SilenceJudge, SilencesThatBeganTogetherAreWaitedOutBeforeTheFirstIsNamed) {
+  SilenceJudge judge(times());
+  EXPECT_EQ(judge.judge({1.01, 1.05, 0.02, 0.05}, 5.0).kind, Kind::kNone);
+  EXPECT_EQ(judge.judge({1.50, 1.54, 0.03, 0.05}, 5.49).kind, Kind::kNone);
+  const SilenceVerdict v = judge.judge({1.61, 1.65, 0.01, 0.05}, 5.61);
+  ASSERT_EQ(v.kind, Kind::kLost);
+  EXPECT_EQ(v.node, 1u);
+  EXPECT_EQ(v.silent, 2u);
 }
 
 TEST(SilenceJudge, AnEndedSharedSilenceDoesNotShortenTheNextGrace) {
-  SilenceJudge judge(1.0, 0.3, 0.6);
-  EXPECT_FALSE(judge.judge({1.01, 1.02, 0.1, 0.1}, 1.0).has_value());
-  EXPECT_FALSE(judge.judge({0.01, 0.02, 0.1, 0.1}, 1.2).has_value());  // both came back
-  EXPECT_FALSE(judge.judge({1.01, 1.02, 0.1, 0.1}, 5.0).has_value());  // a new shared silence
-  EXPECT_FALSE(judge.judge({1.30, 1.31, 0.1, 0.1}, 5.3).has_value());
-  EXPECT_TRUE(judge.judge({1.61, 1.62, 0.1, 0.1}, 5.61).has_value());
+  SilenceJudge judge(times());
+  EXPECT_EQ(judge.judge({1.01, 1.02, 0.1, 0.1}, 1.0).kind, Kind::kNone);
+  EXPECT_EQ(judge.judge({0.01, 0.02, 0.1, 0.1}, 1.2).kind, Kind::kNone);  // both came back
+  EXPECT_EQ(judge.judge({1.01, 1.02, 0.1, 0.1}, 5.0).kind, Kind::kNone);  // a new shared silence
+  EXPECT_EQ(judge.judge({1.30, 1.31, 0.1, 0.1}, 5.3).kind, Kind::kNone);
+  EXPECT_EQ(judge.judge({1.61, 1.62, 0.1, 0.1}, 5.61).kind, Kind::kLost);
+}
+
+TEST(SilenceJudge, SharedSilenceIsTheSecondLongest) {
+  EXPECT_DOUBLE_EQ(sharedSilence({1.5, 0.1, 0.4, 0.2}), 0.4);
+  EXPECT_DOUBLE_EQ(sharedSilence({0.3}), 0.0);
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ start_live_run() {
 # summary.json without the fields that differ from run to run (identity, wall-clock timing).
 stable_summary() {
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))
-for k in ("run_id","wall_time_s","steps_per_s","deadline_misses"): d.pop(k,None)
+for k in ("run_id","wall_time_s","steps_per_s","deadline_misses","shared_silence_max_s","ready_s"): d.pop(k,None)
 print(json.dumps(d,sort_keys=True))' "$1"
 }
 

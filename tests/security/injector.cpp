@@ -51,16 +51,34 @@ int main(int argc, char** argv) {
       else throw std::invalid_argument("unknown option " + flag);
     }
     if (!(seconds > 0.0 && seconds <= 60.0)) throw std::invalid_argument("--seconds must be in (0, 60]");
-    auto t = makeTransport(vendor, domain);
-    auto status = t->reader<NodeStatus>();
+    std::unique_ptr<Transport> t;
+    std::unique_ptr<Reader<NodeStatus>> status;
+    std::unique_ptr<Writer<ActuatorCommands>> commands;
+    std::unique_ptr<Writer<WheelContacts>> contacts;
     std::string refused;
-    auto commands = tryWriter<ActuatorCommands>(*t, refused);
-    auto contacts = tryWriter<WheelContacts>(*t, refused);
+    // A new participant (on a join again): new handshakes with every peer, as the nodes do when a
+    // Fast DDS 2.9 secure pair does not finish authenticating (docs/security.md).
+    const auto join = [&] {
+      status.reset(), commands.reset(), contacts.reset(), t.reset();
+      refused.clear();
+      t = makeTransport(vendor, domain);
+      status = t->reader<NodeStatus>();
+      commands = tryWriter<ActuatorCommands>(*t, refused);
+      contacts = tryWriter<WheelContacts>(*t, refused);
+    };
+    join();
 
-    // The run id and the plant's step, from its heartbeats (60 s at most).
+    // The run id and the plant's step, from its heartbeats (60 s at most; a new participant
+    // after 8 s without one).
     std::uint64_t run_id = 0, plant_step = 0;
+    auto next_join = Clock::now() + 8s;
     for (const auto deadline = Clock::now() + 60s; run_id == 0;) {
-      if (Clock::now() > deadline) throw std::runtime_error("no plant heartbeat in 60 s");
+      if (Clock::now() > deadline) throw std::runtime_error("no plant heartbeat in 60 s (" + t->discoveryReport() + ")");
+      if (Clock::now() > next_join) {
+        std::fprintf(stderr, "injector: no plant heartbeat in 8 s (%s); joining again\n", t->discoveryReport().c_str());
+        join();
+        next_join = Clock::now() + 8s;
+      }
       status->waitForData(100ms);
       NodeStatus s;
       while (status->take(s)) {

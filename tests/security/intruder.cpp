@@ -8,10 +8,14 @@
 //   security_intruder --domain N --dds fastdds|cyclonedds [--seconds S] [--status-only]
 //                     [--take-every S] [--history N]
 //
+// SIGTERM or SIGINT ends it early, with the same summary line.
+//
 // --status-only   taps NodeStatus alone.
 // --take-every S  takes one sample per topic every S seconds (a slow reader; default: all).
 // --history N     its step-topic readers keep at most N samples not taken (default: 100,000).
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <optional>
 #include <cstdio>
 #include <stdexcept>
@@ -26,6 +30,9 @@ using namespace rovercosim::transport;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onStop(int) { g_stop.store(true); }
 
 /// One topic's reader and what came through it.
 template <class T> struct Tap {
@@ -77,6 +84,8 @@ int main(int argc, char** argv) {
     if (options.step_reader_max_samples < 0) throw std::invalid_argument("--history must be >= 0");
     const auto take_every =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(take_every_s));
+    std::signal(SIGTERM, onStop);
+    std::signal(SIGINT, onStop);
     auto t = rovercosim::transport::makeTransport(vendor, domain, options);
 #define ROVERCOSIM_TAP(Type)              \
   std::optional<Tap<Type>> tap_##Type; \
@@ -85,7 +94,7 @@ int main(int argc, char** argv) {
 #undef ROVERCOSIM_TAP
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     bool said_matched = false;
-    while (Clock::now() < until) {
+    while (Clock::now() < until && !g_stop.load()) {
       // A slow reader leaves samples unread, so waiting for data would return at once.
       if (take_every == Clock::duration::zero()) tap_NodeStatus->reader->waitForData(20ms);
       else std::this_thread::sleep_for(10ms);

@@ -28,7 +28,10 @@ inject() {
 }
 rejected() { json_get "$1/summary.json" rejected_samples; }
 
-slope_scenario "$WORK/rt.json" 5.0
+# 10 s: the injector must authenticate with the plant while the run lasts, and a Fast DDS 2.9
+# secure pair now and then does not finish its handshake; the injector then joins again after 8 s
+# (docs/security.md, "Known problems"), so the run outlasts one such retry.
+slope_scenario "$WORK/rt.json" 10.0
 run_mono "$WORK/rt.json" "$WORK/mono"
 steps="$(json_get "$WORK/mono/summary.json" steps)"
 

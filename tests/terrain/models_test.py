@@ -25,7 +25,7 @@ import sys
 EXE, SCEN, WORK, CHECK = sys.argv[1:5]
 DOMAIN = int(sys.argv[5]) if len(sys.argv) > 5 else 0
 # Keys of summary.json that differ between two runs of the same trajectory.
-RUN_KEYS = {"wall_time_s", "steps_per_s", "run_id", "mode", "dds"}
+RUN_KEYS = {"wall_time_s", "steps_per_s", "run_id", "mode", "dds", "rejoins", "shared_silence_max_s", "ready_s"}
 
 
 def fail(msg):

@@ -1,6 +1,7 @@
 // The coordinator: configuration out, readiness and heartbeats in, start and end of the run.
 #include "rovercosim/distributed/coordinator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -50,17 +51,16 @@ class Coordinator {
       : setup_(setup),
         o_(o),
         fault_(detail::faultFromEnvironment(Role::kCoordinator)),  // tests only
-        t_(transport::makeTransport(o.vendor, o.domain_id)),
-        status_reader_(t_->reader<NodeStatus>()),  // before anything is published: miss no beat
+        t_(transport::makeTransport(o.vendor, o.domain_id, detail::taggedOptions(Role::kCoordinator))),
+        own_status_(detail::ownStatusTransport(o.vendor, o.domain_id, Role::kCoordinator)),
+        status_reader_(status().reader<NodeStatus>()),  // before anything is published: miss no beat
         config_writer_(t_->writer<messages::RunConfig>()),
         control_writer_(t_->writer<messages::RunControl>()),
         result_writer_(t_->writer<messages::RunResult>()),
         // The nodes note their step whenever they hear the coordinator: where a lost
         // coordinator left the run. Every 20 ms keeps that within ~100 steps at full speed.
-        hb_(*t_, Role::kCoordinator, std::chrono::milliseconds(20)),
-        // Heartbeats come every 100 ms: silences within 3 periods of the longest are shared, and
-        // a shared one is waited out for 6 periods (still well inside the 2 s faults must take).
-        judge_(o.heartbeat_timeout_s, 0.3, 0.6) {
+        hb_(status(), Role::kCoordinator, std::chrono::milliseconds(20)),
+        judge_(silenceTimes(o.heartbeat_timeout_s)) {
     hb_.setRunId(setup.run_id);
     out_.mode = "distributed";
   }
@@ -87,6 +87,22 @@ class Coordinator {
   }
 
  private:
+  /// Heartbeats come every 100 ms: heard within 3 periods is fresh, silences that began within
+  /// 3 periods of each other are one stall, waited out for 6 periods (still well inside the 2 s
+  /// a fault may take to be named); nobody heard for 2 s past the timeout: cut off.
+  static detail::SilenceTimes silenceTimes(double timeout_s) {
+    detail::SilenceTimes t;
+    t.timeout_s = timeout_s;
+    t.fresh_s = 0.3;
+    t.shared_window_s = 0.3;
+    t.grace_s = 0.6;
+    t.blind_limit_s = timeout_s + 2.0;
+    return t;
+  }
+
+  /// Heartbeats go through a participant no data writer can stall (detail::statusTransport).
+  transport::Transport& status() { return own_status_ ? *own_status_ : *t_; }
+
   Seen& seen(Role role) { return seen_[static_cast<std::size_t>(role)]; }
   Seen& plant() { return seen(Role::kPlant); }
   Seen& logger() { return seen(Role::kLogger); }
@@ -140,10 +156,16 @@ class Coordinator {
     }
   }
 
-  /// A role that says it failed ends the run with its reason.
+  /// A role that says it failed ends the run with its reason; one that left because it lost
+  /// this coordinator names the coordinator.
   void checkFailedRoles() {
     for (Role role : kRequired) {
       const Seen& r = seen(role);
+      if (r.any && r.state == NodeState::kFailed && r.report.coordinator_lost) {
+        abort(Role::kCoordinator, roleName(role) + " lost the coordinator (no word from it in time) at its step " +
+                                      std::to_string(r.step), r.step);
+        return;
+      }
       if (r.any && r.state == NodeState::kFailed) {
         abort(role, roleName(role) + " failed at step " + std::to_string(r.step) + ": " +
                         (r.report.error.empty() ? "no reason given" : r.report.error), r.step);
@@ -152,23 +174,32 @@ class Coordinator {
     }
   }
 
-  /// A role silent for longer than the heartbeat timeout is lost.
+  /// A role silent for longer than the heartbeat timeout while others are heard is lost
+  /// (detail::SilenceJudge); nobody heard for long: this coordinator is cut off.
   void checkSilences() {
     std::vector<double> silence_s;
     for (Role role : kRequired) silence_s.push_back(secondsSince(seen(role).last));
-    const auto lost = judge_.judge(silence_s, secondsSince(begin_));
-    if (!lost) return;
-    const Role lost_role = kRequired[*lost];
-    const Seen& r = seen(lost_role);
-    std::string others;  // the other roles' silences: shows a stall that came with the loss
+    // Two or more roles silent at once, beyond one heartbeat period: a stall to report.
+    out_.shared_silence_max_s = std::max(out_.shared_silence_max_s, detail::sharedSilence(silence_s));
+    const detail::SilenceVerdict v = judge_.judge(silence_s, secondsSince(begin_));
+    std::string silences;  // every role's silence: shows a stall that came with the loss
     for (std::size_t i = 0; i < silence_s.size(); ++i) {
-      if (i != *lost) others += (others.empty() ? "" : ", ") + roleName(kRequired[i]) + " " + fmt(silence_s[i]);
+      silences += (silences.empty() ? "" : ", ") + roleName(kRequired[i]) + " " + fmt(silence_s[i]);
     }
-    const bool shared = judge_.sharedBy(silence_s, *lost) > 1;
-    abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(silence_s[*lost]) + " s (last at its step " +
+    if (v.kind == detail::SilenceVerdict::Kind::kBlind) {
+      abort(Role::kCoordinator, "heard none of the roles for " + fmt(judge_.times().blind_limit_s) +
+                                    " s (silent for: " + silences + " s; plant last at step " +
+                                    std::to_string(plant().step) + "): this coordinator is cut off from the run, or every node is gone",
+            plant().step);
+      return;
+    }
+    if (v.kind != detail::SilenceVerdict::Kind::kLost) return;
+    const Role lost_role = kRequired[v.node];
+    const Seen& r = seen(lost_role);
+    abort(lost_role, roleName(lost_role) + " lost: no heartbeat for " + fmt(silence_s[v.node]) + " s while others were heard (last at its step " +
                          std::to_string(r.step) + "; plant at step " + std::to_string(plant().step) +
-                         "; others silent for " + others + " s" +
-                         (shared ? "; a shared silence, waited out: blamed the longest" : "") + ")",
+                         "; silent for: " + silences + " s" +
+                         (v.silent > 1 ? "; " + std::to_string(v.silent) + " roles silent together: named the first to stop" : "") + ")",
           r.step);
   }
 
@@ -184,8 +215,10 @@ class Coordinator {
              (!r.any ? " (never heard on this domain)" : r.state == NodeState::kStarting ? " (matching its peers)" : " (silent)");
     }
     if (!missing.empty() && Clock::now() >= next_waiting_note_) {  // first after 5 s: a usual start takes 1
+      const std::string dds = t_->discoveryReport();
       std::cerr << "coordinator: waiting " << static_cast<long>(secondsSince(begin_)) << " s for " << why
-                << " on DDS domain " << o_.domain_id << " (gives up after " << fmt(o_.ready_timeout_s) << " s)\n";
+                << " on DDS domain " << o_.domain_id << " (gives up after " << fmt(o_.ready_timeout_s) << " s"
+                << (dds.empty() ? "" : "; " + dds) << ")\n";
       next_waiting_note_ = Clock::now() + 5s;
     }
     if (missing.empty()) {
@@ -195,6 +228,7 @@ class Coordinator {
       control_writer_->write(c);
       started_ = true;
       started_at_ = plant_moved_ = Clock::now();
+      out_.ready_s = secondsSince(begin_);
       hb_.setState(NodeState::kRunning, {});
     } else if (secondsSince(begin_) > o_.ready_timeout_s) {
       Role first = Role::kPlant;  // the first role that never said it was configured
@@ -233,6 +267,7 @@ class Coordinator {
     for (Role role : kRequired) {
       const Seen& r = seen(role);
       out_.rejected_samples += r.report.rejected;
+      out_.rejoins += r.report.rejoins;
       out_.first_rejections.insert(out_.first_rejections.end(), r.report.first_rejections.begin(),
                                    r.report.first_rejections.end());
       if (!r.vendor.empty()) {
@@ -293,6 +328,7 @@ class Coordinator {
   const CoordinatorOptions& o_;
   std::optional<detail::FaultParams> fault_;
   std::unique_ptr<transport::Transport> t_;
+  std::unique_ptr<transport::Transport> own_status_;  ///< heartbeats' own participant, if needed
   std::unique_ptr<transport::Reader<NodeStatus>> status_reader_;
   std::unique_ptr<transport::Writer<messages::RunConfig>> config_writer_;
   std::unique_ptr<transport::Writer<messages::RunControl>> control_writer_;

@@ -3,8 +3,22 @@
 #include <unistd.h>
 
 #include "rovercosim/messages/topics.hpp"
+#include "rovercosim/transport/factory.hpp"
 
 namespace rovercosim::distributed::detail {
+
+transport::DdsOptions taggedOptions(Role role) {
+  transport::DdsOptions o = transport::ddsOptionsFromEnvironment();
+  o.endpoint_tag = messages::roleName(role);
+  return o;
+}
+
+std::unique_ptr<transport::Transport> ownStatusTransport(const std::string& vendor, int domain_id, Role role) {
+  transport::DdsOptions o = taggedOptions(role);
+  if (vendor != "fastdds" || !o.fastdds_shared_memory) return nullptr;
+  o.fastdds_shared_memory = false;
+  return transport::makeTransport(vendor, domain_id, o);
+}
 
 Heartbeat::Heartbeat(transport::Transport& transport, Role role, std::chrono::milliseconds period)
     : writer_(transport.writer<NodeStatus>()), period_(period) {
@@ -57,18 +71,34 @@ void Heartbeat::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
+void Heartbeat::beat() {
+  const std::lock_guard write_lock(write_mutex_);
+  publish();
+}
+
+void Heartbeat::publish() {
+  NodeStatus copy;
+  {
+    const std::lock_guard lock(mutex_);
+    status_.step = step_.load(std::memory_order_relaxed);
+    ++status_.sequence;
+    copy = status_;
+  }
+  try {
+    writer_->write(copy);
+  } catch (const std::exception&) {
+    // A blocked status write must not kill the node; the coordinator sees the silence.
+  }
+}
+
 void Heartbeat::loop() {
   std::unique_lock lock(mutex_);
   for (;;) {
-    status_.step = step_.load(std::memory_order_relaxed);
-    ++status_.sequence;
-    const NodeStatus copy = status_;
     kicked_ = false;
     lock.unlock();
-    try {
-      writer_->write(copy);
-    } catch (const std::exception&) {
-      // A blocked status write must not kill the node; the coordinator sees the silence.
+    {
+      const std::lock_guard write_lock(write_mutex_);
+      publish();
     }
     lock.lock();
     if (stopping_ && !kicked_) return;  // a state set just before stop() still goes out

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "fault.hpp"
@@ -45,6 +46,13 @@ constexpr auto kWaitingNote = 5s;
 /// A line for people on stderr: "plant: ...".
 void say(Role role, const std::string& text) { std::cerr << messages::roleName(role) << ": " << text << '\n'; }
 
+/// A time in seconds as given ("1.5", "30").
+std::string secondsText(double s) {
+  std::ostringstream text;
+  text << s;
+  return text.str();
+}
+
 /// Whole seconds since `t`, for "still waiting after N s".
 std::string wholeSecondsSince(Clock::time_point t) { return std::to_string(static_cast<long>(secondsSince(t))) + " s"; }
 
@@ -52,21 +60,43 @@ std::string wholeSecondsSince(Clock::time_point t) { return std::to_string(stati
 enum class End { kNone, kStop, kAbort, kCoordinatorLost, kSignal, kFailed, kRejoin };
 
 /// Exit codes of one membership that ask runNodeProcess to join again with a new participant:
-/// endpoints not matched in time, or no run configuration in time.
+/// endpoints not matched in time, or no run configuration in time (either said before).
 constexpr int kRejoinCode = -1;
 constexpr int kRejoinWithoutConfigCode = -2;
 
-/// The control side every node process shares: run control, the coordinator's heartbeat.
+/// Under DDS Security a pair of Fast DDS 2.9 participants now and then does not finish its
+/// handshake for half a minute or more while each side has authenticated every other peer
+/// (docs/security.md, "Known problems"); the handshakes of a healthy start take 1-4 s on the
+/// loaded 2-core machine. A node waiting this long for a participant it discovered joins again
+/// at once, a new participant and so a new pair, instead of waiting out rejoin_after_s.
+constexpr double kAuthenticationStallS = 10.0;
+
+/// True (and said) when the node should join again because a discovered participant has not
+/// authenticated within kAuthenticationStallS.
+bool authenticationStalled(Role role, const transport::Transport& t) {
+  if (t.unauthenticatedForS() <= kAuthenticationStallS) return false;
+  say(role, "a participant discovered " + std::to_string(static_cast<int>(kAuthenticationStallS)) +
+                " s ago is still not authenticated (DDS: " + t.discoveryReport() + ")");
+  return true;
+}
+
+/// The control side every node process shares: run control (on `control`), the coordinator's
+/// and the logger's heartbeats (on `status`, detail::statusTransport).
 class ControlWatch {
  public:
-  ControlWatch(transport::Transport& t, double coordinator_timeout_s)
-      : control_(t.reader<RunControl>()), status_(t.reader<NodeStatus>()), timeout_s_(coordinator_timeout_s) {}
+  ControlWatch(transport::Transport& control, transport::Transport& status, double coordinator_timeout_s)
+      : control_(control.reader<RunControl>()), status_(status.reader<NodeStatus>()), timeout_s_(coordinator_timeout_s) {}
 
   void setRunId(std::uint64_t run_id) {
     run_id_ = run_id;
     coordinator_seen_ = Clock::now();
   }
-  std::size_t controlWriters() const { return control_->matchedWriters(); }
+  /// The run's coordinator is matched (its run-control writer: tagged "coordinator", so another
+  /// program's writer on the topic does not count).
+  bool coordinatorMatched() const {
+    const auto tags = control_->matchedWriterTags();
+    return std::find(tags.begin(), tags.end(), messages::roleName(Role::kCoordinator)) != tags.end();
+  }
 
   /// Takes what arrived; returns the end it implies, if any. Cheap enough every ~20 ms.
   End check() {
@@ -141,21 +171,37 @@ class ControlWatch {
 /// One node process: the transport and what every role shares.
 struct Process {
   const NodeProcessOptions& options;
+  int rejoins;  ///< how many times this process joined the domain again before this membership
   std::unique_ptr<transport::Transport> transport;
+  std::unique_ptr<transport::Transport> own_status;  ///< heartbeats' own participant, if needed
   ControlWatch control;
   detail::Heartbeat heartbeat;
+  bool coordinator_lost = false;  ///< the node left because the coordinator fell silent
 
-  explicit Process(const NodeProcessOptions& o)
+  Process(const NodeProcessOptions& o, int rejoin_count)
       : options(o),
-        transport(transport::makeTransport(o.vendor, o.domain_id)),
-        control(*transport, o.coordinator_timeout_s),
-        heartbeat(*transport, o.role) {}
+        rejoins(rejoin_count),
+        transport(transport::makeTransport(o.vendor, o.domain_id, detail::taggedOptions(o.role))),
+        own_status(detail::ownStatusTransport(o.vendor, o.domain_id, o.role)),
+        control(*transport, status(), o.coordinator_timeout_s),
+        heartbeat(status(), o.role) {}
+
+  /// Where heartbeats go and come from: not a participant that a data writer can stall.
+  transport::Transport& status() { return own_status ? *own_status : *transport; }
+
+  /// The node's report for the coordinator, with what the process adds (rejoins, why it left).
+  std::string report(runtime::NodeReport r) const {
+    r.rejoins = static_cast<std::uint64_t>(rejoins);
+    r.coordinator_lost = coordinator_lost;
+    return encodeNodeReport(r);
+  }
+  std::string report(const StepNode& node) const { return report(node.report()); }
 
   /// Says why the node gives up, and stays a moment so the coordinator reads it.
   void fail(const std::string& error) {
     runtime::NodeReport r;
     r.error = error;
-    heartbeat.setState(NodeState::kFailed, encodeNodeReport(r));
+    heartbeat.setState(NodeState::kFailed, report(r));
     std::cerr << messages::roleName(options.role) << ": " << error << '\n';
     std::this_thread::sleep_for(1500ms);
   }
@@ -183,7 +229,8 @@ struct ConfigWait {
 
 /// Waits for the durable RunConfig (any run; the newest wins), saying every few seconds that it
 /// still waits.
-ConfigWait waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcessOptions& o, bool may_rejoin) {
+ConfigWait waitForConfig(transport::Reader<RunConfig>& reader, const transport::Transport& discovery,
+                         const NodeProcessOptions& o, bool may_rejoin) {
   RunConfig config;
   bool have = false;
   const auto since = Clock::now();
@@ -194,11 +241,12 @@ ConfigWait waitForConfig(transport::Reader<RunConfig>& reader, const NodeProcess
     reader.waitForData(100ms);
     while (reader.take(config)) have = true;
     if (have) return {config, false};
-    if (may_rejoin && Clock::now() > give_up_at) return {std::nullopt, true};
+    if (may_rejoin && (Clock::now() > give_up_at || authenticationStalled(o.role, discovery))) return {std::nullopt, true};
     if (Clock::now() >= next_note) {
       next_note += kWaitingNote;
+      const std::string dds = discovery.discoveryReport();
       say(o.role, "still no run configuration after " + wholeSecondsSince(since) + " on DDS domain " +
-                      std::to_string(o.domain_id) + " (" + o.vendor +
+                      std::to_string(o.domain_id) + " (" + o.vendor + (dds.empty() ? "" : "; " + dds) +
                       "): is a coordinator running on this domain, reachable from this host?");
     }
   }
@@ -221,7 +269,7 @@ RunSetup setupOf(const RunConfig& config) {
 /// ready only while that holds (a peer that joins again unmatches and matches anew).
 /// kRejoin when the endpoints did not match within `rejoin_after_s` and `may_rejoin`.
 End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejoin) {
-  const auto matched = [&] { return node.matched() && p.control.controlWriters() > 0; };
+  const auto matched = [&] { return node.matched() && p.control.coordinatorMatched(); };
   const auto since = Clock::now();
   const auto give_up_at = since + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(p.options.rejoin_after_s));
@@ -231,18 +279,25 @@ End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejo
     end = p.control.check();
     if (end != End::kNone && end != End::kCoordinatorLost) break;
     if (end == End::kCoordinatorLost) end = End::kNone;  // still starting: the coordinator may come later
-    if (may_rejoin && Clock::now() > give_up_at) return End::kRejoin;
+    if (may_rejoin && authenticationStalled(node.role(), *p.transport)) return End::kRejoin;
+    if (may_rejoin && Clock::now() > give_up_at) {
+      const std::string dds = p.transport->discoveryReport();
+      say(node.role(), "endpoints not matched " + secondsText(p.options.rejoin_after_s) + " s after the configuration: " +
+                           node.unmatched() + (dds.empty() ? "" : " (DDS: " + dds + ")"));
+      return End::kRejoin;
+    }
     if (Clock::now() >= next_note) {
       next_note += kWaitingNote;
-      const std::string control = p.control.controlWriters() > 0 ? "" : "rovercosim/run_control: no coordinator";
+      const std::string control = p.control.coordinatorMatched() ? "" : "rovercosim/run_control: no coordinator";
+      const std::string dds = p.transport->discoveryReport();
       say(node.role(), "still waiting for peers after " + wholeSecondsSince(since) + ": " +
-                           runtime::joinNonEmpty({node.unmatched(), control}));
+                           runtime::joinNonEmpty({node.unmatched(), control}) + (dds.empty() ? "" : " (DDS: " + dds + ")"));
     }
     std::this_thread::sleep_for(5ms);
   }
   bool ready = end == End::kNone;
   if (ready) {
-    p.heartbeat.setState(NodeState::kReady, encodeNodeReport(node.report()));
+    p.heartbeat.setState(NodeState::kReady, p.report(node));
     if (!p.options.quiet) say(node.role(), "every peer matched; ready, waiting for the coordinator's START");
   }
   p.control.setRunId(run_id);  // coordinator timeout counts from here
@@ -257,10 +312,10 @@ End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejo
     }
     if (matched() != ready) {
       ready = !ready;
-      p.heartbeat.setState(ready ? NodeState::kReady : NodeState::kStarting, encodeNodeReport(node.report()));
+      p.heartbeat.setState(ready ? NodeState::kReady : NodeState::kStarting, p.report(node));
     }
   }
-  if (end == End::kNone) p.heartbeat.setState(NodeState::kRunning, encodeNodeReport(node.report()));
+  if (end == End::kNone) p.heartbeat.setState(NodeState::kRunning, p.report(node));
   return end;
 }
 
@@ -284,12 +339,12 @@ End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fau
       detail::maybeInjectFault(fault, node.step());  // tests only (ROVERCOSIM_FAULT)
       p.control.noteStep(node.step());
       if (node.failed()) {
-        p.heartbeat.setState(NodeState::kFailed, encodeNodeReport(node.report()));
+        p.heartbeat.setState(NodeState::kFailed, p.report(node));
         return End::kFailed;
       }
       if (node.finished()) {
         finished = true;
-        p.heartbeat.setState(NodeState::kDone, encodeNodeReport(node.report()));
+        p.heartbeat.setState(NodeState::kDone, p.report(node));
         if (node.role() == Role::kLogger) return End::kNone;  // on to the result
       }
     } else {
@@ -301,7 +356,7 @@ End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fau
       end = p.control.check();
       if (now >= next_report) {  // fresh counters for the coordinator (rejections, late commands)
         next_report = now + 100ms;
-        p.heartbeat.setReport(encodeNodeReport(node.report()));
+        p.heartbeat.setReport(p.report(node));
       }
     }
   }
@@ -367,7 +422,8 @@ End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator&
   runtime::writeJsonAtomic((std::filesystem::path(p.options.out_dir) / runtime::kSummaryFileName).string(), report);
   runtime::NodeReport rep = logger.report();
   rep.summary_written = true;
-  p.heartbeat.setState(outcome.completed ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(rep));
+  p.coordinator_lost = end == End::kCoordinatorLost;
+  p.heartbeat.setState(outcome.completed ? NodeState::kDone : NodeState::kFailed, p.report(rep));
   if (outcome.completed) {
     runtime::RecorderOptions rec;
     rec.csv = p.options.csv;
@@ -392,7 +448,8 @@ int finishNode(Process& p, StepNode& node, End end) {
     p.control.waitFor(3s);
     return 1;
   }
-  p.heartbeat.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, encodeNodeReport(node.report()));
+  p.coordinator_lost = end == End::kCoordinatorLost;
+  p.heartbeat.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, p.report(node));
   if (end != End::kStop || !p.options.quiet) say(node.role(), endText(end, p.control, node.step()));
   return end == End::kStop ? 0 : 1;
 }
@@ -483,16 +540,24 @@ namespace {
 /// One membership of the run's domain: a participant, the configuration, the role. When
 /// `may_rejoin`: kRejoinWithoutConfigCode if no configuration came in time, kRejoinCode if the
 /// endpoints did not match in time.
-int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultParams>& fault, bool may_rejoin) {
-  Process p(o);
+int joinAndRun(const NodeProcessOptions& o, const std::optional<detail::FaultParams>& fault, int rejoins,
+               bool may_rejoin) {
+  const auto joined = Clock::now();
+  Process p(o, rejoins);
   auto config_reader = p.transport->reader<RunConfig>();
   std::unique_ptr<transport::Reader<RunResult>> results;
   if (o.role == Role::kLogger) results = p.transport->reader<RunResult>();
 
   if (!o.quiet) say(o.role, "started (" + o.vendor + ", DDS domain " + std::to_string(o.domain_id) +
                  "); waiting for the coordinator's run configuration");
-  const ConfigWait got = waitForConfig(*config_reader, o, may_rejoin);
-  if (got.rejoin) return kRejoinWithoutConfigCode;
+  const ConfigWait got = waitForConfig(*config_reader, *p.transport, o, may_rejoin);
+  if (got.rejoin) {
+    const std::string dds = p.transport->discoveryReport();
+    say(o.role, (secondsSince(joined) >= o.rejoin_after_s ? "no run configuration " + secondsText(o.rejoin_after_s) + " s after joining"
+                                                           : "no run configuration yet") +
+                    (dds.empty() ? "" : " (DDS: " + dds + ")"));
+    return kRejoinWithoutConfigCode;
+  }
   const std::optional<RunConfig>& config = got.config;
   if (!config) {
     say(o.role, "interrupted by " + signalText(stopSignal()) + " before any run configuration came; leaving");
@@ -538,13 +603,10 @@ int runNodeProcess(const NodeProcessOptions& o) {
   installStopHandlers();
   const std::optional<detail::FaultParams> fault = detail::faultFromEnvironment(o.role);  // bad value: throws
   for (int rejoin = 0;; ++rejoin) {
-    const int code = joinAndRun(o, fault, rejoin < o.max_rejoins);
+    const int code = joinAndRun(o, fault, rejoin, rejoin < o.max_rejoins);
     if (code != kRejoinCode && code != kRejoinWithoutConfigCode) return code;
-    std::cerr << messages::roleName(o.role) << ": "
-              << (code == kRejoinCode ? "endpoints not matched " : "no run configuration ") << o.rejoin_after_s
-              << (code == kRejoinCode ? " s after the configuration" : " s after joining")
-              << "; joining the domain again with a new participant (" << rejoin + 1 << " of " << o.max_rejoins
-              << ")\n";
+    std::cerr << messages::roleName(o.role) << ": joining the domain again with a new participant (" << rejoin + 1
+              << " of " << o.max_rejoins << ")\n";
   }
 }
 

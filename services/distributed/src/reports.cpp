@@ -35,6 +35,8 @@ std::string encodeNodeReport(const NodeReport& r) {
                    {"deadline_misses", r.deadline_misses},
                    {"summary_written", r.summary_written}};
   if (!r.error.empty()) j["error"] = r.error;
+  if (r.rejoins != 0) j["rejoins"] = r.rejoins;
+  if (r.coordinator_lost) j["coordinator_lost"] = true;
   return j.dump();
 }
 
@@ -53,6 +55,8 @@ NodeReport decodeNodeReport(const std::string& text) {
     r.late_commands = j.value("late_commands", std::uint64_t{0});
     r.deadline_misses = j.value("deadline_misses", std::uint64_t{0});
     r.summary_written = j.value("summary_written", false);
+    r.rejoins = j.value("rejoins", std::uint64_t{0});
+    r.coordinator_lost = j.value("coordinator_lost", false);
   } catch (const nlohmann::json::exception&) {
     r.error = text;  // wrong types: keep the text for the report
   }
@@ -70,6 +74,9 @@ std::string outcomeToJson(const RunOutcome& o) {
                    {"first_rejections", rejectionsJson(o.first_rejections)},
                    {"late_commands", o.late_commands},
                    {"deadline_misses", o.deadline_misses},
+                   {"rejoins", o.rejoins},
+                   {"shared_silence_max_s", o.shared_silence_max_s},
+                   {"ready_s", o.ready_s},
                    {"mode", o.mode},
                    {"vendors", o.vendors}};
   return j.dump();
@@ -89,6 +96,9 @@ void outcomeFromJson(const std::string& text, RunOutcome& o) {
     o.first_rejections = rejectionsFrom(j.value("first_rejections", nlohmann::json::array()));
     o.late_commands = j.value("late_commands", std::uint64_t{0});
     o.deadline_misses = j.value("deadline_misses", std::uint64_t{0});
+    o.rejoins = j.value("rejoins", std::uint64_t{0});
+    o.shared_silence_max_s = j.value("shared_silence_max_s", 0.0);
+    o.ready_s = j.value("ready_s", 0.0);
     o.mode = j.value("mode", std::string{"distributed"});
     o.vendors = j.value("vendors", std::string{});
   } catch (const nlohmann::json::exception& e) {

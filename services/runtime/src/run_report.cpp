@@ -1,5 +1,6 @@
 #include "rovercosim/runtime/run_report.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -24,6 +25,11 @@ nlohmann::json runVerdict(const RunSetup& setup, const RunOutcome& o, std::optio
   j["steps_per_s"] = o.wall_time_s > 0.0 ? static_cast<double>(o.steps) / o.wall_time_s : 0.0;
   j["late_commands"] = o.late_commands;
   j["deadline_misses"] = o.deadline_misses;
+  if (o.mode == "distributed") {
+    j["rejoins"] = o.rejoins;
+    j["shared_silence_max_s"] = std::round(o.shared_silence_max_s * 1000.0) / 1000.0;
+    j["ready_s"] = std::round(o.ready_s * 1000.0) / 1000.0;
+  }
   j["rejected_samples"] = o.rejected_samples;
   nlohmann::json rej = nlohmann::json::array();
   for (const auto& r : o.first_rejections) rej.push_back({{"topic", r.topic}, {"step", r.step}, {"reason", r.reason}});

@@ -70,7 +70,7 @@ RunOutcome runMonolithic(const RunSetup& setup, RunOptions options) {
   std::vector<std::unique_ptr<transport::Transport>> transports;
   std::vector<std::unique_ptr<StepNode>> nodes;
   for (Role role : kStepOrder) {
-    transports.push_back(transport::makeMemoryTransport(bus));
+    transports.push_back(transport::makeMemoryTransport(bus, messages::roleName(role)));
     NodeOptions node_options;
     node_options.realtime = options.realtime;
     if (role == Role::kLogger) node_options.sinks = std::move(options.sinks);

@@ -59,9 +59,10 @@ class LoggerNode final : public StepNode {
   bool finished() const override { return r_ >= setup_.total_steps; }
   NodeReport report() const override { return rejectionReport(rejections_); }
   std::string unmatched() const override {
-    return joinNonEmpty({missingWriters(*kin_.reader, 1, "plant"), missingWriters(*contacts_.reader, 1, "terrain"),
-                         missingWriters(*sensors_.reader, 1, "plant"),
-                         missingWriters(*commands_.reader, 1, "controller")});
+    return joinNonEmpty({missingWriters(*kin_.reader, {Role::kPlant}, setup_),
+                         missingWriters(*contacts_.reader, {Role::kTerrain}, setup_),
+                         missingWriters(*sensors_.reader, {Role::kPlant}, setup_),
+                         missingWriters(*commands_.reader, {Role::kController}, setup_)});
   }
 
   void close() override {

@@ -92,9 +92,10 @@ class PlantNode final : public StepNode {
   }
 
   std::string unmatched() const override {
-    return joinNonEmpty({missingReaders(*kin_writer_, 2, "terrain, logger"),
-                         missingReaders(*sens_writer_, 2, "controller, logger"),
-                         missingWriters(*contacts_reader_, 1, "terrain"), missingWriters(*commands_reader_, 1, "controller")});
+    return joinNonEmpty({missingReaders(*kin_writer_, {Role::kTerrain, Role::kLogger}, setup_),
+                         missingReaders(*sens_writer_, {Role::kController, Role::kLogger}, setup_),
+                         missingWriters(*contacts_reader_, {Role::kTerrain}, setup_),
+                         missingWriters(*commands_reader_, {Role::kController}, setup_)});
   }
 
   bool poll() override {

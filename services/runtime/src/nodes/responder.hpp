@@ -19,7 +19,8 @@ class Responder : public StepNode {
   NodeReport report() const override { return rejectionReport(rejections_); }
   /// Reader sees the plant's writer, writer sees the plant and logger readers.
   std::string unmatched() const override {
-    return joinNonEmpty({missingWriters(*reader_, 1, "plant"), missingReaders(*writer_, 2, "plant, logger")});
+    return joinNonEmpty({missingWriters(*reader_, {Role::kPlant}, setup_),
+                         missingReaders(*writer_, {Role::kPlant, Role::kLogger}, setup_)});
   }
   void waitForInput(std::chrono::nanoseconds timeout) override { reader_->waitForData(timeout); }
 

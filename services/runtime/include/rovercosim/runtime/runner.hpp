@@ -27,6 +27,16 @@ struct RunOutcome {
   std::vector<Rejection> first_rejections;
   std::uint64_t late_commands = 0;
   std::uint64_t deadline_misses = 0;
+  /// Distributed: times a node joined the domain again (a participant that did not match or
+  /// get its configuration in time, docs/distributed.md); 0 in a healthy run.
+  std::uint64_t rejoins = 0;
+  /// Distributed: the longest time, while running, that two or more roles were silent at once
+  /// as the coordinator heard them (s; heartbeats come every 0.1 s). A failed node's own silence
+  /// does not count unless another one shares it: a shared stall (docs/distributed.md).
+  double shared_silence_max_s = 0.0;
+  /// Distributed: seconds from the coordinator's start to START (every role matched and
+  /// ready): discovery and, under DDS Security, the handshakes.
+  double ready_s = 0.0;
   std::string mode = "monolithic";
   std::string vendors = "memory";
 };

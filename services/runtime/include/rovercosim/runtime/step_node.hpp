@@ -54,6 +54,8 @@ struct NodeReport {
   std::uint64_t late_commands = 0;      ///< plant: steps that held a late command
   std::uint64_t deadline_misses = 0;    ///< plant: real-time steps finished after their deadline
   bool summary_written = false;         ///< logger of a distributed run: summary.json written
+  std::uint64_t rejoins = 0;            ///< distributed: times the process joined the domain again
+  bool coordinator_lost = false;        ///< distributed: the node left because the coordinator fell silent
 };
 
 /// A component of the step protocol.
@@ -83,20 +85,25 @@ class StepNode {
   virtual void close() {}
 };
 
-/// "" when `have >= need`; else the topic, the count and who should be there.
-std::string missingPeers(std::string_view topic, std::size_t have, std::size_t need, const char* end_kind,
-                         std::string_view who);
+/// Readiness by role: "" when the matched endpoints' tags (transport.hpp, one per endpoint)
+/// include each role of `need`; else the topic and the roles missing, for people. A role counts
+/// as there when an endpoint is tagged with its name, or, for a role another program plays in
+/// this run (`setup.external_terrain`, `setup.external_controller`), when an untagged endpoint
+/// is left for it: an outside reader, untagged or tagged "observer", never stands in for one
+/// of the run's own nodes.
+std::string missingRoles(std::string_view topic, const std::vector<std::string>& tags, std::initializer_list<Role> need,
+                         const RunSetup& setup, const char* end_kind);
 
-/// A writer's missing readers (missingPeers).
+/// A writer's missing readers, by role (missingRoles).
 template <class T>
-std::string missingReaders(const transport::Writer<T>& w, std::size_t need, std::string_view who) {
-  return missingPeers(messages::TopicTraits<T>::name, w.matchedReaders(), need, "readers", who);
+std::string missingReaders(const transport::Writer<T>& w, std::initializer_list<Role> need, const RunSetup& setup) {
+  return missingRoles(messages::TopicTraits<T>::name, w.matchedReaderTags(), need, setup, "readers");
 }
 
-/// A reader's missing writers (missingPeers).
+/// A reader's missing writers, by role (missingRoles).
 template <class T>
-std::string missingWriters(const transport::Reader<T>& r, std::size_t need, std::string_view who) {
-  return missingPeers(messages::TopicTraits<T>::name, r.matchedWriters(), need, "writers", who);
+std::string missingWriters(const transport::Reader<T>& r, std::initializer_list<Role> need, const RunSetup& setup) {
+  return missingRoles(messages::TopicTraits<T>::name, r.matchedWriterTags(), need, setup, "writers");
 }
 
 /// The non-empty parts joined with "; ".
