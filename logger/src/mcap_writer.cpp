@@ -5,6 +5,7 @@
 // file cut before the summary is still self-describing.
 #include "rovercosim/logger/mcap_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -17,6 +18,9 @@ namespace {
 using detail::ByteWriter;
 
 constexpr auto op(McapOpcode o) { return static_cast<std::uint8_t>(o); }
+
+/// The chunk index is moved to its temporary file in pieces of this size.
+constexpr std::size_t kIndexSpillBytes = 64 * 1024;
 
 void appendSchema(ByteWriter& w, const McapSchema& s) {
   const auto at = w.beginRecord(op(McapOpcode::kSchema));
@@ -111,6 +115,7 @@ McapWriter::~McapWriter() {
     if (file_ != nullptr) std::fclose(file_);
     file_ = nullptr;
   }
+  if (index_spill_ != nullptr) std::fclose(index_spill_);
 }
 
 std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& encoding,
@@ -285,17 +290,32 @@ void McapWriter::commitChunk() {
   // The crash-safety promise: once a chunk is closed it is handed to the kernel.
   if (std::fflush(file_) != 0) throw std::runtime_error("McapWriter: fflush failed");
 
-  // Kept as the record bytes (about 170 bytes a chunk) rather than as a struct with a map
-  // (about 1.4 kB with the allocator's overhead): the index of a long run grows with it.
+  // Kept as the record bytes (about 170 bytes a chunk), and every 64 KiB moved to a temporary
+  // file: a 30-minute run has about 7,000 chunks, and an index in memory grew the logger by
+  // 1.5 MiB (docs/NOTES.md, soak).
   ByteWriter index_writer(chunk_index_records_);
   appendChunkIndex(index_writer, ci);
-  written_chunks_.push_back({start, chunk_length, chunk_messages_});
+  if (chunk_index_records_.size() >= kIndexSpillBytes) spillIndex();
+  if (params_.keep_chunk_list) written_chunks_.push_back({start, chunk_length, chunk_messages_});
   ++stats_.chunk_count;
 
   chunk_records_.clear();
   for (auto& [id, pairs] : chunk_index_) pairs.clear();
   chunk_messages_ = 0;
   chunk_start_ns_ = chunk_end_ns_ = 0;
+}
+
+void McapWriter::spillIndex() {
+  if (index_spill_ == nullptr) {
+    index_spill_ = std::tmpfile();
+    if (index_spill_ == nullptr) throw std::runtime_error("McapWriter: cannot create a temporary file for the chunk index");
+  }
+  const auto n = chunk_index_records_.size();
+  if (std::fwrite(chunk_index_records_.data(), 1, n, index_spill_) != n) {
+    throw std::runtime_error("McapWriter: writing the chunk index to its temporary file failed");
+  }
+  index_spilled_bytes_ += n;
+  chunk_index_records_.clear();
 }
 
 void McapWriter::flush() {
@@ -339,10 +359,31 @@ void McapWriter::close() {
   stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
   group(McapOpcode::kStatistics, [&] { appendStatistics(w, stats_); });
-  group(McapOpcode::kChunkIndex, [&] {
-    scratch_.insert(scratch_.end(), chunk_index_records_.begin(), chunk_index_records_.end());
-  });
-  const std::uint64_t summary_offset_start = summary_start + scratch_.size();
+  // The chunk index: the spilled records, then the newest; streamed to the file behind the
+  // groups above, the summary CRC running over all of it.
+  const std::uint64_t index_bytes = index_spilled_bytes_ + chunk_index_records_.size();
+  if (index_bytes > 0) groups.push_back({McapOpcode::kChunkIndex, summary_start + scratch_.size(), index_bytes});
+  std::uint32_t summary_crc = 0;
+  const auto summaryBytes = [&](std::span<const std::uint8_t> bytes) {
+    writeToFile(bytes);
+    if (params_.compute_crcs) summary_crc = crc32Update(summary_crc, bytes);
+  };
+  summaryBytes(scratch_);
+  if (index_spill_ != nullptr) {
+    if (std::fflush(index_spill_) != 0 || std::fseek(index_spill_, 0, SEEK_SET) != 0) {
+      throw std::runtime_error("McapWriter: reading back the chunk index failed");
+    }
+    std::vector<std::uint8_t> block(64 * 1024);
+    for (std::uint64_t left = index_spilled_bytes_; left > 0;) {
+      const std::size_t n = std::fread(block.data(), 1, std::min<std::uint64_t>(left, block.size()), index_spill_);
+      if (n == 0) throw std::runtime_error("McapWriter: reading back the chunk index failed");
+      summaryBytes(std::span<const std::uint8_t>(block.data(), n));
+      left -= n;
+    }
+  }
+  summaryBytes(chunk_index_records_);
+  const std::uint64_t summary_offset_start = offset_;
+  scratch_.clear();
   for (const auto& g : groups) {
     const auto at = w.beginRecord(op(McapOpcode::kSummaryOffset));
     w.u8(op(g.opcode));
@@ -355,11 +396,12 @@ void McapWriter::close() {
   w.u64(8 + 8 + 4);
   w.u64(summary_start);
   w.u64(summary_offset_start);
-  const std::uint32_t summary_crc = params_.compute_crcs ? crc32(scratch_) : 0u;
+  if (params_.compute_crcs) summary_crc = crc32Update(summary_crc, scratch_);
   w.u32(summary_crc);
   w.raw(kMcapMagic, sizeof kMcapMagic);
   writeToFile(scratch_);
 
+  if (index_spill_ != nullptr) std::fclose(std::exchange(index_spill_, nullptr));
   std::FILE* f = std::exchange(file_, nullptr);
   const bool flushed = std::fflush(f) == 0;
   const bool closed = std::fclose(f) == 0;

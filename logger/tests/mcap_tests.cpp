@@ -141,6 +141,7 @@ rl::McapWriterParams smallChunks(std::uint64_t bytes) {
   rl::McapWriterParams p;
   p.chunk_size_bytes = bytes;
   p.chunk_wall_time_s = 0.0;  // keep chunking deterministic in tests
+  p.keep_chunk_list = true;
   return p;
 }
 
@@ -206,6 +207,27 @@ TEST(McapRoundTrip, ManyMessagesOnSeveralChannels) {
     EXPECT_EQ(r.chunk_indexes[i].chunk_start_offset, w.chunks[i].start_offset);
     EXPECT_EQ(r.chunk_indexes[i].chunk_length, w.chunks[i].length_bytes);
   }
+  std::filesystem::remove(path);
+}
+
+TEST(McapRoundTrip, AChunkIndexLargerThanItsMemoryPieceGoesThroughTheTemporaryFile) {
+  // 1 KiB chunks: about 1,000 chunks, about 170 kB of ChunkIndex records, so the writer moves
+  // them to its temporary file more than once (every 64 KiB) and streams them back at close.
+  const auto path = tempPath("spill.mcap");
+  const Written w = writeRecording(path, 20000, smallChunks(1024));
+  ASSERT_GT(w.chunks.size(), 800u);
+  const auto r = rl::readMcapFile(path);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_TRUE(r.summary_crc_ok);
+  EXPECT_TRUE(r.data_crc_ok);
+  ASSERT_EQ(r.messages.size(), w.messages.size());
+  ASSERT_EQ(r.chunk_indexes.size(), w.chunks.size());
+  for (std::size_t i = 0; i < w.chunks.size(); ++i) {
+    ASSERT_EQ(r.chunk_indexes[i].chunk_start_offset, w.chunks[i].start_offset) << "chunk " << i;
+    ASSERT_EQ(r.chunk_indexes[i].chunk_length, w.chunks[i].length_bytes) << "chunk " << i;
+  }
+  ASSERT_TRUE(r.statistics.has_value());
+  EXPECT_EQ(r.statistics->chunk_count, w.chunks.size());
   std::filesystem::remove(path);
 }
 

@@ -74,6 +74,7 @@ std::map<std::string, std::string> metadataOf(int ch) {
 
 int write(const std::string& path, const std::string& cut_path) {
   rl::McapWriterParams params;
+  params.keep_chunk_list = true;
   params.chunk_size_bytes = 32 * 1024;  // several chunks in a small file
   params.chunk_wall_time_s = 0.0;
   std::vector<rl::McapWrittenChunk> chunks;

@@ -26,6 +26,9 @@ struct McapWriterParams {
   double chunk_wall_time_s = 0.5;
   /// Compute CRC32 of chunks, data section and summary (false writes 0 = "not available").
   bool compute_crcs = true;
+  /// Keep the list of committed chunks (writtenChunks(), for tests and tools): 24 bytes a
+  /// chunk for the writer's life, so off by default.
+  bool keep_chunk_list = false;
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -77,6 +80,7 @@ class McapWriter {
   /// Bytes written to the file so far [bytes] (committed chunks only, not the open one).
   std::uint64_t bytesWritten() const { return offset_; }
   /// Chunks committed so far, in file order.
+  /// The chunks committed so far, when McapWriterParams::keep_chunk_list (else empty).
   const std::vector<McapWrittenChunk>& writtenChunks() const { return written_chunks_; }
   /// Statistics of everything written so far (committed or in the open chunk).
   const McapStatistics& statistics() const { return stats_; }
@@ -88,6 +92,8 @@ class McapWriter {
   /// Same, for bytes whose CRC is known (a chunk's records): combined, not recomputed.
   void writeData(std::span<const std::uint8_t> bytes, std::uint32_t bytes_crc);
   void commitChunk();
+  /// Moves chunk_index_records_ to the spill file.
+  void spillIndex();
   void ensureChannelWritten(std::uint16_t channel_id);
 
   McapWriterParams params_;
@@ -99,7 +105,11 @@ class McapWriter {
   std::vector<bool> schema_in_file_;  // schema record already emitted in data section
   std::vector<bool> channel_in_file_; // channel record already emitted in data section
   McapStatistics stats_;
-  std::vector<std::uint8_t> chunk_index_records_;  ///< the summary's ChunkIndex records, serialised
+  /// The summary's ChunkIndex records, serialised: the newest here, the older ones (every
+  /// kIndexSpillBytes) in a temporary file, so a long recording's index costs no memory.
+  std::vector<std::uint8_t> chunk_index_records_;
+  std::FILE* index_spill_ = nullptr;
+  std::uint64_t index_spilled_bytes_ = 0;
   std::vector<McapWrittenChunk> written_chunks_;
 
   // Open chunk (workspace, reused between chunks).
