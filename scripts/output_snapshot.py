@@ -27,7 +27,7 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # Keys of summary.json that measure wall-clock time or name one run: they differ between any
 # two runs of the same build.
-TIMING_KEYS = {"wall_time_s", "steps_per_s", "run_id"}
+TIMING_KEYS = {"wall_time_s", "steps_per_s", "run_id", "shared_silence_max_s", "ready_s", "rejoins"}
 KEPT_FILES = ("summary.json", "timeseries.csv")
 
 

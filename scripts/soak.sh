@@ -13,7 +13,10 @@
 # Not part of the test suite: 30 simulated minutes take about 15-20 minutes here. Prints one
 # line per sample (simulated time, each role's RSS in MiB), then per role the RSS at M0 and at
 # the end of the run and the growth (and, apart, what a process held afterwards while writing
-# its outputs). The run writes no CSV (--no-csv); MCAP and summary as usual.
+# its outputs). The run writes no CSV (--no-csv); MCAP and summary as usual. It also keeps each
+# process's /proc/PID/smaps at M0 and at the last sample of the run (DIR/smaps/), and prints,
+# per process, the mappings whose resident memory changed most in between ([heap], anonymous
+# mappings, files): what grows, when something does.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak
@@ -27,7 +30,7 @@ while [ $# -gt 0 ]; do
     --every) every="${2:?}"; shift 2 ;;
     --out) out="${2:?}"; shift 2 ;;
     --build-dir) build_dir="${2:?}"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "soak: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -54,11 +57,19 @@ mon=$!
 trap 'kill "$run" "$mon" 2>/dev/null || true' EXIT
 
 roles=(coordinator plant terrain controller logger)
+pid_of() { pgrep -f -- "node --role $1 --domain $domain " | head -1 || true; }
 rss_of() {  # rss_of ROLE: VmRSS in kB of the node process of ROLE on our domain, or 0
   local pid
-  pid="$(pgrep -f -- "node --role $1 --domain $domain " | head -1 || true)"
+  pid="$(pid_of "$1")"
   [ -n "$pid" ] && awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2>/dev/null || echo 0
 }
+mkdir -p "$out/smaps"
+smaps_of() {  # smaps_of ROLE NAME: a copy of the process's smaps as DIR/smaps/ROLE-NAME
+  local pid
+  pid="$(pid_of "$1")"
+  [ -n "$pid" ] && cp "/proc/$pid/smaps" "$out/smaps/$1-$2.tmp" 2>/dev/null && mv "$out/smaps/$1-$2.tmp" "$out/smaps/$1-$2" || true
+}
+have_from=0
 echo "soak: $minutes simulated minutes, $dds, domain $domain; samples every $every s (t = simulated s, RSS MiB)"
 printf '%8s' "t_s"; printf ' %11s' "${roles[@]}"; echo
 : >"$out/samples"
@@ -69,6 +80,14 @@ while kill -0 "$run" 2>/dev/null; do
   line="$t"
   for r in "${roles[@]}"; do line+=" $(rss_of "$r")"; done
   echo "$line" >>"$out/samples"
+  # smaps at the start of the measured span, and at every later sample while the plant lives
+  # (the last one is the end of the run, before the logger writes its outputs).
+  if awk -v t="$t" -v f="$((from * 60))" 'BEGIN { exit !(t >= f) }' && [ "$(rss_of plant)" != 0 ]; then
+    for r in "${roles[@]}"; do
+      if [ "$have_from" = 0 ]; then smaps_of "$r" from; else smaps_of "$r" end; fi
+    done
+    have_from=1
+  fi
   awk '{ printf "%8.0f", $1; for (i = 2; i <= NF; i++) printf " %11.1f", $i / 1024; print "" }' <<<"$line"
 done
 set +e; wait "$run"; code=$?; set -e
@@ -92,4 +111,20 @@ awk -v from="$((from * 60))" -v limit="$limit" -v names="${roles[*]}" '
     }
     if (bad) { printf "soak: growth of %s %% or more\n", limit; exit 1 }
     printf "soak: every process within %s %%\n", limit
-  }' "$out/samples"
+  }' "$out/samples" || status=$?
+# What grew: resident kB per mapping (by name; anonymous ones by size class) from M0 to the end.
+for r in "${roles[@]}"; do
+  [ -s "$out/smaps/$r-from" ] && [ -s "$out/smaps/$r-end" ] || continue
+  awk -v role="$r" '
+    FNR == 1 { f++ }
+    /^[0-9a-f]+-[0-9a-f]+ / { file = NF >= 6 ? $6 : ""; next }
+    /^Size:/ {
+      name = file != "" ? file : $2 >= 65536 ? "[anon >= 64 MiB: malloc arenas]" : $2 >= 1024 ? "[anon 1-64 MiB]" : "[anon < 1 MiB]"
+      next
+    }
+    /^Rss:/ { rss[f, name] += $2; names[name] = 1 }
+    END {
+      for (n in names) { d = rss[2, n] - rss[1, n]; if (d != 0) printf "%+9d kB  %-40s (%d -> %d kB)\n", d, n, rss[1, n], rss[2, n] }
+    }' "$out/smaps/$r-from" "$out/smaps/$r-end" | sort -rn -k1 | head -5 | sed "s/^/soak: $r: /"
+done
+exit "${status:-0}"

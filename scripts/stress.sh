@@ -10,13 +10,16 @@
 #   --tests REGEX    ctest -R instead of labels (e.g. one flaky test)
 #   --jobs N         ctest -j (default 2, as scripts/test.sh)
 #   --build-dir DIR  default: build (BUILD_DIR)
-# Prints per round how many ran and which failed (their output is in DIR/stress/round-K.log),
-# then the total. Exit 0 only with no failure. The hogs stop with the script, also on Ctrl-C.
+#   --log-dir DIR    where the round logs go (default: BUILD/stress)
+# Prints per round how many ran and which failed, each with its signature (the test's first
+# "FAIL:" line; the whole output is in the round's log, DIR/round-K.log), then the total and
+# per failed test how often. Exit 0 only with no failure. The hogs stop with the script, also
+# on Ctrl-C. Environment (e.g. ROVERCOSIM_FASTDDS_SHM=1) reaches the tests.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-rounds=10 hogs=2 jobs=2 labels="distributed|faults|security|netns|controllers" tests=""
+rounds=10 hogs=2 jobs=2 labels="distributed|faults|security|netns|controllers" tests="" log_dir=""
 build_dir="${BUILD_DIR:-$root/build}"
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) rounds="${2:?}"; shift 2 ;;
@@ -25,6 +28,7 @@ while [ $# -gt 0 ]; do
     --tests) tests="${2:?}"; shift 2 ;;
     --jobs) jobs="${2:?}"; shift 2 ;;
     --build-dir) build_dir="${2:?}"; shift 2 ;;
+    --log-dir) log_dir="${2:?}"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "stress: unknown option $1" >&2; usage ;;
   esac
@@ -47,8 +51,18 @@ done
 
 select_args=(-L "$labels")
 [ -z "$tests" ] || select_args=(-R "$tests")
-log_dir="$build_dir/stress"
+[ -n "$log_dir" ] || log_dir="$build_dir/stress"
 mkdir -p "$log_dir"
+
+# signature LOG TEST: the first "FAIL:" line (else the last line) of TEST's output in LOG.
+signature() {
+  awk -v t="$2" '
+    /^ *Start +[0-9]+: / { inside = 0; next }
+    /Test +#[0-9]+: / { inside = index($0, " " t " ") > 0 && /\*\*\*|Failed|Timeout|Exception/; next }
+    inside && /FAIL: / && !found { sub(/^.*FAIL: /, ""); print substr($0, 1, 200); found = 1 }
+    inside && NF { last = $0 }
+    END { if (!found && last != "") print substr(last, 1, 200) }' "$1"
+}
 total_failed=0 total_ran=0
 declare -A failed_names
 t0=$SECONDS
@@ -64,7 +78,9 @@ for round in $(seq 1 "$rounds"); do
   total_failed=$((total_failed + ${#fails[@]}))
   for f in "${fails[@]}"; do failed_names[$f]=$((${failed_names[$f]:-0} + 1)); done
   echo "round $round: ${ran:-0} tests, ${#fails[@]} failed${fails:+: ${fails[*]}} ($((SECONDS - start)) s)"
+  for f in "${fails[@]}"; do echo "  ! $f: $(signature "$log" "$f")"; done
 done
 echo "stress: $total_failed failures in $total_ran test runs, $rounds rounds, $(((SECONDS - t0) / 60)) min $(((SECONDS - t0) % 60)) s"
 for f in "${!failed_names[@]}"; do echo "  $f: failed ${failed_names[$f]} of $rounds"; done
+echo "stress: ROVERCOSIM_FASTDDS_SHM=${ROVERCOSIM_FASTDDS_SHM:-unset}"
 [ "$total_failed" = 0 ]
