@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
                 rounds);
     std::map<std::string, std::vector<double>> ready, rejoins;
     int failed = 0;
+    bool keep = false;
     for (int r = 1; r <= rounds; ++r) {
       for (const std::string& v : vendors) {
         for (const bool secure : {false, true}) {
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
                                    " --no-csv --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1");
           const Ready got = readResult(out);
           if (status != 0 || !got.completed) ++failed;
+          if (got.rejoins > 0) keep = true;  // the log says which participants did not pair
           ready[key].push_back(got.ready_s);
           rejoins[key].push_back(got.rejoins);
           std::printf("round %d %-18s ready %6.2f s  rejoins %.0f%s\n", r, key.c_str(), got.ready_s, got.rejoins,
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
       }
     }
     if (failed > 0) std::printf("# %d run(s) did not complete (logs in %s)\n", failed, work.c_str());
+    else if (keep) std::printf("# some nodes joined again: the runs' logs are in %s\n", work.c_str());
     else fs::remove_all(work);
     return failed > 0 ? 1 : 0;
   } catch (const std::exception& e) {

@@ -80,11 +80,16 @@ while kill -0 "$run" 2>/dev/null; do
   line="$t"
   for r in "${roles[@]}"; do line+=" $(rss_of "$r")"; done
   echo "$line" >>"$out/samples"
-  # smaps at the start of the measured span, and at every later sample while the plant lives
-  # (the last one is the end of the run, before the logger writes its outputs).
+  # smaps at the start of the measured span, and at every later sample while the plant lives;
+  # "end" is the one before the last ("last": the run may be ending while it is copied).
   if awk -v t="$t" -v f="$((from * 60))" 'BEGIN { exit !(t >= f) }' && [ "$(rss_of plant)" != 0 ]; then
     for r in "${roles[@]}"; do
-      if [ "$have_from" = 0 ]; then smaps_of "$r" from; else smaps_of "$r" end; fi
+      if [ "$have_from" = 0 ]; then
+        smaps_of "$r" from
+      else
+        [ ! -s "$out/smaps/$r-last" ] || mv "$out/smaps/$r-last" "$out/smaps/$r-end"
+        smaps_of "$r" last
+      fi
     done
     have_from=1
   fi
@@ -112,16 +117,14 @@ awk -v from="$((from * 60))" -v limit="$limit" -v names="${roles[*]}" '
     if (bad) { printf "soak: growth of %s %% or more\n", limit; exit 1 }
     printf "soak: every process within %s %%\n", limit
   }' "$out/samples" || status=$?
-# What grew: resident kB per mapping (by name; anonymous ones by size class) from M0 to the end.
+# What grew: resident kB per mapping (by name; the anonymous ones together) from M0 to the end.
 for r in "${roles[@]}"; do
   [ -s "$out/smaps/$r-from" ] && [ -s "$out/smaps/$r-end" ] || continue
   awk -v role="$r" '
     FNR == 1 { f++ }
-    /^[0-9a-f]+-[0-9a-f]+ / { file = NF >= 6 ? $6 : ""; next }
-    /^Size:/ {
-      name = file != "" ? file : $2 >= 65536 ? "[anon >= 64 MiB: malloc arenas]" : $2 >= 1024 ? "[anon 1-64 MiB]" : "[anon < 1 MiB]"
-      next
-    }
+    # Anonymous mappings merge and split as they grow, so they count as one: malloc arenas and
+    # large blocks, thread stacks.
+    /^[0-9a-f]+-[0-9a-f]+ / { name = NF >= 6 ? $6 : "[anonymous: arenas, large blocks, stacks]"; next }
     /^Rss:/ { rss[f, name] += $2; names[name] = 1 }
     END {
       for (n in names) { d = rss[2, n] - rss[1, n]; if (d != 0) printf "%+9d kB  %-40s (%d -> %d kB)\n", d, n, rss[1, n], rss[2, n] }

@@ -69,6 +69,7 @@ fstep="$(json_get "$out/summary.json" failed_step)"
 lo=$((at_step - 400)); hi=$((at_step + $([ "$role" = coordinator ] && echo 400 || echo 0)))
 [ "$fstep" -ge "$lo" ] && [ "$fstep" -le "$hi" ] || fail "failed_step $fstep not near the fault step $at_step ([$lo, $hi])"
 echo "failed_step $fstep (fault at $at_step); reason: $(json_get "$out/summary.json" reason)"
+[ ! -s "$out/result.json" ] || echo "shared silence: $(json_get "$out/result.json" shared_silence_max_s) s at most (two or more roles silent at once)"
 
 # The recording reads back; only a dead logger may leave it cut (up to its last chunk).
 mcap="$out/telemetry.mcap"

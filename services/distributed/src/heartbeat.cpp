@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+#include <string>
+
 #include "rovercosim/messages/topics.hpp"
 #include "rovercosim/transport/factory.hpp"
 
@@ -16,6 +19,10 @@ transport::DdsOptions taggedOptions(Role role) {
 std::unique_ptr<transport::Transport> ownStatusTransport(const std::string& vendor, int domain_id, Role role) {
   transport::DdsOptions o = taggedOptions(role);
   if (vendor != "fastdds" || !o.fastdds_shared_memory) return nullptr;
+  // Diagnosis only: heartbeats on the data participant as before issue 28, to reproduce the
+  // shared stall of shared memory (docs/NOTES.md).
+  const char* shared = std::getenv("ROVERCOSIM_HEARTBEAT_PARTICIPANT");
+  if (shared != nullptr && std::string(shared) == "shared") return nullptr;
   o.fastdds_shared_memory = false;
   return transport::makeTransport(vendor, domain_id, o);
 }
