@@ -260,16 +260,19 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--count") o.count = std::stoi(argv[i + 1]);
-    else if (flag == "--warmup") o.warmup = std::stoi(argv[i + 1]);
-    else if (flag == "--rounds") o.rounds = std::stoi(argv[i + 1]);
-    else if (flag == "--only") o.only = argv[i + 1];
-    else if (flag == "--baselines") o.baselines = std::stoi(argv[i + 1]) != 0;
-    else if (flag == "--ddsperf-seconds") o.ddsperf_seconds = std::stoi(argv[i + 1]);
-    else throw std::invalid_argument("unknown option " + flag);
-  }
+  rovercosim::bench::parseFlags(argc, argv,
+                    "bench_dds_roundtrip [--count N] [--warmup N] [--rounds R] [--only CASE] [--baselines 0|1] "
+                    "[--ddsperf-seconds S]",
+                    [&](const std::string& flag, const std::string& value) {
+                      if (flag == "--count") o.count = std::stoi(value);
+                      else if (flag == "--warmup") o.warmup = std::stoi(value);
+                      else if (flag == "--rounds") o.rounds = std::stoi(value);
+                      else if (flag == "--only") o.only = value;
+                      else if (flag == "--baselines") o.baselines = std::stoi(value) != 0;
+                      else if (flag == "--ddsperf-seconds") o.ddsperf_seconds = std::stoi(value);
+                      else return false;
+                      return true;
+                    });
   if (o.count < 1 || o.warmup < 0 || o.rounds < 1 || o.ddsperf_seconds < 2) {
     throw std::invalid_argument("--count and --rounds must be >= 1, --warmup >= 0 and --ddsperf-seconds >= 2");
   }

@@ -38,13 +38,14 @@ int main(int argc, char** argv) {
     std::string scenario = std::string(ROVERCOSIM_SCENARIOS) + "/slope-climb-case2.json";
     double duration_s = 10.0;
     int roundtrips = 5000;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string flag = argv[i];
-      if (flag == "--scenario") scenario = argv[i + 1];
-      else if (flag == "--duration") duration_s = std::stod(argv[i + 1]);
-      else if (flag == "--roundtrips") roundtrips = std::stoi(argv[i + 1]);
-      else throw std::invalid_argument("unknown option " + flag);
-    }
+    rovercosim::bench::parseFlags(argc, argv, "bench_distributed [--scenario FILE] [--duration S] [--roundtrips N]",
+                      [&](const std::string& flag, const std::string& value) {
+                        if (flag == "--scenario") scenario = value;
+                        else if (flag == "--duration") duration_s = std::stod(value);
+                        else if (flag == "--roundtrips") roundtrips = std::stoi(value);
+                        else return false;
+                        return true;
+                      });
     const auto work = std::filesystem::temp_directory_path() / ("rovercosim-bench-dist-" + std::to_string(::getpid()));
     std::filesystem::create_directories(work);
     // The scenario with the benchmark's duration (steady window inside it).

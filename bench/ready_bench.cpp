@@ -59,12 +59,13 @@ int main(int argc, char** argv) {
   try {
     int rounds = 5;
     std::vector<std::string> vendors = {"fastdds", "cyclonedds"};
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string flag = argv[i];
-      if (flag == "--rounds") rounds = std::stoi(argv[i + 1]);
-      else if (flag == "--dds") vendors = split(argv[i + 1]);
-      else throw std::invalid_argument("unknown option " + flag + " (--rounds N, --dds V,...)");
-    }
+    rovercosim::bench::parseFlags(argc, argv, "bench_ready [--rounds N] [--dds fastdds,cyclonedds]",
+                      [&](const std::string& flag, const std::string& value) {
+                        if (flag == "--rounds") rounds = std::stoi(value);
+                        else if (flag == "--dds") vendors = split(value);
+                        else return false;
+                        return true;
+                      });
     if (rounds < 1) throw std::invalid_argument("--rounds must be at least 1");
     const fs::path work = fs::temp_directory_path() / ("rovercosim-bench-ready-" + std::to_string(::getpid()));
     fs::create_directories(work);

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "rovercosim/transport/domain_id.hpp"
 #include "rovercosim/transport/factory.hpp"
 
@@ -121,13 +122,14 @@ int main(int argc, char** argv) {
     int cycles = 40;
     double hold_s = 0.3;
     int domain = -1;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string flag = argv[i];
-      if (flag == "--cycles") cycles = std::stoi(argv[i + 1]);
-      else if (flag == "--hold") hold_s = std::stod(argv[i + 1]);
-      else if (flag == "--domain") domain = std::stoi(argv[i + 1]);
-      else throw std::invalid_argument("unknown option " + flag + " (--cycles N, --hold S, --domain D)");
-    }
+    rovercosim::bench::parseFlags(argc, argv, "bench_stopped_peer [--cycles N] [--hold S] [--domain D]",
+                      [&](const std::string& flag, const std::string& value) {
+                        if (flag == "--cycles") cycles = std::stoi(value);
+                        else if (flag == "--hold") hold_s = std::stod(value);
+                        else if (flag == "--domain") domain = std::stoi(value);
+                        else return false;
+                        return true;
+                      });
     if (cycles < 1 || !(hold_s > 0.0 && hold_s <= 5.0)) throw std::invalid_argument("--cycles >= 1, --hold in (0, 5] s");
     std::optional<rt::DomainLock> lock;
     if (domain < 0) {

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
+
 namespace {
 
 /// Wall time of one sweep with `jobs` workers (s); throws if it fails.
@@ -37,18 +39,14 @@ int main(int argc, char** argv) {
   try {
     int runs = 8, rounds = 2;
     double duration_s = 4.0;
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "--help" || flag == "-h") {
-        std::printf("usage: bench_sweep [--runs N] [--rounds R] [--duration S]\n");
-        return 0;
-      }
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      if (flag == "--runs") runs = std::stoi(argv[++i]);
-      else if (flag == "--rounds") rounds = std::stoi(argv[++i]);
-      else if (flag == "--duration") duration_s = std::stod(argv[++i]);
-      else throw std::invalid_argument("unknown option " + flag + " (see --help)");
-    }
+    rovercosim::bench::parseFlags(argc, argv, "bench_sweep [--runs N] [--rounds R] [--duration S]",
+                      [&](const std::string& flag, const std::string& value) {
+                        if (flag == "--runs") runs = std::stoi(value);
+                        else if (flag == "--rounds") rounds = std::stoi(value);
+                        else if (flag == "--duration") duration_s = std::stod(value);
+                        else return false;
+                        return true;
+                      });
     if (runs < 2 || rounds < 1 || !(duration_s > 1.0)) {
       throw std::invalid_argument("--runs must be >= 2, --rounds >= 1, --duration > 1 s");
     }
