@@ -39,11 +39,13 @@ set +e
   --build-dir "$build_dir" --log-dir "$log_dir" | tee "$log_dir.txt"
 code=${PIPESTATUS[0]}
 set -e
+# Rounds that ran to their end (stress.sh stops early when the build changed underneath it).
+done_rounds="$(grep -c -E '^round [0-9]+: [0-9]+ tests' "$log_dir.txt" || true)"
 echo
 printf '%-34s %8s %s\n' case passed "wrong node named"
 for n in "${names[@]}"; do
   failed="$(grep -c "^  ! $n: " "$log_dir.txt" || true)"
   wrong="$(grep "^  ! $n: " "$log_dir.txt" | grep -c -E 'failed_node = [a-z]+, expected|failed_node [a-z]+, expected' || true)"
-  printf '%-34s %5s/%-3s %s\n' "$n" "$((runs - failed))" "$runs" "$wrong"
+  printf '%-34s %5s/%-3s %s\n' "$n" "$((done_rounds - failed))" "$done_rounds" "$wrong"
 done
 exit "$code"

@@ -13,13 +13,15 @@
 #   --log-dir DIR    where the round logs go (default: BUILD/stress)
 # Prints per round how many ran and which failed, each with its signature (the test's first
 # "FAIL:" line; the whole output is in the round's log, DIR/round-K.log), then the total and
-# per failed test how often. Exit 0 only with no failure. The hogs stop with the script, also
-# on Ctrl-C. Environment (e.g. ROVERCOSIM_FASTDDS_SHM=1) reaches the tests.
+# per failed test how often. Exit 0 only with no failure. A program or library of the build that
+# changes during a round (a rebuild underneath the tests) voids that round: the script names the
+# file and stops with exit 3. The hogs stop with the script, also on Ctrl-C. Environment (e.g.
+# ROVERCOSIM_FASTDDS_SHM=1) reaches the tests.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rounds=10 hogs=2 jobs=2 labels="distributed|faults|security|netns|controllers" tests="" log_dir=""
 build_dir="${BUILD_DIR:-$root/build}"
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) rounds="${2:?}"; shift 2 ;;
@@ -63,6 +65,13 @@ signature() {
     inside && NF { last = $0 }
     END { if (!found && last != "") print substr(last, 1, 200) }' "$1"
 }
+# rebuilt_since STAMP: the first program or library of the build newer than STAMP (test work
+# folders and logs left out).
+rebuilt_since() {
+  find "$build_dir" \( -name work -o -name CMakeFiles -o -name Testing -o -name stress -o -name fault-cases \) -prune \
+    -o -type f \( -perm -u+x -o -name '*.so*' \) -newer "$1" -print -quit
+}
+stamp="$log_dir/.round-start"
 total_failed=0 total_ran=0
 declare -A failed_names
 t0=$SECONDS
@@ -70,8 +79,15 @@ echo "stress: $rounds rounds of ctest ${select_args[*]} -j$jobs beside $hogs CPU
 for round in $(seq 1 "$rounds"); do
   log="$log_dir/round-$round.log"
   start=$SECONDS
+  touch "$stamp"
   # The container image build is not what this checks (and runs alone): keep its fixture out.
   (cd "$build_dir" && ctest "${select_args[@]}" -j"$jobs" -FS rovercosim_image --output-on-failure) >"$log" 2>&1 || true
+  changed="$(rebuilt_since "$stamp")"
+  if [ -n "$changed" ]; then
+    echo "round $round: void, ${changed#"$build_dir"/} changed during it (a rebuild underneath the tests?)"
+    echo "stress: stopped after $((round - 1)) complete rounds, $total_failed failures in $total_ran test runs before it"
+    exit 3
+  fi
   ran="$(sed -nE 's/.*tests passed, ([0-9]+) tests failed out of ([0-9]+)/\2/p' "$log" | tail -1)"
   mapfile -t fails < <(sed -nE 's/^[[:space:]]*[0-9]+ - ([^ ]+) \((Failed|Timeout|Exception|SEGFAULT|Child aborted|Not Run)\).*/\1/p' "$log")
   total_ran=$((total_ran + ${ran:-0}))
