@@ -31,13 +31,17 @@ endforeach()
 # Outside readers (issue 18): a reader of every topic, a slow one, a stopped one beside a
 # real-time run. They share the equal tests' domain ids, one test at a time on each (lock).
 # Mixed: the readers alternate vendors (a Fast DDS reader of every topic, a slow Cyclone DDS
-# one, a stopped Fast DDS one).
+# one, a stopped Fast DDS one). They compare wall times of runs made one after the other, so
+# nothing else of the suite runs beside them (RUN_SERIAL): with another test's five processes
+# starting or ending between two runs, the runs without a reader differed by 10 % by themselves
+# under two CPU hogs (stress round, 2026-12-24: 4.13 and 4.55 s, a reader's run 1.205 x).
 set(_domain 41)
 foreach(dds fastdds cyclonedds mixed)
   rovercosim_distributed_test(outside_readers.${dds} ${_d}/outside_readers_test.sh ${_exe} ${_scen}
     ${_work}/outside-${dds} $<TARGET_FILE:security_intruder> ${dds} ${_domain})
   set_tests_properties(distributed.equal.${dds} distributed.outside_readers.${dds}
     PROPERTIES RESOURCE_LOCK rovercosim_dds_domain_${_domain})
+  set_tests_properties(distributed.outside_readers.${dds} PROPERTIES RUN_SERIAL TRUE)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 set(_kill_vendors fastdds cyclonedds mixed fastdds cyclonedds)

@@ -28,3 +28,8 @@ foreach(mode kill stop exit)
     math(EXPR _i "${_i} + 1")
   endforeach()
 endforeach()
+# A node alive but not stepping (hold): the logger after the plant finished (domain 97).
+add_test(NAME faults.hold.logger
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hold_test.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR}/scenarios
+          ${CMAKE_CURRENT_BINARY_DIR}/work/hold-logger fastdds 97)
+set_tests_properties(faults.hold.logger PROPERTIES LABELS "faults" TIMEOUT 90)

@@ -20,11 +20,12 @@ TEST(FaultParams, ParsesModeRoleAndStep) {
   EXPECT_EQ(f.step, 731u);
   EXPECT_EQ(parseFault("exit:coordinator:0").mode, FaultMode::kExit);
   EXPECT_EQ(parseFault("kill:plant:12").role, Role::kPlant);
+  EXPECT_EQ(parseFault("hold:logger:5").mode, FaultMode::kHold);
 }
 
 TEST(FaultParams, RejectsMalformedValuesNamingTheVariable) {
   for (const char* bad : {"", "exit", "exit:plant", "boom:plant:3", "exit:rover:3", "exit:plant:-1", "exit:plant:3x",
-                          "exit:plant:"}) {
+                          "exit:plant:", "hold:coordinator:3"}) {
     try {
       parseFault(bad);
       ADD_FAILURE() << "accepted \"" << bad << "\"";
@@ -42,6 +43,18 @@ TEST(FaultParams, EnvironmentArmsOnlyTheNamedRole) {
   EXPECT_FALSE(faultFromEnvironment(Role::kTerrain).has_value());
   ::unsetenv("ROVERCOSIM_FAULT");
   EXPECT_FALSE(faultFromEnvironment(Role::kTerrain).has_value());
+}
+
+TEST(FaultParams, AHoldIsAnnouncedOnceAndKeepsHolding) {
+  std::optional<FaultParams> f = parseFault("hold:terrain:10");
+  maybeInjectFault(f, 9);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->holding);
+  maybeInjectFault(f, 10);  // returns: the caller stops stepping
+  ASSERT_TRUE(f.has_value());
+  EXPECT_TRUE(f->holding);
+  maybeInjectFault(f, 11);
+  EXPECT_TRUE(f->holding);
 }
 
 TEST(FaultParams, NotDueBeforeItsStep) {

@@ -227,7 +227,7 @@ class Coordinator {
       c.command = RunCommand::kStart;
       control_writer_->write(c);
       started_ = true;
-      started_at_ = plant_moved_ = Clock::now();
+      started_at_ = plant_moved_ = logger_moved_ = Clock::now();
       out_.ready_s = secondsSince(begin_);
       hb_.setState(NodeState::kRunning, {});
     } else if (secondsSince(begin_) > o_.ready_timeout_s) {
@@ -243,7 +243,8 @@ class Coordinator {
     }
   }
 
-  /// While running: a stalled plant aborts, the plant and logger both done complete the run.
+  /// While running: a stalled plant aborts, and so does a stalled logger once the plant is done;
+  /// the plant and logger both done complete the run.
   void watchProgress() {
     detail::maybeInjectFault(fault_, plant().step);  // tests only (ROVERCOSIM_FAULT)
     if (plant().step != last_plant_step_) {
@@ -252,8 +253,24 @@ class Coordinator {
     } else if (plant().state != NodeState::kDone && secondsSince(plant_moved_) > o_.stall_timeout_s) {
       abort(Role::kPlant, "run stalled at step " + std::to_string(plant().step) + " for " + fmt(o_.stall_timeout_s) + " s",
             plant().step);
+      return;
     }
-    if (plant().state == NodeState::kDone && out_.wall_time_s == 0.0) out_.wall_time_s = secondsSince(started_at_);
+    if (plant().state == NodeState::kDone && out_.wall_time_s == 0.0) {
+      out_.wall_time_s = secondsSince(started_at_);
+      plant_done_at_ = Clock::now();
+    }
+    // The plant done, the logger still recording: its step must move as well (a sample it waits
+    // for that never comes would otherwise keep the run alive for ever; it says which).
+    if (logger().step != last_logger_step_) {
+      last_logger_step_ = logger().step;
+      logger_moved_ = Clock::now();
+    } else if (plant().state == NodeState::kDone && logger().state != NodeState::kDone &&
+               secondsSince(std::max(logger_moved_, plant_done_at_)) > o_.stall_timeout_s) {
+      abort(Role::kLogger, "logger stalled at step " + std::to_string(logger().step) + " for " +
+                               fmt(o_.stall_timeout_s) + " s after the plant finished",
+            logger().step);
+      return;
+    }
     if (plant().state == NodeState::kDone && logger().state == NodeState::kDone && logger().step >= setup_.total_steps) {
       out_.completed = true;
       ended_ = true;
@@ -340,9 +357,10 @@ class Coordinator {
   std::uint64_t failed_step_ = 0;  ///< step of the failure: the failed role's last reported step
   bool started_ = false, ended_ = false;
   const Clock::time_point begin_ = Clock::now();
-  Clock::time_point started_at_{}, plant_moved_ = Clock::now();
+  Clock::time_point started_at_{}, plant_moved_ = Clock::now(), logger_moved_ = Clock::now();
+  Clock::time_point plant_done_at_{};
   Clock::time_point next_waiting_note_ = Clock::now() + 5s;  ///< "waiting for ..." while not all ready
-  std::uint64_t last_plant_step_ = 0;
+  std::uint64_t last_plant_step_ = 0, last_logger_step_ = 0;
 };
 
 }  // namespace

@@ -15,8 +15,9 @@ namespace {
 
 [[noreturn]] void badFault(const std::string& text, const std::string& why) {
   throw std::invalid_argument("ROVERCOSIM_FAULT = \"" + text + "\": " + why +
-                              "; allowed: MODE:ROLE:STEP with MODE exit|kill|stop, ROLE "
-                              "coordinator|plant|terrain|controller|logger, STEP an integer >= 0");
+                              "; allowed: MODE:ROLE:STEP with MODE exit|kill|stop|hold, ROLE "
+                              "coordinator|plant|terrain|controller|logger (hold: not the coordinator), "
+                              "STEP an integer >= 0");
 }
 
 const char* modeName(FaultMode mode) {
@@ -24,6 +25,7 @@ const char* modeName(FaultMode mode) {
     case FaultMode::kExit: return "exit";
     case FaultMode::kKill: return "kill";
     case FaultMode::kStop: return "stop";
+    case FaultMode::kHold: return "hold";
   }
   return "?";
 }
@@ -39,12 +41,14 @@ FaultParams parseFault(const std::string& text) {
   if (mode == "exit") f.mode = FaultMode::kExit;
   else if (mode == "kill") f.mode = FaultMode::kKill;
   else if (mode == "stop") f.mode = FaultMode::kStop;
+  else if (mode == "hold") f.mode = FaultMode::kHold;
   else badFault(text, "unknown MODE \"" + mode + "\"");
   try {
     f.role = messages::roleFromName(role, "ROVERCOSIM_FAULT role");
   } catch (const std::invalid_argument&) {
     badFault(text, "unknown ROLE \"" + role + "\"");
   }
+  if (f.mode == FaultMode::kHold && f.role == Role::kCoordinator) badFault(text, "hold is for the nodes");
   if (step.empty() || step.find_first_not_of("0123456789") != std::string::npos || step.size() > 18) {
     badFault(text, "STEP \"" + step + "\" is not an integer in [0, 1e18)");
   }
@@ -61,7 +65,7 @@ std::optional<FaultParams> faultFromEnvironment(Role role) {
 }
 
 void maybeInjectFault(std::optional<FaultParams>& fault, std::uint64_t step) {
-  if (!fault || step < fault->step) return;
+  if (!fault || fault->holding || step < fault->step) return;
   const double now_s =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::fprintf(stderr, "ROVERCOSIM_FAULT: %s %s at step %llu (unix time %.3f)\n", messages::roleName(fault->role).c_str(),
@@ -71,6 +75,7 @@ void maybeInjectFault(std::optional<FaultParams>& fault, std::uint64_t step) {
     case FaultMode::kExit: std::_Exit(3);  // no goodbye, no destructors: like a crash with a code
     case FaultMode::kKill: ::kill(::getpid(), SIGKILL); break;
     case FaultMode::kStop: ::kill(::getpid(), SIGSTOP); break;
+    case FaultMode::kHold: fault->holding = true; return;
   }
   fault.reset();
 }

@@ -207,15 +207,17 @@ struct Process {
   }
 };
 
-/// Why a node leaves, for people.
-std::string endText(End end, const ControlWatch& control, std::uint64_t step) {
+/// Why a node leaves, for people; `waiting`: what its next step waited for ("" when nothing).
+std::string endText(End end, const ControlWatch& control, std::uint64_t step, const std::string& waiting) {
   const std::string at = " at step " + std::to_string(step);
+  const std::string then = waiting.empty() ? "" : " (waiting for " + waiting + ")";
   switch (end) {
     case End::kStop: return "run completed" + at + "; leaving";
-    case End::kAbort: return "run aborted by the coordinator" + at + (control.reason().empty() ? "" : ": " + control.reason());
-    case End::kCoordinatorLost: return "coordinator lost (silent)" + at + "; stopping";
-    case End::kSignal: return "interrupted by " + signalText(stopSignal()) + at + "; leaving";
-    default: return "stopped" + at;
+    case End::kAbort:
+      return "run aborted by the coordinator" + at + then + (control.reason().empty() ? "" : ": " + control.reason());
+    case End::kCoordinatorLost: return "coordinator lost (silent)" + at + then + "; stopping";
+    case End::kSignal: return "interrupted by " + signalText(stopSignal()) + at + then + "; leaving";
+    default: return "stopped" + at + then;
   }
 }
 
@@ -319,6 +321,15 @@ End waitForStart(Process& p, StepNode& node, std::uint64_t run_id, bool may_rejo
   return end;
 }
 
+/// What the node's next step waited for, for people: the plant, past its window, waits for the
+/// logger's progress; any node may wait for a sample (StepNode::waitingFor).
+std::string waitingFor(const Process& p, const StepNode& node) {
+  if (node.role() == Role::kPlant && node.step() > p.control.loggerStep() + messages::kLoggerWindowSteps) {
+    return "the logger, at step " + std::to_string(p.control.loggerStep());
+  }
+  return node.waitingFor();
+}
+
 /// Steps the node until the run ends (the logger: until it recorded every step).
 End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fault) {
   End end = End::kNone;
@@ -332,6 +343,8 @@ End stepLoop(Process& p, StepNode& node, std::optional<detail::FaultParams>& fau
     if (!finished) {
       if (windowed && node.step() > p.control.loggerStep() + messages::kLoggerWindowSteps) {
         p.control.waitForStatus(10ms);
+      } else if (fault && fault->holding) {
+        p.control.wait(20ms);  // tests only: alive and heartbeating, not stepping
       } else if (!node.poll()) {
         node.waitForInput(20ms);
       }
@@ -435,7 +448,8 @@ End finishLogger(Process& p, StepNode& logger, const logger::SummaryAccumulator&
   if (end == End::kNone) end = p.control.waitFor(2s);
   if (end != End::kStop || !p.options.quiet) {
     say(Role::kLogger, std::string(outcome.completed ? "wrote " : "run not completed; wrote ") + p.options.out_dir +
-                           "/" + runtime::kSummaryFileName + "; " + endText(end, p.control, logger.step()));
+                           "/" + runtime::kSummaryFileName + "; " +
+                           endText(end, p.control, logger.step(), waitingFor(p, logger)));
   }
   return end;
 }
@@ -450,7 +464,7 @@ int finishNode(Process& p, StepNode& node, End end) {
   }
   p.coordinator_lost = end == End::kCoordinatorLost;
   p.heartbeat.setState(end == End::kStop ? NodeState::kDone : NodeState::kFailed, p.report(node));
-  if (end != End::kStop || !p.options.quiet) say(node.role(), endText(end, p.control, node.step()));
+  if (end != End::kStop || !p.options.quiet) say(node.role(), endText(end, p.control, node.step(), waitingFor(p, node)));
   return end == End::kStop ? 0 : 1;
 }
 

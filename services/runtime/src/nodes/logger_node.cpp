@@ -65,6 +65,18 @@ class LoggerNode final : public StepNode {
                          missingWriters(*commands_.reader, {Role::kController}, setup_)});
   }
 
+  std::string waitingFor() const override {
+    if (finished()) return "";
+    // Samples arrive in step order: a topic whose next expected step is not past r_ has not
+    // delivered step r_ yet.
+    return joinNonEmpty({kin_.next > r_ ? "" : waitingText<WheelKinematics>(r_, Role::kPlant),
+                         contacts_.next > r_ ? "" : waitingText<WheelContacts>(r_, Role::kTerrain),
+                         sensors_.next > r_ ? "" : waitingText<SensorReadings>(r_, Role::kPlant),
+                         setup_.external_controller || commands_.next > r_
+                             ? ""
+                             : waitingText<ActuatorCommands>(r_, Role::kController)});
+  }
+
   void close() override {
     if (closed_) return;
     closed_ = true;

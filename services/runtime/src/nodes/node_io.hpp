@@ -32,6 +32,13 @@ bool drain(transport::Reader<T>& reader, std::uint64_t run_id, RejectionLog& log
   return any;
 }
 
+/// "step K of TOPIC (ROLE)": what a node waits for (StepNode::waitingFor).
+template <class T>
+std::string waitingText(std::uint64_t step, Role from) {
+  return "step " + std::to_string(step) + " of " + std::string(messages::TopicTraits<T>::name) + " (" +
+         std::string(messages::roleName(from)) + ")";
+}
+
 /// Why a sample of the wrong step is not used.
 inline std::string staleReason(std::uint64_t got, std::uint64_t want) {
   return "step " + std::to_string(got) + " out of order (expected " + std::to_string(want) + ")";

@@ -98,6 +98,13 @@ class PlantNode final : public StepNode {
                          missingWriters(*commands_reader_, {Role::kController}, setup_)});
   }
 
+  std::string waitingFor() const override {
+    if (phase_ != Phase::kWaiting) return "";
+    if (!contacts_) return waitingText<WheelContacts>(k_, Role::kTerrain);
+    if (!(command_ && command_->step == k_)) return waitingText<ActuatorCommands>(k_, Role::kController);
+    return "";
+  }
+
   bool poll() override {
     switch (phase_) {
       case Phase::kDone:

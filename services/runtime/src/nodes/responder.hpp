@@ -22,6 +22,7 @@ class Responder : public StepNode {
     return joinNonEmpty({missingWriters(*reader_, {Role::kPlant}, setup_),
                          missingReaders(*writer_, {Role::kPlant, Role::kLogger}, setup_)});
   }
+  std::string waitingFor() const override { return finished() ? "" : waitingText<In>(k_, Role::kPlant); }
   void waitForInput(std::chrono::nanoseconds timeout) override { reader_->waitForData(timeout); }
 
   bool poll() override {

@@ -54,8 +54,9 @@ dds::DataRepresentationQosPolicy& representationOf(dds::DataReaderQos& qos) {
 const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 10'000'000};
 /// Delay before a writer repairs on a NACK / a reader answers a heartbeat (default 5 ms each).
 const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
-/// How long after sending a sample to a reader its NACKs for it are ignored (default 0).
-const eprosima::fastrtps::Duration_t kNackSuppression{0, 25'000'000};
+/// How long after sending a sample to a reader its NACKs for it are ignored: Fast DDS's default,
+/// none (25 ms left a lost sample unrepaired for ever now and then: below).
+const eprosima::fastrtps::Duration_t kNackSuppression{0, 0};
 
 // Repair timing. A Fast DDS reader asks for a lost sample only when a heartbeat announces it, and
 // the run is lock-step (the next sample comes only after the answer): with the default 3 s
@@ -71,16 +72,28 @@ const eprosima::fastrtps::Duration_t kNackSuppression{0, 25'000'000};
 // Lock-step repair does not need them: the next sample comes only after the answer, so the
 // periodic heartbeat is what finds a loss anyway.
 //
-// NACK suppression 25 ms: such a reader still asked again at every periodic heartbeat, 256
-// resends per writer every 10 ms, and a 4 s real-time run beside one took 1.15-1.25 x under two
-// CPU hogs (docs/NOTES.md); now it asks at most once per 25 ms + 10 ms (1.00-1.05 x). The
-// price is paid on lossy networks only: a lost sample is repaired after 25-35 ms instead of
-// about 10 ms (800 steps at 5 % loss: 1.6 s -> 2.0 s; at 20 %: 14 s -> 21 s, measured side by
-// side with the vendor's loss injection).
+// No NACK suppression (Fast DDS's default). With 25 ms a reader that cannot store what it gets
+// asked at most once per 35 ms instead of at every heartbeat (a slow outside reader: 1.15-1.25 x
+// -> 1.00-1.04 x under two CPU hogs), but under 5 % DATA + ACKNACK loss and two hogs the logger's
+// reader of the plant's sensor_readings waited for one sample for ever in 2 of 11 runs (0 of 11
+// without; docs/NOTES.md). ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS sets it, for diagnosis only.
+
+/// kNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000; for diagnosis).
+eprosima::fastrtps::Duration_t nackSuppression() {
+  const char* value = std::getenv("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS");
+  if (value == nullptr || *value == '\0') return kNackSuppression;
+  const std::string text(value);
+  const bool digits = text.size() <= 4 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const int ms = digits ? std::stoi(text) : -1;
+  if (ms < 0 || ms > 1000) {
+    throw std::invalid_argument("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS = \"" + text + "\", allowed: integer 0..1000 (ms)");
+  }
+  return eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(ms) * 1'000'000u);
+}
 void applyRepairTimes(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
-  qos.reliable_writer_qos().times.nackSupressionDuration = kNackSuppression;
+  qos.reliable_writer_qos().times.nackSupressionDuration = nackSuppression();
   qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
 }
 void applyRepairTimes(dds::DataReaderQos& qos) { qos.reliable_reader_qos().times.heartbeatResponseDelay = kRepairDelay; }

@@ -17,7 +17,7 @@ struct CoordinatorOptions {
   int domain_id = 0;                ///< DDS domain of the run, [0, 232]
   double ready_timeout_s = 60.0;    ///< all four roles ready and matched within this
   double heartbeat_timeout_s = 1.0; ///< a role silent this long is lost: the run aborts
-  double stall_timeout_s = 20.0;    ///< the plant's step not advancing this long: abort
+  double stall_timeout_s = 20.0;    ///< the plant's step (once the plant is done, the logger's) not advancing this long: abort
   std::string out_dir;              ///< writes out_dir/result.json when not empty
 };
 

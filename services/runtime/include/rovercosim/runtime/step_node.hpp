@@ -79,6 +79,9 @@ class StepNode {
   /// The step endpoints that do not see their peers yet, for people ("" when all do), e.g.
   /// "rovercosim/wheel_contacts: 0 of 1 writers (terrain)".
   virtual std::string unmatched() const = 0;
+  /// What the node's next step still waits for, for people ("" when nothing), e.g. "step 42 of
+  /// rovercosim/wheel_contacts (terrain)": said when a run ends before the node finished.
+  virtual std::string waitingFor() const { return {}; }
   /// Every step endpoint of this node sees its peers; before that, volatile samples may be lost.
   bool matched() const { return unmatched().empty(); }
   /// The run is over: flush and close what the node writes. Idempotent.

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# A node that stays alive and heartbeating but stops stepping (ROVERCOSIM_FAULT=hold:ROLE:STEP,
+# as when it waits for a sample that never comes). The logger holding after the plant finished:
+# the coordinator aborts after its stall timeout (20 s) naming the logger and its step; before,
+# such a run never ended. The logger says what its next step waited for.
+#
+#   hold_test.sh ROVERCOSIM SCENARIOS WORK DDS DOMAIN
+source "$(dirname "$0")/../distributed/lib.sh" "$1" "$2" "$3"
+dds="$4"; domain="$5"
+
+# 2000 steps; the logger holds at 1500, so the plant (at most 1024 steps ahead) finishes.
+slope_scenario "$WORK/hold.json" 2.0
+out="$WORK/run"
+rm -rf "$out" "$out.log"
+set +e
+ROVERCOSIM_FAULT="hold:logger:1500" run_dist "$WORK/hold.json" "$out" "$dds" "$domain" &
+launcher=$!
+set -e
+wait_launcher "$launcher"
+tail -6 "$out.log"
+grep -q '^ROVERCOSIM_FAULT: logger hold at step 1500' "$out.log" || fail "the hold was never injected"
+[ "$CODE" -ne 0 ] || fail "exit code 0 although the logger held"
+[ -s "$out/result.json" ] || fail "no result.json from the coordinator"
+[ "$(json_get "$out/result.json" status)" = aborted ] || fail "result.json status is not aborted"
+[ "$(json_get "$out/result.json" failed_node)" = logger ] ||
+  fail "result.json failed_node = $(json_get "$out/result.json" failed_node), expected logger"
+json_get "$out/result.json" reason | grep -q "logger stalled at step 1500 for 20.00 s after the plant finished" ||
+  fail "reason: $(json_get "$out/result.json" reason)"
+grep -q '^logger: .*aborted by the coordinator at step 1500 (waiting for step 1500 of rovercosim/' "$out.log" ||
+  fail "the logger did not say what it waited for"
+no_orphans "$domain"
+echo "PASS: a logger holding at step 1500 after the plant finished: aborted, named"
