@@ -52,7 +52,7 @@ class Coordinator {
         o_(o),
         fault_(detail::faultFromEnvironment(Role::kCoordinator)),  // tests only
         t_(transport::makeTransport(o.vendor, o.domain_id, detail::taggedOptions(Role::kCoordinator))),
-        own_status_(detail::ownStatusTransport(o.vendor, o.domain_id, Role::kCoordinator)),
+        own_status_(detail::ownStatusTransport(*t_, o.vendor, o.domain_id, Role::kCoordinator)),
         status_reader_(status().reader<NodeStatus>()),  // before anything is published: miss no beat
         config_writer_(t_->writer<messages::RunConfig>()),
         control_writer_(t_->writer<messages::RunControl>()),

@@ -16,9 +16,10 @@ transport::DdsOptions taggedOptions(Role role) {
   return o;
 }
 
-std::unique_ptr<transport::Transport> ownStatusTransport(const std::string& vendor, int domain_id, Role role) {
+std::unique_ptr<transport::Transport> ownStatusTransport(const transport::Transport& data, const std::string& vendor,
+                                                         int domain_id, Role role) {
   transport::DdsOptions o = taggedOptions(role);
-  if (vendor != "fastdds" || !o.fastdds_shared_memory) return nullptr;
+  if (vendor != "fastdds" || !o.fastdds_shared_memory || data.secure()) return nullptr;
   // Diagnosis only: heartbeats on the data participant as before issue 28, to reproduce the
   // shared stall of shared memory (docs/NOTES.md).
   const char* shared = std::getenv("ROVERCOSIM_HEARTBEAT_PARTICIPANT");

@@ -32,8 +32,11 @@ transport::DdsOptions taggedOptions(Role role);
 /// (docs/distributed.md, "Shared memory"), so its heartbeats and the status they carry go
 /// through a second participant on UDP only. Without shared memory no data writer can hold the
 /// participant's one send lock for long (UDP never waits for a peer; keep-last writers never
-/// wait for acknowledgements), and one participant serves both.
-std::unique_ptr<transport::Transport> ownStatusTransport(const std::string& vendor, int domain_id, Role role);
+/// wait for acknowledgements), and one participant serves both. Nor under DDS Security
+/// (`data.secure()`): a second participant per process doubles the participants and about
+/// quadruples the handshakes, and with two CPU hogs no secure run got ready in time.
+std::unique_ptr<transport::Transport> ownStatusTransport(const transport::Transport& data, const std::string& vendor,
+                                                         int domain_id, Role role);
 
 class Heartbeat {
  public:

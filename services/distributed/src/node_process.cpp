@@ -182,7 +182,7 @@ struct Process {
       : options(o),
         rejoins(rejoin_count),
         transport(transport::makeTransport(o.vendor, o.domain_id, detail::taggedOptions(o.role))),
-        own_status(detail::ownStatusTransport(o.vendor, o.domain_id, o.role)),
+        own_status(detail::ownStatusTransport(*transport, o.vendor, o.domain_id, o.role)),
         control(*transport, status(), o.coordinator_timeout_s),
         heartbeat(status(), o.role) {}
 

@@ -24,6 +24,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -78,17 +79,26 @@ const eprosima::fastrtps::Duration_t kNackSuppression{0, 0};
 // reader of the plant's sensor_readings waited for one sample for ever in 2 of 11 runs (0 of 11
 // without; docs/NOTES.md). ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS sets it, for diagnosis only.
 
+/// An environment variable holding an integer in [0, max]: none when unset or empty; anything
+/// else throws std::invalid_argument naming the variable and the range.
+std::optional<int> intFromEnvironment(const char* name, int max, const char* unit) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return std::nullopt;
+  const std::string text(value);
+  const bool digits = text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const int parsed = digits ? std::stoi(text) : -1;
+  if (parsed < 0 || parsed > max) {
+    throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: integer 0.." + std::to_string(max) +
+                                " (" + unit + ")");
+  }
+  return parsed;
+}
+
 /// kNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000; for diagnosis).
 eprosima::fastrtps::Duration_t nackSuppression() {
-  const char* value = std::getenv("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS");
-  if (value == nullptr || *value == '\0') return kNackSuppression;
-  const std::string text(value);
-  const bool digits = text.size() <= 4 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  const int ms = digits ? std::stoi(text) : -1;
-  if (ms < 0 || ms > 1000) {
-    throw std::invalid_argument("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS = \"" + text + "\", allowed: integer 0..1000 (ms)");
-  }
-  return eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(ms) * 1'000'000u);
+  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS", 1000, "ms");
+  if (!ms) return kNackSuppression;
+  return eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(*ms) * 1'000'000u);
 }
 void applyRepairTimes(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
@@ -163,16 +173,9 @@ struct LossInjection {
 
 /// Reads a percentage (0..100) from environment variable `name` into pct; false when unset.
 bool percentFromEnvironment(const char* name, uint8_t& pct) {
-  const char* value = std::getenv(name);
-  if (value == nullptr || *value == '\0') return false;
-  const std::string text(value);
-  const bool digits = text.size() <= 3 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  const int parsed = digits ? std::stoi(text) : -1;
-  if (parsed < 0 || parsed > 100) {
-    throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: integer 0..100 (%)");
-  }
-  pct = static_cast<uint8_t>(parsed);
-  return true;
+  const std::optional<int> parsed = intFromEnvironment(name, 100, "%");
+  if (parsed) pct = static_cast<uint8_t>(*parsed);
+  return parsed.has_value();
 }
 
 /// Loss injection settings from ROVERCOSIM_FASTDDS_TEST_DROP_{DATA,DATAFRAG,HEARTBEAT,ACKNACK,GAP,ALL}_PCT.
@@ -576,6 +579,8 @@ FastDdsTransport::~FastDdsTransport() = default;
 int FastDdsTransport::domainId() const { return impl_->domain_id; }
 
 std::string FastDdsTransport::discoveryReport() const { return impl_->tags.participants(impl_->secure); }
+
+bool FastDdsTransport::secure() const { return impl_->secure; }
 
 double FastDdsTransport::unauthenticatedForS() const {
   return impl_->secure ? impl_->tags.longestUnauthenticatedS() : 0.0;

@@ -19,6 +19,7 @@ class FastDdsTransport final : public Transport {
   int domainId() const override;
   std::string discoveryReport() const override;
   double unauthenticatedForS() const override;
+  bool secure() const override;
 
 #define ROVERCOSIM_FASTDDS_FACTORY(Type)                                                       \
   std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) override; \

@@ -70,6 +70,8 @@ class Transport {
   /// Under DDS Security: the longest a participant this one discovered has been waiting for
   /// authentication, s (0 when none waits, or the backend does not say).
   virtual double unauthenticatedForS() const { return 0.0; }
+  /// Its participant runs DDS Security (where the backend says: Fast DDS; false otherwise).
+  virtual bool secure() const { return false; }
 
 #define ROVERCOSIM_DECLARE_FACTORY(Type)                                                    \
   virtual std::unique_ptr<Writer<messages::Type>> createWriter(const messages::Type*) = 0;  \
