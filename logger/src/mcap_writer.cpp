@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 
@@ -14,6 +16,20 @@
 
 namespace rovercosim::logger {
 namespace {
+
+/// Streams the first `bytes` bytes of `spill` (the chunk index written aside) to `out`, in blocks.
+void readBack(std::FILE* spill, std::uint64_t bytes, const std::function<void(std::span<const std::uint8_t>)>& out) {
+  if (std::fflush(spill) != 0 || std::fseek(spill, 0, SEEK_SET) != 0) {
+    throw std::runtime_error("McapWriter: reading back the chunk index failed");
+  }
+  std::vector<std::uint8_t> block(64 * 1024);
+  for (std::uint64_t left = bytes; left > 0;) {
+    const std::size_t n = std::fread(block.data(), 1, std::min<std::uint64_t>(left, block.size()), spill);
+    if (n == 0) throw std::runtime_error("McapWriter: reading back the chunk index failed");
+    out(std::span<const std::uint8_t>(block.data(), n));
+    left -= n;
+  }
+}
 
 using detail::ByteWriter;
 
@@ -369,18 +385,7 @@ void McapWriter::close() {
     if (params_.compute_crcs) summary_crc = crc32Update(summary_crc, bytes);
   };
   summaryBytes(scratch_);
-  if (index_spill_ != nullptr) {
-    if (std::fflush(index_spill_) != 0 || std::fseek(index_spill_, 0, SEEK_SET) != 0) {
-      throw std::runtime_error("McapWriter: reading back the chunk index failed");
-    }
-    std::vector<std::uint8_t> block(64 * 1024);
-    for (std::uint64_t left = index_spilled_bytes_; left > 0;) {
-      const std::size_t n = std::fread(block.data(), 1, std::min<std::uint64_t>(left, block.size()), index_spill_);
-      if (n == 0) throw std::runtime_error("McapWriter: reading back the chunk index failed");
-      summaryBytes(std::span<const std::uint8_t>(block.data(), n));
-      left -= n;
-    }
-  }
+  if (index_spill_ != nullptr) readBack(index_spill_, index_spilled_bytes_, summaryBytes);
   summaryBytes(chunk_index_records_);
   const std::uint64_t summary_offset_start = offset_;
   scratch_.clear();
