@@ -11,7 +11,13 @@
 // SIGTERM or SIGINT ends it early, with the same summary line.
 //
 // --status-only   taps NodeStatus alone.
-// --take-every S  takes one sample per topic every S seconds (a slow reader; default: all).
+// --take-every S  takes one sample per topic every S seconds (a slow reader; default: all), once
+//                 every step topic has a writer; until then it takes everything. A Cyclone DDS
+//                 0.10 reader whose keep-all history is full holds its process's receive thread
+//                 (deliver_locally_one retries every 1 ms until there is room), so a reader slow
+//                 from its start stops discovering: the writers of participants that came after
+//                 its history filled were never matched (distributed.outside_readers.mixed,
+//                 "slow reader never matched the step writers", a clean-clone CI run).
 // --history N     its step-topic readers keep at most N samples not taken (default: 100,000).
 #include <atomic>
 #include <chrono>
@@ -95,11 +101,13 @@ int main(int argc, char** argv) {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     bool said_matched = false;
     while (Clock::now() < until && !g_stop.load()) {
+      // Slow only once it matched the step writers (see --take-every).
+      const auto pace = said_matched ? take_every : Clock::duration::zero();
       // A slow reader leaves samples unread, so waiting for data would return at once.
-      if (take_every == Clock::duration::zero()) tap_NodeStatus->reader->waitForData(20ms);
+      if (pace == Clock::duration::zero()) tap_NodeStatus->reader->waitForData(20ms);
       else std::this_thread::sleep_for(10ms);
 #define ROVERCOSIM_DRAIN(Type) \
-  if (tap_##Type) tap_##Type->drain(take_every);
+  if (tap_##Type) tap_##Type->drain(pace);
       ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_DRAIN)
 #undef ROVERCOSIM_DRAIN
       // Once, when every step topic has a writer: the tests stop a reader only after that.
