@@ -94,14 +94,23 @@ std::optional<int> intFromEnvironment(const char* name, int max, const char* uni
   return parsed;
 }
 
+/// A duration of whole milliseconds.
+eprosima::fastrtps::Duration_t milliseconds(int ms) {
+  return eprosima::fastrtps::Duration_t(ms / 1000, static_cast<uint32_t>(ms % 1000) * 1'000'000u);
+}
 /// kNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000; for diagnosis).
 eprosima::fastrtps::Duration_t nackSuppression() {
   const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS", 1000, "ms");
-  if (!ms) return kNackSuppression;
-  return eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(*ms) * 1'000'000u);
+  return ms ? milliseconds(*ms) : kNackSuppression;
+}
+/// kHeartbeatPeriod, or ROVERCOSIM_FASTDDS_HEARTBEAT_MS (1..10000; for diagnosis).
+eprosima::fastrtps::Duration_t heartbeatPeriod() {
+  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_HEARTBEAT_MS", 10000, "ms");
+  if (ms == 0) throw std::invalid_argument("ROVERCOSIM_FASTDDS_HEARTBEAT_MS = \"0\", allowed: integer 1..10000 (ms)");
+  return ms ? milliseconds(*ms) : kHeartbeatPeriod;
 }
 void applyRepairTimes(dds::DataWriterQos& qos) {
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  qos.reliable_writer_qos().times.heartbeatPeriod = heartbeatPeriod();
   qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
   qos.reliable_writer_qos().times.nackSupressionDuration = nackSuppression();
   qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
