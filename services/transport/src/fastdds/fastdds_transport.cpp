@@ -25,6 +25,7 @@
 #include <set>
 #include <stdexcept>
 #include <optional>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -55,9 +56,9 @@ dds::DataRepresentationQosPolicy& representationOf(dds::DataReaderQos& qos) {
 const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 10'000'000};
 /// Delay before a writer repairs on a NACK / a reader answers a heartbeat (default 5 ms each).
 const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
-/// How long after sending a sample to a reader its NACKs for it are ignored: Fast DDS's default,
-/// none (25 ms left a lost sample unrepaired for ever now and then: below).
-const eprosima::fastrtps::Duration_t kNackSuppression{0, 0};
+/// How long after sending a sample to a reader its NACKs for it are ignored, on step-data
+/// writers (others: none, Fast DDS's default).
+const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 25'000'000};
 
 // Repair timing. A Fast DDS reader asks for a lost sample only when a heartbeat announces it, and
 // the run is lock-step (the next sample comes only after the answer): with the default 3 s
@@ -73,11 +74,19 @@ const eprosima::fastrtps::Duration_t kNackSuppression{0, 0};
 // Lock-step repair does not need them: the next sample comes only after the answer, so the
 // periodic heartbeat is what finds a loss anyway.
 //
-// No NACK suppression (Fast DDS's default). With 25 ms a reader that cannot store what it gets
-// asked at most once per 35 ms instead of at every heartbeat (a slow outside reader: 1.15-1.25 x
-// -> 1.00-1.04 x under two CPU hogs), but under 5 % DATA + ACKNACK loss and two hogs the logger's
-// reader of the plant's sensor_readings waited for one sample for ever in 2 of 11 runs (0 of 11
-// without; docs/NOTES.md). ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS sets it, for diagnosis only.
+// NACK suppression on the step writers, 25 ms: a reader that cannot store what it gets (an
+// outside reader whose keep-all history is full) asks again for up to 256 samples at every
+// heartbeat; without suppression the writer resent them every 10 ms, and beside two CPU hogs
+// such a reader cost a 4 s real-time run 1.07-1.25 x (the three writers +1.7 s of CPU, the
+// reader 1.3 s). With 25 ms it is asked at most once per 25-35 ms: 1.00-1.07 x. The price is the
+// repair of a real loss, 25-35 ms instead of 1-10 ms: 5 % random DATA + ACKNACK loss beside two
+// hogs, a 1.5 s run 22 s instead of 10 s. (A 100 ms heartbeat instead: 1.000 x, but 66-70 s for
+// that lossy run idle.) Status and configuration readers keep few samples and never refuse one,
+// so their writers repair at once. ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS=0 gives the fast repair
+// back, for a lossy network without such readers.
+//
+// (Fast DDS 2.9 cannot tell a reader that lost a sample from one that refused it, and has no
+// per-reader resend limit; the flow controllers apply to asynchronous writers only.)
 
 /// An environment variable holding an integer in [0, max]: none when unset or empty; anything
 /// else throws std::invalid_argument naming the variable and the range.
@@ -98,10 +107,10 @@ std::optional<int> intFromEnvironment(const char* name, int max, const char* uni
 eprosima::fastrtps::Duration_t milliseconds(int ms) {
   return eprosima::fastrtps::Duration_t(ms / 1000, static_cast<uint32_t>(ms % 1000) * 1'000'000u);
 }
-/// kNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000; for diagnosis).
-eprosima::fastrtps::Duration_t nackSuppression() {
+/// kStepNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000).
+eprosima::fastrtps::Duration_t stepNackSuppression() {
   const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS", 1000, "ms");
-  return ms ? milliseconds(*ms) : kNackSuppression;
+  return ms ? milliseconds(*ms) : kStepNackSuppression;
 }
 /// kHeartbeatPeriod, or ROVERCOSIM_FASTDDS_HEARTBEAT_MS (1..10000; for diagnosis).
 eprosima::fastrtps::Duration_t heartbeatPeriod() {
@@ -112,7 +121,7 @@ eprosima::fastrtps::Duration_t heartbeatPeriod() {
 void applyRepairTimes(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = heartbeatPeriod();
   qos.reliable_writer_qos().times.nackResponseDelay = kRepairDelay;
-  qos.reliable_writer_qos().times.nackSupressionDuration = nackSuppression();
+  qos.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 0);
   qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
 }
 void applyRepairTimes(dds::DataReaderQos& qos) { qos.reliable_reader_qos().times.heartbeatResponseDelay = kRepairDelay; }
@@ -146,6 +155,7 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
         qos.history().depth = messages::kStepHistoryDepth;
         qos.resource_limits().max_samples = messages::kStepHistoryDepth;
         qos.resource_limits().max_samples_per_instance = messages::kStepHistoryDepth;
+        qos.reliable_writer_qos().times.nackSupressionDuration = stepNackSuppression();
       } else {
         qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
         qos.resource_limits().max_samples = kKeepAllMaxSamples;
@@ -168,16 +178,45 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
 
 // --- Opt-in loss injection for tests (Fast DDS test_UDPv4Transport). Every variable unset:
 // no effect at all. Any of them set: the participant's only transport is test_UDPv4Transport,
-// which drops that percentage of the RTPS submessages of each kind it sends (reliable QoS has to
-// repair them; the result must not change).
+// and each RTPS submessage of that kind it sends drops its datagram with that probability
+// (reliable QoS has to repair them; the result must not change).
+//
+// At random, as a network loses packets, not with Fast DDS's own percentages: those drop exactly
+// every (100 / p)-th message of the kind (an accumulator, test_UDPv4Transport::should_be_dropped),
+// and a periodic pattern can lock in phase with the periodic traffic of a run waiting for a
+// repair (heartbeats, status, the resend itself), so the one resend a reader waits for is the
+// dropped message every time and the run never ends. Seen: the logger waiting for one sample for
+// ever in 8 of 8 lossy runs with 100 ms writer heartbeats and in 5 of 21 with 25 ms NACK
+// suppression beside two CPU hogs (5 % DATA + ACKNACK); with random loss at the same rate
+// (nftables, or these filters) 0 of 15 (docs/NOTES.md).
 struct LossInjection {
   bool enabled = false;
-  uint8_t data_pct = 0;       ///< DATA submessages (user and discovery data), %
+  uint8_t data_pct = 0;       ///< DATA submessages (user data; discovery data is never dropped), %
   uint8_t data_frag_pct = 0;  ///< DATA_FRAG submessages, %
   uint8_t heartbeat_pct = 0;  ///< HEARTBEAT submessages, %
   uint8_t acknack_pct = 0;    ///< ACKNACK submessages, %
   uint8_t gap_pct = 0;        ///< GAP submessages, %
   uint8_t all_pct = 0;        ///< any datagram, %
+};
+
+/// Draws "drop this message" with a given probability; one per lossy participant, shared by its
+/// filters (the transport calls them from its sending threads).
+class RandomLoss {
+ public:
+  bool drop(uint8_t pct) {
+    if (pct == 0) return false;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::uniform_int_distribution<int>(0, 99)(engine_) < pct;
+  }
+  /// A test_UDPv4Transport filter dropping pct % of what it sees, at random.
+  static eprosima::fastdds::rtps::test_UDPv4TransportDescriptor::filter filter(std::shared_ptr<RandomLoss> loss,
+                                                                               uint8_t pct) {
+    return [loss = std::move(loss), pct](eprosima::fastrtps::rtps::CDRMessage_t&) { return loss->drop(pct); };
+  }
+
+ private:
+  std::mutex mutex_;
+  std::mt19937_64 engine_{std::random_device{}()};
 };
 
 /// Reads a percentage (0..100) from environment variable `name` into pct; false when unset.
@@ -204,12 +243,14 @@ LossInjection lossInjectionFromEnvironment() {
 /// the loss). Keeps the loopback-only restriction when that mode is on.
 void applyLossInjection(const LossInjection& loss, bool loopback_only, dds::DomainParticipantQos& qos) {
   auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-  lossy->dropDataMessagesPercentage = loss.data_pct;
-  lossy->dropDataFragMessagesPercentage = loss.data_frag_pct;
-  lossy->dropHeartbeatMessagesPercentage = loss.heartbeat_pct;
-  lossy->dropAckNackMessagesPercentage = loss.acknack_pct;
-  lossy->dropGapMessagesPercentage = loss.gap_pct;
-  lossy->percentageOfMessagesToDrop = loss.all_pct;
+  // The descriptor's own percentages stay 0 (periodic, see above); random filters instead.
+  auto random = std::make_shared<RandomLoss>();
+  lossy->drop_data_messages_filter_ = RandomLoss::filter(random, loss.data_pct);
+  lossy->drop_data_frag_messages_filter_ = RandomLoss::filter(random, loss.data_frag_pct);
+  lossy->drop_heartbeat_messages_filter_ = RandomLoss::filter(random, loss.heartbeat_pct);
+  lossy->drop_ack_nack_messages_filter_ = RandomLoss::filter(random, loss.acknack_pct);
+  lossy->drop_gap_messages_filter_ = RandomLoss::filter(random, loss.gap_pct);
+  lossy->messages_filter_ = RandomLoss::filter(random, loss.all_pct);
   if (loopback_only) lossy->interfaceWhiteList.emplace_back("127.0.0.1");
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.clear();
