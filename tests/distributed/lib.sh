@@ -100,6 +100,17 @@ wait_bounded() {
   return "$rc"
 }
 
+# stacks PID...: every thread's stack of each PID still alive (gdb, batch), for the log of a
+# test whose process did not end: the signature of a hang.
+stacks() {
+  local p
+  for p in "$@"; do
+    kill -0 "$p" 2>/dev/null || continue
+    echo "--- stacks of $p: $(tr '\0' ' ' <"/proc/$p/cmdline" 2>/dev/null | head -c 200)"
+    timeout 60 gdb -p "$p" -batch -nx -ex "thread apply all bt 30" 2>/dev/null | grep -E '^(Thread|#)' | head -300 || true
+  done
+}
+
 # never_starts ROLE DOMAIN LAUNCHER_PID WHY: fails if the launcher starts a ROLE node on DOMAIN
 # within 3 s (or before it ends), e.g. a role an external program plays.
 never_starts() {

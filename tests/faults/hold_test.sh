@@ -18,15 +18,20 @@ launcher=$!
 set -e
 wait_launcher "$launcher"
 tail -6 "$out.log"
-grep -q '^ROVERCOSIM_FAULT: logger hold at step 1500' "$out.log" || fail "the hold was never injected"
+# The hold comes at the first step >= 1500 the logger reaches: it records what has arrived in
+# one go, so beside a loaded machine it may pass 1500 within one poll (1499 -> 1516 seen, shared
+# memory on, two CPU hogs).
+held="$(sed -nE 's/^ROVERCOSIM_FAULT: logger hold at step ([0-9]+) .*/\1/p' "$out.log" | head -1)"
+[ -n "$held" ] || fail "the hold was never injected"
+[ "$held" -ge 1500 ] && [ "$held" -lt 2000 ] || fail "the hold came at step $held, expected 1500..1999"
 [ "$CODE" -ne 0 ] || fail "exit code 0 although the logger held"
 [ -s "$out/result.json" ] || fail "no result.json from the coordinator"
 [ "$(json_get "$out/result.json" status)" = aborted ] || fail "result.json status is not aborted"
 [ "$(json_get "$out/result.json" failed_node)" = logger ] ||
   fail "result.json failed_node = $(json_get "$out/result.json" failed_node), expected logger"
-json_get "$out/result.json" reason | grep -q "logger stalled at step 1500 for 20.00 s after the plant finished" ||
+json_get "$out/result.json" reason | grep -q "logger stalled at step $held for 20.00 s after the plant finished" ||
   fail "reason: $(json_get "$out/result.json" reason)"
-grep -q '^logger: .*aborted by the coordinator at step 1500 (waiting for step 1500 of rovercosim/' "$out.log" ||
+grep -q "^logger: .*aborted by the coordinator at step $held (waiting for step $held of rovercosim/" "$out.log" ||
   fail "the logger did not say what it waited for"
 no_orphans "$domain"
-echo "PASS: a logger holding at step 1500 after the plant finished: aborted, named"
+echo "PASS: a logger holding at step $held after the plant finished: aborted, named"

@@ -43,10 +43,20 @@ secure_run() {
   inject "$2" "$3" "$WORK/$1.injector"
   local ipid=$!
   track "$ipid"
-  set +e; wait "$ipid"; local icode=$?; set -e
+  # Bounded: the injector gives up after 60 s without a plant heartbeat and writes for 3 s; the
+  # run lasts 10 s. A process still there after that hangs: its stacks go to the log (a stress
+  # round with shared memory on timed out here once, 300 s, with no word of which one).
+  local icode=0
+  wait_bounded "$ipid" 90 || icode=$?
   cat "$WORK/$1.injector" "$WORK/$1.injector.err"
+  if [ "$icode" -eq 124 ]; then stacks "$ipid"; fail "$1: the injector ($2 credentials, $3) did not end in 90 s"; fi
   [ "$icode" -eq 0 ] || fail "$1: the injector ($2 credentials, $3) failed: it must at least read the heartbeats"
-  wait_launcher "$run"
+  CODE=0
+  wait_bounded "$run" 120 || CODE=$?
+  if [ "$CODE" -eq 124 ] && kill -0 "$run" 2>/dev/null; then
+    stacks $(pgrep -f -- "--domain $domain ")
+    fail "$1: the secure run did not end in 120 s after the injector"
+  fi
   [ "$CODE" -eq 0 ] || { tail -20 "$WORK/$1.log"; fail "$1: secure run exit $CODE"; }
   expect_status "$WORK/$1" completed
 }
