@@ -22,10 +22,10 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <set>
-#include <stdexcept>
 #include <optional>
 #include <random>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -88,16 +88,17 @@ const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 25'000'000};
 // (Fast DDS 2.9 cannot tell a reader that lost a sample from one that refused it, and has no
 // per-reader resend limit; the flow controllers apply to asynchronous writers only.)
 
-/// An environment variable holding an integer in [0, max]: none when unset or empty; anything
+/// An environment variable holding an integer in [min, max]: none when unset or empty; anything
 /// else throws std::invalid_argument naming the variable and the range.
-std::optional<int> intFromEnvironment(const char* name, int max, const char* unit) {
+std::optional<int> intFromEnvironment(const char* name, int min, int max, const char* unit) {
   const char* value = std::getenv(name);
   if (value == nullptr || *value == '\0') return std::nullopt;
   const std::string text(value);
   const bool digits = text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
   const int parsed = digits ? std::stoi(text) : -1;
-  if (parsed < 0 || parsed > max) {
-    throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: integer 0.." + std::to_string(max) +
+  if (parsed < min || parsed > max) {
+    throw std::invalid_argument(std::string(name) + " = \"" + text + "\", allowed: integer " + std::to_string(min) +
+                                ".." + std::to_string(max) +
                                 " (" + unit + ")");
   }
   return parsed;
@@ -109,13 +110,12 @@ eprosima::fastrtps::Duration_t milliseconds(int ms) {
 }
 /// kStepNackSuppression, or ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS (0..1000).
 eprosima::fastrtps::Duration_t stepNackSuppression() {
-  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS", 1000, "ms");
+  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS", 0, 1000, "ms");
   return ms ? milliseconds(*ms) : kStepNackSuppression;
 }
 /// kHeartbeatPeriod, or ROVERCOSIM_FASTDDS_HEARTBEAT_MS (1..10000; for diagnosis).
 eprosima::fastrtps::Duration_t heartbeatPeriod() {
-  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_HEARTBEAT_MS", 10000, "ms");
-  if (ms == 0) throw std::invalid_argument("ROVERCOSIM_FASTDDS_HEARTBEAT_MS = \"0\", allowed: integer 1..10000 (ms)");
+  const std::optional<int> ms = intFromEnvironment("ROVERCOSIM_FASTDDS_HEARTBEAT_MS", 1, 10000, "ms");
   return ms ? milliseconds(*ms) : kHeartbeatPeriod;
 }
 void applyRepairTimes(dds::DataWriterQos& qos) {
@@ -221,7 +221,7 @@ class RandomLoss {
 
 /// Reads a percentage (0..100) from environment variable `name` into pct; false when unset.
 bool percentFromEnvironment(const char* name, uint8_t& pct) {
-  const std::optional<int> parsed = intFromEnvironment(name, 100, "%");
+  const std::optional<int> parsed = intFromEnvironment(name, 0, 100, "%");
   if (parsed) pct = static_cast<uint8_t>(*parsed);
   return parsed.has_value();
 }
