@@ -88,7 +88,8 @@ for kind in "${kinds[@]}"; do
     [ "$rcode" -eq 0 ] || { cat "$WORK/$kind.reader.err"; fail "$kind reader failed (exit $rcode)"; }
     read -r n <<<"$(sed -nE 's/^intruder: samples ([0-9]+) .*/\1/p' "$WORK/$kind.reader")"
     [ "${n:-0}" -gt 0 ] || { cat "$WORK/$kind.reader"; fail "$kind reader received nothing: it tested nothing"; }
-    grep -q '^intruder: matched' "$WORK/$kind.reader" || fail "$kind reader never matched the step writers: it tested nothing"
+    grep -q '^intruder: matched' "$WORK/$kind.reader" ||
+      { cat "$WORK/$kind.reader" "$WORK/$kind.reader.err"; fail "$kind reader never matched the step writers: it tested nothing"; }
   fi
   w="$(wall "$WORK/$kind")"
   base "base-$i"
