@@ -50,6 +50,7 @@ packages=(
   libbenchmark-dev                   # benchmarks
   nodejs                             # MCAP conformance test with the official @mcap/core reader
   nftables                           # packet loss in the namespace test bed
+  gdb                                # every thread's stack of a test that hangs
   clang libclang-rt-14-dev           # libFuzzer targets with sanitizers (tests/fuzz)
 )
 # The container tests (tests/containers): the image and the compose files run with podman,

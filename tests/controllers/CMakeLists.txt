@@ -24,7 +24,7 @@ gtest_discover_tests(controllers_run_tests TEST_PREFIX "controllers." DISCOVERY_
 # project's transport (both vendors on the plant side).
 add_executable(external_controller_dds_tests external_controller_dds_test.cpp)
 target_link_libraries(external_controller_dds_tests PRIVATE
-  rovercosim::transport GTest::gtest_main rovercosim_warnings)
+  rovercosim::transport GTest::gtest_main rovercosim_warnings rovercosim_test_watchdog)
 target_compile_definitions(external_controller_dds_tests PRIVATE
   ROVERCOSIM_EXTERNAL_CONTROLLER_EXE="$<TARGET_FILE:rovercosim_external_controller>")
 add_dependencies(external_controller_dds_tests rovercosim_external_controller)

@@ -2,7 +2,8 @@ add_executable(transport_tests transport_tests.cpp)
 # The converter tests reach into src/ and the generated types; the rest uses the public API.
 target_include_directories(transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src/fastdds ${CMAKE_CURRENT_SOURCE_DIR}/../src/cyclonedds)
 target_link_libraries(transport_tests PRIVATE
-  rovercosim::transport rovercosim::idl_fastdds rovercosim::idl_cyclonedds GTest::gtest_main rovercosim_warnings)
+  rovercosim::transport rovercosim::idl_fastdds rovercosim::idl_cyclonedds GTest::gtest_main rovercosim_warnings
+  rovercosim_test_watchdog)  # a hung test prints its stacks (tests/support)
 # Each test runs in its own process (gtest_discover_tests) on its own DDS domain, over loopback
 # (the tests ask for loopback explicitly).
 set(_transport_test_env "")
