@@ -7,15 +7,18 @@
 //
 //   security_injector --domain N --dds fastdds|cyclonedds [--seconds S]
 //
-// Prints "injector: run R; wrote C commands, K contacts; refused: ..." (a writer the local
-// access control refused to create is named there; the test needs none to reach the plant
-// either way).
+// Prints "injector: run R; wrote C commands, K contacts (matched by the plant's readers ...);
+// refused: ..." (a writer the local access control refused to create is named there; the test
+// needs none to reach the plant either way). It writes once the plant's readers matched its
+// writers, or after 20 s without.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rovercosim/transport/factory.hpp"
 
@@ -88,6 +91,27 @@ int main(int argc, char** argv) {
         }
       }
     }
+    // Its samples reach the plant only once the plant's readers have matched its writers, and
+    // samples written before that are lost (volatile). A plant heartbeat shows the other way
+    // only; under security the plant decodes this participant's endpoints after a key exchange
+    // of its own, which under load came later than the 3 s of writing (the control run of
+    // security.privilege.fastdds, a stress round: 5,500 commands written, none rejected).
+    // So wait for the match, 20 s at most; a refused writer has nothing to wait for.
+    const auto plant_reads = [](const auto& writer) {
+      if (!writer) return true;
+      const std::vector<std::string> tags = writer->matchedReaderTags();
+      return std::find(tags.begin(), tags.end(), "plant") != tags.end();
+    };
+    const auto heard = Clock::now();
+    while (!(plant_reads(commands) && plant_reads(contacts)) && Clock::now() < heard + 20s) {
+      status->waitForData(20ms);
+      NodeStatus s;
+      while (status->take(s)) {
+        if (s.role == Role::kPlant && s.run_id == run_id) plant_step = std::max(plant_step, s.step);
+      }
+    }
+    const bool matched = plant_reads(commands) && plant_reads(contacts);
+    const double match_s = std::chrono::duration<double>(Clock::now() - heard).count();
     ActuatorCommands c;
     c.run_id = run_id;
     c.wheel_speed_rad_s.fill(5.0);
@@ -112,8 +136,11 @@ int main(int argc, char** argv) {
       }
       std::this_thread::sleep_for(20ms);
     }
-    std::printf("injector: run %llu; wrote %zu commands, %zu contacts; refused: %s\n",
-                static_cast<unsigned long long>(run_id), wrote_commands, wrote_contacts,
+    char match_text[96];
+    std::snprintf(match_text, sizeof match_text, matched ? "matched by the plant's readers %.1f s after its heartbeat"
+                                                         : "not matched by the plant's readers in %.0f s", match_s);
+    std::printf("injector: run %llu; wrote %zu commands, %zu contacts (%s); refused: %s\n",
+                static_cast<unsigned long long>(run_id), wrote_commands, wrote_contacts, match_text,
                 refused.empty() ? "none" : refused.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -43,8 +43,8 @@ secure_run() {
   inject "$2" "$3" "$WORK/$1.injector"
   local ipid=$!
   track "$ipid"
-  # Bounded: the injector gives up after 60 s without a plant heartbeat and writes for 3 s; the
-  # run lasts 10 s. A process still there after that hangs: its stacks go to the log (a stress
+  # Bounded: the injector gives up after 60 s without a plant heartbeat, waits at most 20 s for
+  # the plant's readers to match its writers and writes for 3 s; the run lasts 10 s. A process still there after that hangs: its stacks go to the log (a stress
   # round with shared memory on timed out here once, 300 s, with no word of which one).
   local icode=0
   wait_bounded "$ipid" 90 || icode=$?
