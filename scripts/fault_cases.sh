@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every stopped or killed node, again and again beside CPU hogs: does the coordinator name the
-# node that stopped, every time (issue 28)? Not part of the test suite (about 20 s a case and
-# run with two hogs: 30 runs of the 15 cases take about an hour).
+# node that stopped, every time (issue 28)? Not part of the test suite (the 15 cases, two at a
+# time beside two hogs, take about 50 s a round: 30 rounds about 25 minutes).
 #
 #   scripts/fault_cases.sh [--runs N] [--hogs N] [--cases REGEX] [--jobs N] [--build-dir DIR]
 #   --runs N        runs of each case (default 30)
