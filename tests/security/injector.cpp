@@ -102,13 +102,17 @@ int main(int argc, char** argv) {
       const std::vector<std::string> tags = writer->matchedReaderTags();
       return std::find(tags.begin(), tags.end(), "plant") != tags.end();
     };
-    const auto heard = Clock::now();
-    while (!(plant_reads(commands) && plant_reads(contacts)) && Clock::now() < heard + 20s) {
-      status->waitForData(20ms);
+    // The plant's latest step, from the heartbeats that came meanwhile.
+    const auto follow_plant = [&] {
       NodeStatus s;
       while (status->take(s)) {
         if (s.role == Role::kPlant && s.run_id == run_id) plant_step = std::max(plant_step, s.step);
       }
+    };
+    const auto heard = Clock::now();
+    while (!(plant_reads(commands) && plant_reads(contacts)) && Clock::now() < heard + 20s) {
+      status->waitForData(20ms);
+      follow_plant();
     }
     const bool matched = plant_reads(commands) && plant_reads(contacts);
     const double match_s = std::chrono::duration<double>(Clock::now() - heard).count();
@@ -123,10 +127,7 @@ int main(int argc, char** argv) {
     std::size_t wrote_commands = 0, wrote_contacts = 0;
     for (const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
          Clock::now() < until;) {
-      NodeStatus s;
-      while (status->take(s)) {
-        if (s.role == Role::kPlant && s.run_id == run_id) plant_step = std::max(plant_step, s.step);
-      }
+      follow_plant();
       // The plant is about 100 steps (one heartbeat) past what it last said: cover the steps ahead.
       for (std::uint64_t step = plant_step; step < plant_step + 400; step += 4) {
         c.step = k.step = step;

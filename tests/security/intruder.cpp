@@ -88,23 +88,18 @@ struct Participant {
 #undef ROVERCOSIM_DRAIN
   }
 
+  /// Every step topic has a tap and `ok(tap)` holds for it.
+  template <class Pred> bool everyStepTap(Pred ok) const {
+    bool all = true;
+#define ROVERCOSIM_ALL(Type) all = all && tap_##Type && ok(*tap_##Type);
+    ROVERCOSIM_FOR_EACH_STEP_TOPIC(ROVERCOSIM_ALL)
+#undef ROVERCOSIM_ALL
+    return all;
+  }
   /// Every step topic has a writer.
-  bool matchedStepWriters() const {
-    bool all = true;
-#define ROVERCOSIM_MATCHED(Type) all = all && tap_##Type && tap_##Type->max_writers > 0;
-    ROVERCOSIM_FOR_EACH_STEP_TOPIC(ROVERCOSIM_MATCHED)
-#undef ROVERCOSIM_MATCHED
-    return all;
-  }
-
+  bool matchedStepWriters() const { return everyStepTap([](const auto& tap) { return tap.max_writers > 0; }); }
   /// Every step topic gave a sample: its writers send to this participant.
-  bool heardEveryStepTopic() const {
-    bool all = true;
-#define ROVERCOSIM_HEARD(Type) all = all && tap_##Type && tap_##Type->samples > 0;
-    ROVERCOSIM_FOR_EACH_STEP_TOPIC(ROVERCOSIM_HEARD)
-#undef ROVERCOSIM_HEARD
-    return all;
-  }
+  bool heardEveryStepTopic() const { return everyStepTap([](const auto& tap) { return tap.samples > 0; }); }
 
   /// What came through every tap: samples, matched writers, and "Topic=samples/writers" per topic.
   struct Counts {
