@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -13,8 +14,10 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "cyclonedds_convert.hpp"  // private converters (src/)
+#include "datagram_loss.hpp"
 #include "fastdds_convert.hpp"
 #include "rovercosim/transport/cyclonedds_transport.hpp"
 #include "rovercosim/transport/domain_id.hpp"
@@ -351,6 +354,60 @@ TEST(EndpointTags, UserDataRoundTripsAndForeignUserDataIsUntagged) {
   EXPECT_EQ(tagOfUserData(nullptr, 0), "");
   const std::string prefix_only = "rovercosim:role=";
   EXPECT_EQ(tagOfUserData(reinterpret_cast<const unsigned char*>(prefix_only.data()), prefix_only.size()), "");
+}
+
+// An RTPS datagram: the 20-byte header, then each submessage (id, flags, length, body).
+struct Datagram {
+  std::vector<std::uint8_t> bytes = {'R', 'T', 'P', 'S', 2, 3, 1, 15, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  Datagram& add(std::uint8_t id, std::vector<std::uint8_t> body, bool little_endian = true) {
+    const auto n = static_cast<std::uint16_t>(body.size());
+    bytes.insert(bytes.end(), {id, static_cast<std::uint8_t>(little_endian ? 1 : 0)});
+    if (little_endian) bytes.insert(bytes.end(), {static_cast<std::uint8_t>(n & 0xff), static_cast<std::uint8_t>(n >> 8)});
+    else bytes.insert(bytes.end(), {static_cast<std::uint8_t>(n >> 8), static_cast<std::uint8_t>(n & 0xff)});
+    bytes.insert(bytes.end(), body.begin(), body.end());
+    return *this;
+  }
+  /// A DATA submessage of the writer with entity id w (readerId unknown, sequence number 1).
+  Datagram& data(std::array<std::uint8_t, 4> w, bool little_endian = true) {
+    std::vector<std::uint8_t> body = {0, 0, 16, 0, 0, 0, 0, 0, w[0], w[1], w[2], w[3], 0, 0, 0, 0, 1, 0, 0, 0};
+    body.resize(body.size() + 100, 0x5a);  // payload
+    return add(0x15, body, little_endian);
+  }
+  std::uint8_t percent(const transport::fastdds::LossInjection& loss) const {
+    return transport::fastdds::datagramLossPercent(bytes.data(), bytes.size(), loss);
+  }
+};
+constexpr std::array<std::uint8_t, 4> kUserWriter{0, 0, 0x12, 0x03}, kSpdpWriter{0, 1, 0, 0xc2},
+    kSedpPublications{0, 0, 3, 0xc2};
+
+TEST(FastDdsLossInjection, ADatagramIsLostOnceHoweverManySamplesItCarries) {
+  transport::fastdds::LossInjection loss;
+  loss.data_pct = 20;
+  Datagram resend;
+  for (int i = 0; i < 40; ++i) resend.data(kUserWriter);
+  EXPECT_EQ(resend.percent(loss), 20);  // not 1 - 0.8^40
+  loss.heartbeat_pct = 30;
+  resend.add(0x07, std::vector<std::uint8_t>(28, 0));
+  EXPECT_EQ(resend.percent(loss), 30);  // the highest of the kinds it carries
+  EXPECT_EQ(Datagram{}.add(0x07, std::vector<std::uint8_t>(28, 0), false).percent(loss), 30);  // big-endian length
+  EXPECT_EQ(Datagram{}.add(0x06, std::vector<std::uint8_t>(24, 0)).percent(loss), 0);           // ACKNACK: 0 %
+  loss.acknack_pct = 7;
+  EXPECT_EQ(Datagram{}.add(0x06, std::vector<std::uint8_t>(24, 0)).percent(loss), 7);
+}
+
+TEST(FastDdsLossInjection, DiscoveryDataIsNeverLostAndAllPctCoversAnyDatagram) {
+  transport::fastdds::LossInjection loss;
+  loss.data_pct = 50;
+  EXPECT_EQ(Datagram{}.data(kSpdpWriter).data(kSedpPublications).percent(loss), 0);
+  EXPECT_EQ(Datagram{}.data(kSpdpWriter).data(kUserWriter, false).percent(loss), 50);
+  loss.all_pct = 60;
+  EXPECT_EQ(Datagram{}.data(kSpdpWriter).percent(loss), 60);
+  EXPECT_EQ(Datagram{}.percent(loss), 60);
+  Datagram truncated;
+  truncated.data(kUserWriter);
+  truncated.bytes.resize(truncated.bytes.size() - 10);  // the DATA runs past the end: not counted
+  loss.all_pct = 0;
+  EXPECT_EQ(truncated.percent(loss), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPairTest,

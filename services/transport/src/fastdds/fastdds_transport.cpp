@@ -30,6 +30,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "datagram_loss.hpp"
 #include "fastdds_convert.hpp"
 
 namespace rovercosim::transport {
@@ -178,29 +179,22 @@ template <class Qos> void applyQos(Qos& qos, QosClass qos_class) {
 
 // --- Opt-in loss injection for tests (Fast DDS test_UDPv4Transport). Every variable unset:
 // no effect at all. Any of them set: the participant's only transport is test_UDPv4Transport,
-// and each RTPS submessage of that kind it sends drops its datagram with that probability
-// (reliable QoS has to repair them; the result must not change).
+// and each datagram it sends is dropped with the probability of the kinds of RTPS submessage
+// it carries (datagramLossPercent: once per datagram, as a network loses packets; reliable QoS
+// has to repair them; the result must not change).
 //
-// At random, as a network loses packets, not with Fast DDS's own percentages: those drop exactly
-// every (100 / p)-th message of the kind (an accumulator, test_UDPv4Transport::should_be_dropped),
-// and a periodic pattern can lock in phase with the periodic traffic of a run waiting for a
-// repair (heartbeats, status, the resend itself), so the one resend a reader waits for is the
-// dropped message every time and the run never ends. Seen: the logger waiting for one sample for
-// ever in 8 of 8 lossy runs with 100 ms writer heartbeats and in 5 of 21 with 25 ms NACK
-// suppression beside two CPU hogs (5 % DATA + ACKNACK); with random loss at the same rate
-// (nftables, or these filters) 0 of 15 (docs/NOTES.md).
-struct LossInjection {
-  bool enabled = false;
-  uint8_t data_pct = 0;       ///< DATA submessages (user data; discovery data is never dropped), %
-  uint8_t data_frag_pct = 0;  ///< DATA_FRAG submessages, %
-  uint8_t heartbeat_pct = 0;  ///< HEARTBEAT submessages, %
-  uint8_t acknack_pct = 0;    ///< ACKNACK submessages, %
-  uint8_t gap_pct = 0;        ///< GAP submessages, %
-  uint8_t all_pct = 0;        ///< any datagram, %
-};
+// At random, not with Fast DDS's own percentages: those drop exactly every (100 / p)-th
+// message of the kind (an accumulator, test_UDPv4Transport::should_be_dropped), and a periodic
+// pattern can lock in phase with the periodic traffic of a run waiting for a repair
+// (heartbeats, status, the resend itself), so the one resend a reader waits for is the dropped
+// message every time and the run never ends. Seen: the logger waiting for one sample for ever
+// in 8 of 8 lossy runs with 100 ms writer heartbeats and in 5 of 21 with 25 ms NACK suppression
+// beside two CPU hogs (5 % DATA + ACKNACK); with random loss at the same rate (nftables, or
+// these filters) 0 of 15 (docs/NOTES.md).
+using fastdds::LossInjection;
 
-/// Draws "drop this message" with a given probability; one per lossy participant, shared by its
-/// filters (the transport calls them from its sending threads).
+/// Draws "drop this datagram" with a given probability; one per lossy participant (the
+/// transport calls its filter from its sending threads).
 class RandomLoss {
  public:
   bool drop(uint8_t pct) {
@@ -208,10 +202,13 @@ class RandomLoss {
     const std::lock_guard<std::mutex> lock(mutex_);
     return std::uniform_int_distribution<int>(0, 99)(engine_) < pct;
   }
-  /// A test_UDPv4Transport filter dropping pct % of what it sees, at random.
+  /// A test_UDPv4Transport filter of whole datagrams: drops each with datagramLossPercent.
+  /// (The transport calls it after its per-submessage filters, which are left to say no.)
   static eprosima::fastdds::rtps::test_UDPv4TransportDescriptor::filter filter(std::shared_ptr<RandomLoss> loss,
-                                                                               uint8_t pct) {
-    return [loss = std::move(loss), pct](eprosima::fastrtps::rtps::CDRMessage_t&) { return loss->drop(pct); };
+                                                                               const LossInjection& pcts) {
+    return [loss = std::move(loss), pcts](eprosima::fastrtps::rtps::CDRMessage_t& message) {
+      return loss->drop(fastdds::datagramLossPercent(message.buffer, message.length, pcts));
+    };
   }
 
  private:
@@ -244,13 +241,7 @@ LossInjection lossInjectionFromEnvironment() {
 void applyLossInjection(const LossInjection& loss, bool loopback_only, dds::DomainParticipantQos& qos) {
   auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
   // The descriptor's own percentages stay 0 (periodic, see above); random filters instead.
-  auto random = std::make_shared<RandomLoss>();
-  lossy->drop_data_messages_filter_ = RandomLoss::filter(random, loss.data_pct);
-  lossy->drop_data_frag_messages_filter_ = RandomLoss::filter(random, loss.data_frag_pct);
-  lossy->drop_heartbeat_messages_filter_ = RandomLoss::filter(random, loss.heartbeat_pct);
-  lossy->drop_ack_nack_messages_filter_ = RandomLoss::filter(random, loss.acknack_pct);
-  lossy->drop_gap_messages_filter_ = RandomLoss::filter(random, loss.gap_pct);
-  lossy->messages_filter_ = RandomLoss::filter(random, loss.all_pct);
+  lossy->messages_filter_ = RandomLoss::filter(std::make_shared<RandomLoss>(), loss);
   if (loopback_only) lossy->interfaceWhiteList.emplace_back("127.0.0.1");
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.clear();
