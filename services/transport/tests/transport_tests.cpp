@@ -393,6 +393,8 @@ TEST(FastDdsLossInjection, ADatagramIsLostOnceHoweverManySamplesItCarries) {
   EXPECT_EQ(Datagram{}.add(0x06, std::vector<std::uint8_t>(24, 0)).percent(loss), 0);           // ACKNACK: 0 %
   loss.acknack_pct = 7;
   EXPECT_EQ(Datagram{}.add(0x06, std::vector<std::uint8_t>(24, 0)).percent(loss), 7);
+  // An INFO_TS that invalidates the time stamp has length 0 and is not the last submessage.
+  EXPECT_EQ(Datagram{}.add(0x09, {}).add(0x06, std::vector<std::uint8_t>(24, 0)).percent(loss), 7);
 }
 
 TEST(FastDdsLossInjection, DiscoveryDataIsNeverLostAndAllPctCoversAnyDatagram) {

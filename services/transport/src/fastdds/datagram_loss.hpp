@@ -29,7 +29,8 @@ struct LossInjection {
 /// 9.4.5.1 and 9.3.1.3.
 inline std::uint8_t datagramLossPercent(const std::uint8_t* datagram, std::size_t size, const LossInjection& loss) {
   constexpr std::size_t kHeader = 20;  // "RTPS", version, vendor id, GUID prefix
-  constexpr std::uint8_t kAckNack = 0x06, kHeartbeat = 0x07, kGap = 0x08, kData = 0x15, kDataFrag = 0x16;
+  constexpr std::uint8_t kPad = 0x01, kAckNack = 0x06, kHeartbeat = 0x07, kGap = 0x08, kInfoTs = 0x09, kData = 0x15,
+                         kDataFrag = 0x16;
   std::uint8_t pct = loss.all_pct;
   if (size < kHeader) return pct;
   std::size_t pos = kHeader;
@@ -39,7 +40,8 @@ inline std::uint8_t datagramLossPercent(const std::uint8_t* datagram, std::size_
     std::size_t length = little_endian ? (datagram[pos + 2] | (datagram[pos + 3] << 8))
                                        : ((datagram[pos + 2] << 8) | datagram[pos + 3]);
     const std::size_t body = pos + 4;
-    if (length == 0) length = size - body;  // the last submessage runs to the end
+    // Length 0: the last submessage, running to the end (not PAD, nor INFO_TS "invalidate").
+    if (length == 0 && id != kPad && id != kInfoTs) length = size - body;
     if (body + length > size) break;
     switch (id) {
       case kData: {
