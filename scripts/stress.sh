@@ -71,6 +71,16 @@ rebuilt_since() {
   find "$build_dir" \( -name work -o -name CMakeFiles -o -name Testing -o -name stress -o -name fault-cases \) -prune \
     -o -type f \( -perm -u+x -o -name '*.so*' \) -newer "$1" -print -quit
 }
+# foreign_load: processes outside this script that used more than a fifth of a core since they
+# started a minute or more ago, one "PID ARGS (N % of a core)" per line. Between rounds nothing
+# of the suite runs, so these are leftovers: an orphaned busy loop makes two hogs three.
+foreign_load() {
+  local ours=" ${hog_pids[*]} $$ "
+  ps -eo pid=,pcpu=,etimes=,args= | awk -v ours="$ours" '
+    $2 > 20 && $3 >= 60 && index(ours, " " $1 " ") == 0 {
+      args = ""; for (i = 4; i <= NF; i++) args = args (i > 4 ? " " : "") $i
+      printf "%s %s (%.0f %% of a core)\n", $1, substr(args, 1, 80), $2 }'
+}
 stamp="$log_dir/.round-start"
 total_failed=0 total_ran=0
 declare -A failed_names
@@ -79,6 +89,8 @@ echo "stress: $rounds rounds of ctest ${select_args[*]} -j$jobs beside $hogs CPU
 for round in $(seq 1 "$rounds"); do
   log="$log_dir/round-$round.log"
   start=$SECONDS
+  busy="$(foreign_load)"
+  [ -z "$busy" ] || echo "round $round: also busy beside the hogs (the round is not under the stated load): ${busy//$'\n'/; }"
   touch "$stamp"
   # The container image build is not what this checks (and runs alone): keep its fixture out.
   (cd "$build_dir" && ctest "${select_args[@]}" -j"$jobs" -FS rovercosim_image --output-on-failure) >"$log" 2>&1 || true
