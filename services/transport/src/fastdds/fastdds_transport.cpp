@@ -59,7 +59,7 @@ const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 10'000'000};
 const eprosima::fastrtps::Duration_t kRepairDelay{0, 1'000'000};
 /// How long after sending a sample to a reader its NACKs for it are ignored, on step-data
 /// writers (others: none, Fast DDS's default).
-const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 50'000'000};
+const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 25'000'000};
 
 // Repair timing. A Fast DDS reader asks for a lost sample only when a heartbeat announces it, and
 // the run is lock-step (the next sample comes only after the answer): with the default 3 s
@@ -75,18 +75,19 @@ const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 50'000'000};
 // Lock-step repair does not need them: the next sample comes only after the answer, so the
 // periodic heartbeat is what finds a loss anyway.
 //
-// NACK suppression on the step writers, 50 ms: a reader that cannot store what it gets (an
+// NACK suppression on the step writers, 25 ms: a reader that cannot store what it gets (an
 // outside reader whose keep-all history is full) asks again for up to 256 samples at every
 // heartbeat; without suppression the writer resent them every 10 ms, and beside two CPU hogs
 // such a reader cost a 4 s real-time run 1.07-1.25 x (the three writers +1.7 s of CPU, the
-// reader 1.3 s). With 25 ms (served every 25-35 ms): 1.00-1.07 x, and about one run in 20 over
-// 1.10 x (1.109 x in a stress round). With 50 ms: 0.999-1.013 x in 16 runs beside two hogs
-// (25 ms in the same sitting: 1.000-1.052 x in 6). The price is the repair of a real loss,
-// which waits out the suppression: 5 % random DATA + ACKNACK loss over loopback beside two
-// hogs, a 1.5 s run 16-19 s (25 ms: 9-10 s, none: 3.5-3.9 s); the namespace bed's 0.8 s run
-// at 20 % loss 50 s (25 ms: 34 s). Status and configuration readers keep few samples and never refuse one, so
-// their writers repair at once. ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS=0 gives the fast repair
-// back, for a lossy network without such readers.
+// reader 1.3 s). With 25 ms it is asked at most once per 25-35 ms: 1.00-1.07 x, over 1.10 x
+// about once in 20 runs. 50 ms did not do better side by side (4 + 4 runs beside two hogs,
+// 2026-12-25) and doubled a lossy repair, which waits out the suppression: 5 % random DATA +
+// ACKNACK loss over loopback beside two hogs, a 1.5 s run 9-10 s at 25 ms, 15-19 s at 50 ms,
+// 3.5-3.9 s with none. What is left of such a reader's cost is mostly the 10 ms heartbeat,
+// which never stops while a reader does not acknowledge (docs/NOTES.md, issue 28). Status and
+// configuration readers keep few samples and never refuse one, so their writers repair at
+// once. ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS=0 gives the fast repair back, for a lossy
+// network without such readers.
 //
 // (Fast DDS 2.9 cannot tell a reader that lost a sample from one that refused it, and has no
 // per-reader resend limit; the flow controllers apply to asynchronous writers only.)
