@@ -523,11 +523,16 @@ template <class T> class FastDdsWriter final : public Writer<T> {
     impl_->tags.set(writer_->guid(), impl_->endpoint_tag);
   }
   ~FastDdsWriter() override {
-    // Fast DDS 2.9 deletes a writer change by change while its periodic heartbeat, active as
-    // long as a reader has not acknowledged everything, walks the history under the same lock:
-    // with a full keep-last history that took minutes of CPU (1 in 10 runs hung at exit until
-    // the launcher's 60 s). Waiting briefly for the acknowledgements first stops the heartbeat.
+    // Fast DDS 2.9 deletes a writer change by change (RTPSWriter::deinit), taking the writer's
+    // lock for each, while its periodic heartbeat, active as long as a reader has not
+    // acknowledged everything, walks the whole history under that lock: with a full keep-last
+    // history that took minutes (1 in 10 runs hung at exit until the launcher's 60 s). Waiting
+    // briefly for the acknowledgements stops the heartbeat when the readers are there; when one
+    // never answers (a peer that left and is not yet removed: the privilege test's injector,
+    // stacks in docs/NOTES.md), clearing the history first, in one pass under one lock, leaves
+    // the deletion nothing to release and the heartbeat nothing to announce.
     writer_->wait_for_acknowledgments(kDeleteAckWait);
+    writer_->clear_history(nullptr);
     impl_->publisher->delete_datawriter(writer_);
   }
   FastDdsWriter(const FastDdsWriter&) = delete;
