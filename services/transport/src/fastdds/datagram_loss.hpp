@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 
 namespace rovercosim::transport::fastdds {
 
@@ -45,10 +46,11 @@ inline std::uint8_t datagramLossPercent(const std::uint8_t* datagram, std::size_
     if (body + length > size) break;
     switch (id) {
       case kData: {
-        // readerId at body + 4, writerId at body + 8: SPDP 000100c2, SEDP 000003c2 / 000004c2.
+        // writerId at body + 8: the SPDP writer 000100c2, the SEDP writers 000003c2, 000004c2.
+        constexpr std::uint8_t kDiscoveryWriters[3][4] = {{0, 1, 0, 0xc2}, {0, 0, 3, 0xc2}, {0, 0, 4, 0xc2}};
         const std::uint8_t* w = datagram + body + 8;
-        const bool discovery = length >= 12 && w[3] == 0xc2 &&
-                               ((w[0] == 0 && w[1] == 1 && w[2] == 0) || (w[0] == 0 && w[1] == 0 && (w[2] == 3 || w[2] == 4)));
+        const bool discovery = length >= 12 && std::any_of(std::begin(kDiscoveryWriters), std::end(kDiscoveryWriters),
+                                                           [w](const auto& id) { return std::equal(id, id + 4, w); });
         if (!discovery) pct = std::max(pct, loss.data_pct);
         break;
       }
