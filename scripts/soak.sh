@@ -3,13 +3,15 @@
 # process sampled along it, and its growth between two points of simulated time.
 #
 #   scripts/soak.sh [--minutes M] [--from M0] [--dds fastdds|cyclonedds|mixed] [--limit PCT]
-#                   [--every S] [--out DIR] [--build-dir DIR]
+#                   [--every S] [--out DIR] [--build-dir DIR] [--keep-recording]
 #   --minutes M   simulated minutes of the run (default 30; slope-climb-case2, unpaced)
 #   --from M0     growth is measured from simulated minute M0 (default 5) to the end
 #   --dds         vendor set (default fastdds)
 #   --limit PCT   exit 1 when any process grew by PCT % or more (default 5)
 #   --every S     sampling period in seconds of wall time (default 5)
-#   --out DIR     run folder (default /tmp/rovercosim-soak; the recording is ~4 kB per step)
+#   --out DIR     run folder (default /tmp/rovercosim-soak)
+#   --keep-recording  keeps DIR/run/telemetry.mcap (~4 kB per step: 14 GB for 30 minutes);
+#                 by default it is deleted once the memory is reported
 # Not part of the test suite: 30 simulated minutes take about 15-20 minutes here. Prints one
 # line per sample (simulated time, each role's RSS in MiB), then per role the RSS at M0 and at
 # the end of the run and the growth (and, apart, what a process held afterwards while writing
@@ -19,7 +21,7 @@
 # mappings, files): what grows, when something does.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak
+minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak keep_recording=0
 build_dir="${BUILD_DIR:-$root/build}"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -30,7 +32,8 @@ while [ $# -gt 0 ]; do
     --every) every="${2:?}"; shift 2 ;;
     --out) out="${2:?}"; shift 2 ;;
     --build-dir) build_dir="${2:?}"; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --keep-recording) keep_recording=1; shift ;;
+    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "soak: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -130,4 +133,10 @@ for r in "${roles[@]}"; do
       for (n in names) { d = rss[2, n] - rss[1, n]; if (d != 0) printf "%+9d kB  %-40s (%d -> %d kB)\n", d, n, rss[1, n], rss[2, n] }
     }' "$out/smaps/$r-from" "$out/smaps/$r-end" | sort -rn -k1 | head -5 | sed "s/^/soak: $r: /"
 done
+# The recording is what the run had to write, not what the soak measures: three soaks left
+# 42 GB in /tmp on 2026-12-25, and the next CI run on that machine failed for want of disk.
+if [ "$keep_recording" = 0 ] && [ -f "$out/run/telemetry.mcap" ]; then
+  echo "soak: deleted $out/run/telemetry.mcap ($(du -h "$out/run/telemetry.mcap" | cut -f1); --keep-recording keeps it)"
+  rm -f "$out/run/telemetry.mcap"
+fi
 exit "${status:-0}"
