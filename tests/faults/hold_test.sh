@@ -8,22 +8,23 @@
 source "$(dirname "$0")/../distributed/lib.sh" "$1" "$2" "$3"
 dds="$4"; domain="$5"
 
-# 2000 steps; the logger holds at 1500, so the plant (at most 1024 steps ahead) finishes.
+# 2000 steps; the logger holds at 1900, so the plant (at most 128 steps ahead,
+# messages::kLoggerWindowSteps) finishes.
 slope_scenario "$WORK/hold.json" 2.0
 out="$WORK/run"
 rm -rf "$out" "$out.log"
 set +e
-ROVERCOSIM_FAULT="hold:logger:1500" run_dist "$WORK/hold.json" "$out" "$dds" "$domain" &
+ROVERCOSIM_FAULT="hold:logger:1900" run_dist "$WORK/hold.json" "$out" "$dds" "$domain" &
 launcher=$!
 set -e
 wait_launcher "$launcher"
 tail -6 "$out.log"
-# The hold comes at the first step >= 1500 the logger reaches: it records what has arrived in
+# The hold comes at the first step >= 1900 the logger reaches: it records what has arrived in
 # one go, so beside a loaded machine it may pass 1500 within one poll (1499 -> 1516 seen, shared
 # memory on, two CPU hogs).
 held="$(sed -nE 's/^ROVERCOSIM_FAULT: logger hold at step ([0-9]+) .*/\1/p' "$out.log" | head -1)"
 [ -n "$held" ] || fail "the hold was never injected"
-[ "$held" -ge 1500 ] && [ "$held" -lt 2000 ] || fail "the hold came at step $held, expected 1500..1999"
+[ "$held" -ge 1900 ] && [ "$held" -lt 2000 ] || fail "the hold came at step $held, expected 1900..1999"
 [ "$CODE" -ne 0 ] || fail "exit code 0 although the logger held"
 [ -s "$out/result.json" ] || fail "no result.json from the coordinator"
 [ "$(json_get "$out/result.json" status)" = aborted ] || fail "result.json status is not aborted"

@@ -510,7 +510,8 @@ int runRole(Process& p, const RunSetup& setup, transport::Reader<RunResult>* res
           "run " + setup.scenario_name, setup.total_steps, setup.summary.dt_s, setup.summary.wheel_radius_m));
     }
   }
-  p.heartbeat.reportEverySteps(messages::kStatusEverySteps);
+  p.heartbeat.reportEverySteps(o.role == Role::kLogger ? messages::kLoggerStatusEverySteps
+                                                         : messages::kStatusEverySteps);
   const auto node = runtime::makeStepNode(o.role, setup, *p.transport, std::move(node_options));
   End end = waitForStart(p, *node, setup.run_id, may_rejoin);
   if (end == End::kRejoin) return kRejoinCode;

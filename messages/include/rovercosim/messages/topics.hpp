@@ -222,16 +222,22 @@ enum class QosClass {
 /// loses the oldest samples instead of holding the writer (docs/distributed.md, "Outside
 /// readers"). The run's roles never fall that far: plant, terrain and controller are in lock
 /// step, and the plant waits while the logger's recorded step is kLoggerWindowSteps behind.
-inline constexpr std::int32_t kStepHistoryDepth = 2048;
+/// Small on purpose: a writer's proxy of a reader that never acknowledges holds this many
+/// changes, and every write shifts and grows that list (Fast DDS 2.9 `ReaderProxy`); at 2048 a
+/// slow or stopped outside reader cost a 4 s real-time run 1.2-1.8 s of CPU in the writers, at
+/// 256 0.6-1.0 s (docs/NOTES.md, issue 28).
+inline constexpr std::int32_t kStepHistoryDepth = 256;
 /// The most steps the plant of a distributed run may be ahead of the step the logger last said
 /// it recorded. Less than kStepHistoryDepth, with room for the steps in flight.
-inline constexpr std::uint64_t kLoggerWindowSteps = 1024;
+inline constexpr std::uint64_t kLoggerWindowSteps = 128;
 /// Every node of a distributed run beats (NodeStatus, with its step) at least every this many
-/// steps, besides its periodic heartbeat: the logger's beats are the plant's window (so a plant
-/// at full speed rarely meets it), and the step a coordinator names for a failed node is that
-/// fresh even at thousands of steps per second.
+/// steps, besides its periodic heartbeat, so the step a coordinator names for a failed node is
+/// that fresh even at thousands of steps per second.
 inline constexpr std::uint64_t kStatusEverySteps = 128;
-static_assert(kLoggerWindowSteps + 2 * kStatusEverySteps < static_cast<std::uint64_t>(kStepHistoryDepth),
+/// The logger beats every this many recorded steps: its beats are the plant's window, so a
+/// plant at full speed rarely meets it.
+inline constexpr std::uint64_t kLoggerStatusEverySteps = 32;
+static_assert(kLoggerWindowSteps + 2 * kLoggerStatusEverySteps < static_cast<std::uint64_t>(kStepHistoryDepth),
               "the logger's window must fit in the step writers' history");
 
 /// Compile-time description of a topic: its type name, topic name and QoS class.
