@@ -83,7 +83,9 @@ const eprosima::fastrtps::Duration_t kStepNackSuppression{0, 25'000'000};
 // about once in 20 runs. 50 ms did not do better side by side (4 + 4 runs beside two hogs,
 // 2026-12-25) and doubled a lossy repair, which waits out the suppression: 5 % random DATA +
 // ACKNACK loss over loopback beside two hogs, a 1.5 s run 9-10 s at 25 ms, 15-19 s at 50 ms,
-// 3.5-3.9 s with none. What is left of such a reader's cost is mostly the 10 ms heartbeat,
+// 3.5-3.9 s with none. The larger part of such a reader's cost was the writer's record of
+// it, which holds every change of the history and is shifted at every write: hence the short
+// step history (messages::kStepHistoryDepth, 256). What is left is mostly the 10 ms heartbeat,
 // which never stops while a reader does not acknowledge (docs/NOTES.md, issue 28). Status and
 // configuration readers keep few samples and never refuse one, so their writers repair at
 // once. ROVERCOSIM_FASTDDS_NACK_SUPPRESSION_MS=0 gives the fast repair back, for a lossy
