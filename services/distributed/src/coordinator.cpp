@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "console.hpp"
 #include "fault.hpp"
 #include "heartbeat.hpp"
 #include "names.hpp"
@@ -216,9 +217,9 @@ class Coordinator {
     }
     if (!missing.empty() && Clock::now() >= next_waiting_note_) {  // first after 5 s: a usual start takes 1
       const std::string dds = t_->discoveryReport();
-      std::cerr << "coordinator: waiting " << static_cast<long>(secondsSince(begin_)) << " s for " << why
-                << " on DDS domain " << o_.domain_id << " (gives up after " << fmt(o_.ready_timeout_s) << " s"
-                << (dds.empty() ? "" : "; " + dds) << ")\n";
+      detail::printLine("coordinator: waiting " + std::to_string(static_cast<long>(secondsSince(begin_))) + " s for " + why +
+                " on DDS domain " + std::to_string(o_.domain_id) + " (gives up after " + fmt(o_.ready_timeout_s) + " s" +
+                (dds.empty() ? "" : "; " + dds) + ")");
       next_waiting_note_ = Clock::now() + 5s;
     }
     if (missing.empty()) {

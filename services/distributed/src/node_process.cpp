@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "console.hpp"
 #include "fault.hpp"
 #include "heartbeat.hpp"
 #include "names.hpp"
@@ -44,7 +45,7 @@ extern "C" void onStopSignal(int sig) {
 constexpr auto kWaitingNote = 5s;
 
 /// A line for people on stderr: "plant: ...".
-void say(Role role, const std::string& text) { std::cerr << messages::roleName(role) << ": " << text << '\n'; }
+void say(Role role, const std::string& text) { detail::printLine(messages::roleName(role) + ": " + text); }
 
 /// A time in seconds as given ("1.5", "30").
 std::string secondsText(double s) {
@@ -202,7 +203,7 @@ struct Process {
     runtime::NodeReport r;
     r.error = error;
     heartbeat.setState(NodeState::kFailed, report(r));
-    std::cerr << messages::roleName(options.role) << ": " << error << '\n';
+    detail::printLine(messages::roleName(options.role) + ": " + error);
     std::this_thread::sleep_for(1500ms);
   }
 };
@@ -403,7 +404,7 @@ bool waitForResult(Process& p, transport::Reader<RunResult>& results, std::uint6
         }
         return true;
       } catch (const std::invalid_argument& e) {
-        std::cerr << "logger: " << e.what() << '\n';
+        detail::printLine(std::string("logger: ") + e.what());
       }
     }
   }
@@ -478,9 +479,9 @@ constexpr auto kTeardownLimit = 3s;
 void limitTeardown(Role role, int code) {
   std::thread([role, code] {
     std::this_thread::sleep_for(kTeardownLimit);
-    std::cerr << messages::roleName(role) << ": DDS teardown still running after "
-              << std::chrono::duration_cast<std::chrono::seconds>(kTeardownLimit).count()
-              << " s; leaving without it\n";
+    detail::printLine(messages::roleName(role) + ": DDS teardown still running after " +
+              std::to_string(std::chrono::duration_cast<std::chrono::seconds>(kTeardownLimit).count()) +
+              " s; leaving without it");
     std::_Exit(code);
   }).detach();
 }
@@ -608,8 +609,8 @@ std::unique_ptr<live::LiveServer> startLiveView(const std::string& address, doub
   auto server = std::make_unique<live::LiveServer>(o, runtime::runHeaderOf(setup, vendors, mode),
                                                    runtime::sceneGeometryOf(setup));
   const std::string host = o.host.find(':') != std::string::npos ? "[" + o.host + "]" : o.host;  // IPv6
-  std::cerr << "live: Foxglove WebSocket server on ws://" << host << ":" << server->port()
-            << " (Foxglove or Lichtblick: Open connection, Foxglove WebSocket; up to " << rate_hz << " frames/s)\n";
+  detail::printLine("live: Foxglove WebSocket server on ws://" + host + ":" + std::to_string(server->port()) +
+            " (Foxglove or Lichtblick: Open connection, Foxglove WebSocket; up to " + secondsText(rate_hz) + " frames/s)");
   return server;
 }
 
@@ -620,8 +621,8 @@ int runNodeProcess(const NodeProcessOptions& o) {
   for (int rejoin = 0;; ++rejoin) {
     const int code = joinAndRun(o, fault, rejoin, rejoin < o.max_rejoins);
     if (code != kRejoinCode && code != kRejoinWithoutConfigCode) return code;
-    std::cerr << messages::roleName(o.role) << ": joining the domain again with a new participant (" << rejoin + 1
-              << " of " << o.max_rejoins << ")\n";
+    detail::printLine(messages::roleName(o.role) + ": joining the domain again with a new participant (" +
+              std::to_string(rejoin + 1) + " of " + std::to_string(o.max_rejoins) + ")");
   }
 }
 
