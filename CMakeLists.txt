@@ -42,10 +42,11 @@ if(ROVERCOSIM_BUILD_BENCH)
 endif()
 
 # Layers, bottom up (docs/architecture.md; tests/layout checks that dependencies only point down):
-# the message schema, the numerical cores (STL + Eigen only), telemetry, then the co-simulation
-# runtime in services/ (transport, runtime, distributed, study, cli).
-add_subdirectory(idl)
+# the message schema (messages/ prints the DDS IDL and the step topics' protobuf that idl/
+# compiles), the numerical cores (STL + Eigen only), telemetry, then the co-simulation runtime in
+# services/ (transport, runtime, distributed, study, cli).
 add_subdirectory(messages)
+add_subdirectory(idl)
 add_subdirectory(terrain)
 add_subdirectory(plant)
 add_subdirectory(controller)

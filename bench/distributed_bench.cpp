@@ -31,6 +31,75 @@ std::string capture(const std::string& cmd) {
   return out;
 }
 
+/// Monolithic steps/s of the scenario in this process, the best of three: the first run pays
+/// cold caches, and a faster compute makes the bound below stricter.
+double monolithicStepsPerSecond(const std::string& scen) {
+  auto setup = rovercosim::runtime::setupFromScenarioFile(scen);
+  setup.run_id = 1;
+  rovercosim::runtime::RunOutcome mono;
+  double mono_sps = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    rovercosim::runtime::RunOutcome run = rovercosim::runtime::runMonolithic(setup, {});
+    const double sps = static_cast<double>(run.steps) / run.wall_time_s;
+    if (sps > mono_sps) {
+      mono_sps = sps;
+      mono = std::move(run);
+    }
+  }
+  std::printf("monolithic steps=%llu wall_s=%.3f steps_per_s=%.0f\n", static_cast<unsigned long long>(mono.steps),
+              mono.wall_time_s, mono_sps);
+  std::fflush(stdout);
+  return mono_sps;
+}
+
+/// Median round trip per case of bench_dds_roundtrip [us], run now; prints its lines.
+std::map<std::string, double> roundTrips(int roundtrips) {
+  std::map<std::string, double> rt_us;
+  std::istringstream rt(capture(std::string(ROVERCOSIM_ROUNDTRIP_EXE) + " --count " + std::to_string(roundtrips) +
+                                " --warmup 500"));
+  std::printf("# DDS round trip (bench_dds_roundtrip, %d round trips): case median_us p99_us\n", roundtrips);
+  for (std::string line; std::getline(rt, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    std::string name, ping, echo;
+    double median = 0, p99 = 0;
+    f >> name >> ping >> echo >> median >> p99;
+    if (name == "ratio" || name == "ratio-round") {  // ours over a vendor baseline: shown as printed
+      std::printf("roundtrip %s\n", line.c_str());
+      continue;
+    }
+    rt_us[name] = median;
+    std::printf("roundtrip %s median_us=%.1f p99_us=%.1f\n", name.c_str(), median, p99);
+  }
+  std::fflush(stdout);
+  return rt_us;
+}
+
+/// One distributed run with `dds` (the real launcher) and its line of numbers against the bound.
+void distributedCase(const std::string& dds, const std::string& scen, const std::filesystem::path& work,
+                     std::map<std::string, double>& rt_us, double mono_sps) {
+  const double compute_us = 1e6 / mono_sps;
+  const auto out = work / dds;
+  const std::string cmd = std::string(ROVERCOSIM_EXE) + " run " + scen + " --mode distributed --dds " + dds +
+                          " --no-csv --out " + out.string() + " 2>" + (work / (dds + ".log")).string();
+  if (std::system(cmd.c_str()) != 0) {
+    std::printf("distributed %s FAILED (see %s)\n", dds.c_str(), (work / (dds + ".log")).c_str());
+    return;
+  }
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  const double sps = s.at("steps_per_s").get<double>();
+  const double us = 1e6 / sps;
+  const double rtt = rt_us.count(dds) ? rt_us[dds] : 0.0;
+  const double bound = rtt > 0 ? 1e6 / (rtt + compute_us) : 0.0;
+  std::printf("distributed %s steps=%llu steps_per_s=%.0f us_per_step=%.1f roundtrip_median_us=%.1f "
+              "step_over_roundtrip=%.2f distributed_over_monolithic=%.3f bound_steps_per_s=%.0f over_bound=%.2f "
+              "aim=%.1f compute_us=%.1f transport_us=%.1f waiting_us=%.1f\n",
+              dds.c_str(), static_cast<unsigned long long>(s.at("steps").get<std::uint64_t>()), sps, us, rtt,
+              rtt > 0 ? us / rtt : 0.0, sps / mono_sps, bound, bound > 0 ? sps / bound : 0.0,
+              dds == "cyclonedds" ? 0.6 : 0.5, compute_us, rtt, std::max(0.0, us - compute_us - rtt));
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,43 +126,8 @@ int main(int argc, char** argv) {
 
     std::printf("# distributed co-simulation benchmark: %s, %.1f s simulated at dt from the scenario\n", scenario.c_str(),
                 duration_s);
-    auto setup = rovercosim::runtime::setupFromScenarioFile(scen);
-    setup.run_id = 1;
-    // The best of three: the first run pays cold caches, and a faster compute makes the bound
-    // below stricter.
-    rovercosim::runtime::RunOutcome mono;
-    double mono_sps = 0.0;
-    for (int rep = 0; rep < 3; ++rep) {
-      rovercosim::runtime::RunOutcome run = rovercosim::runtime::runMonolithic(setup, {});
-      const double sps = static_cast<double>(run.steps) / run.wall_time_s;
-      if (sps > mono_sps) {
-        mono_sps = sps;
-        mono = std::move(run);
-      }
-    }
-    std::printf("monolithic steps=%llu wall_s=%.3f steps_per_s=%.0f\n", static_cast<unsigned long long>(mono.steps),
-                mono.wall_time_s, mono_sps);
-    std::fflush(stdout);
-
-    // Round trips, same run, same machine.
-    std::map<std::string, double> rt_us;
-    std::istringstream rt(capture(std::string(ROVERCOSIM_ROUNDTRIP_EXE) + " --count " + std::to_string(roundtrips) +
-                                  " --warmup 500"));
-    std::printf("# DDS round trip (bench_dds_roundtrip, %d round trips): case median_us p99_us\n", roundtrips);
-    for (std::string line; std::getline(rt, line);) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream f(line);
-      std::string name, ping, echo;
-      double median = 0, p99 = 0;
-      f >> name >> ping >> echo >> median >> p99;
-      if (name == "ratio" || name == "ratio-round") {  // ours over a vendor baseline: shown as printed
-        std::printf("roundtrip %s\n", line.c_str());
-        continue;
-      }
-      rt_us[name] = median;
-      std::printf("roundtrip %s median_us=%.1f p99_us=%.1f\n", name.c_str(), median, p99);
-    }
-    std::fflush(stdout);
+    const double mono_sps = monolithicStepsPerSecond(scen);
+    std::map<std::string, double> rt_us = roundTrips(roundtrips);  // same run, same machine
 
     // The lower bound of a lock-step step is one round trip (plant -> terrain -> plant) plus the
     // compute of one step (the monolithic step): bound = 1 / (round trip + monolithic step).
@@ -101,28 +135,7 @@ int main(int argc, char** argv) {
     // other messages, the other processes on the same cores).
     std::printf("# case steps steps_per_s us_per_step roundtrip_median_us step_over_roundtrip distributed_over_monolithic"
                 " bound_steps_per_s over_bound aim compute_us transport_us waiting_us\n");
-    const double compute_us = 1e6 / mono_sps;
-    for (const std::string dds : {"fastdds", "cyclonedds", "mixed"}) {
-      const auto out = work / dds;
-      const std::string cmd = std::string(ROVERCOSIM_EXE) + " run " + scen + " --mode distributed --dds " + dds +
-                              " --no-csv --out " + out.string() + " 2>" + (work / (dds + ".log")).string();
-      if (std::system(cmd.c_str()) != 0) {
-        std::printf("distributed %s FAILED (see %s)\n", dds.c_str(), (work / (dds + ".log")).c_str());
-        continue;
-      }
-      const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-      const double sps = s.at("steps_per_s").get<double>();
-      const double us = 1e6 / sps;
-      const double rtt = rt_us.count(dds) ? rt_us[dds] : 0.0;
-      const double bound = rtt > 0 ? 1e6 / (rtt + compute_us) : 0.0;
-      std::printf("distributed %s steps=%llu steps_per_s=%.0f us_per_step=%.1f roundtrip_median_us=%.1f "
-                  "step_over_roundtrip=%.2f distributed_over_monolithic=%.3f bound_steps_per_s=%.0f over_bound=%.2f "
-                  "aim=%.1f compute_us=%.1f transport_us=%.1f waiting_us=%.1f\n",
-                  dds.c_str(), static_cast<unsigned long long>(s.at("steps").get<std::uint64_t>()), sps, us, rtt,
-                  rtt > 0 ? us / rtt : 0.0, sps / mono_sps, bound, bound > 0 ? sps / bound : 0.0,
-                  dds == "cyclonedds" ? 0.6 : 0.5, compute_us, rtt, std::max(0.0, us - compute_us - rtt));
-      std::fflush(stdout);
-    }
+    for (const std::string dds : {"fastdds", "cyclonedds", "mixed"}) distributedCase(dds, scen, work, rt_us, mono_sps);
     std::filesystem::remove_all(work);
     return 0;
   } catch (const std::exception& e) {

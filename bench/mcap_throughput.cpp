@@ -1,6 +1,6 @@
 // MCAP writer/reader throughput for the telemetry load the logger sees: ~300-byte protobuf
 // payloads, 4 messages per simulated millisecond (1 kHz step x 4 topics).
-// Second part: the real recorder (logger::McapRecorder, protobuf of idl/telemetry.proto) fed with
+// Second part: the real recorder (logger::McapRecorder, protobuf of telemetry.proto) fed with
 // full StepRecords, as the logger node does: messages/s, MB/s and recording size per simulated s.
 // Usage: bench_mcap [SIM_SECONDS=60] [PAYLOAD_BYTES=300] [OUT_FILE=/tmp/bench_mcap.mcap]
 #include <chrono>

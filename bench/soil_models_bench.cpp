@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
   long steps = 0;
   for (double x = 0.0; x <= distance_m; x += v * dt * 50, ++steps) {  // every 50th step: the grid is the same
     for (int i = 0; i < 6; ++i) {
-      in[i] = {x + x_offset[i / 2], y_offset[i % 2], v, 0.0, 0.4, 0.01, 0.0, 0.0};
+      in[i] = {.position_x_m = x + x_offset[i / 2], .position_y_m = y_offset[i % 2], .v_lon_m_s = v, .omega_rad_s = 0.4,
+               .sinkage_m = 0.01};
     }
     model.step(in, out);
   }

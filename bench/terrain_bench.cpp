@@ -2,7 +2,7 @@
 // quasi-static sinkage solve (the `wheel` tool and the optimal controller's curve fitting).
 #include <benchmark/benchmark.h>
 
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 
 namespace {
 using namespace rovercosim::terrain;

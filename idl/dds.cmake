@@ -1,4 +1,5 @@
-# DDS topic types generated at build time from rovercosim.idl, one library per vendor.
+# DDS topic types generated at build time from rovercosim.idl (itself printed from the field
+# lists), one library per vendor.
 # Output goes to the build tree only. Headers are reachable as
 #   <rovercosim/idl/fastdds/rovercosim.h>, <rovercosim/idl/fastdds/rovercosimPubSubTypes.h>
 #   <rovercosim/idl/cyclonedds/rovercosim.h>
@@ -15,8 +16,29 @@ else()
   find_program(ROVERCOSIM_IDLC idlc REQUIRED)
 endif()
 
-set(_rovercosim_idl ${CMAKE_CURRENT_SOURCE_DIR}/rovercosim.idl)
 set(_rovercosim_gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# rovercosim.idl itself is printed from the field lists of messages/ (rovercosim_schema).
+set(_rovercosim_idl ${_rovercosim_gen_root}/rovercosim.idl)
+file(MAKE_DIRECTORY ${_rovercosim_gen_root})
+add_custom_command(
+  OUTPUT ${_rovercosim_idl}
+  COMMAND rovercosim_schema idl ${_rovercosim_idl}
+  DEPENDS rovercosim_schema
+  COMMENT "rovercosim.idl from the field lists"
+  VERBATIM)
+# What an external component builds against (examples/, docs/terrain.md): installed beside the data.
+install(FILES ${_rovercosim_idl} DESTINATION ${ROVERCOSIM_INSTALL_DATADIR}/idl)
+
+# rovercosim_idl_library(VENDOR SOURCES generated... LINK libraries...): the generated types of
+# one vendor as rovercosim::idl_VENDOR, headers under <rovercosim/idl/VENDOR/...>.
+function(rovercosim_idl_library vendor)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_library(rovercosim_idl_${vendor} STATIC ${ARG_SOURCES})
+  add_library(rovercosim::idl_${vendor} ALIAS rovercosim_idl_${vendor})
+  target_include_directories(rovercosim_idl_${vendor} SYSTEM PUBLIC ${_rovercosim_gen_root}/${vendor})
+  target_link_libraries(rovercosim_idl_${vendor} PUBLIC ${ARG_LINK})
+  set_target_properties(rovercosim_idl_${vendor} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
 
 # --- Fast DDS (fastddsgen 2.3: .h/.cxx + PubSubTypes; no -typeobject so the type is matched by
 # name only, which is what Cyclone DDS interoperability needs).
@@ -32,11 +54,7 @@ add_custom_command(
   WORKING_DIRECTORY ${_fast_dir}
   COMMENT "fastddsgen rovercosim.idl"
   VERBATIM)
-add_library(rovercosim_idl_fastdds STATIC ${_fast_outputs})
-add_library(rovercosim::idl_fastdds ALIAS rovercosim_idl_fastdds)
-target_include_directories(rovercosim_idl_fastdds SYSTEM PUBLIC ${_rovercosim_gen_root}/fastdds)
-target_link_libraries(rovercosim_idl_fastdds PUBLIC fastrtps fastcdr)
-set_target_properties(rovercosim_idl_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rovercosim_idl_library(fastdds SOURCES ${_fast_outputs} LINK fastrtps fastcdr)
 
 # --- Cyclone DDS (idlc C generator: rovercosim.c/.h with topic descriptors).
 set(_cyc_dir ${_rovercosim_gen_root}/cyclonedds/rovercosim/idl/cyclonedds)
@@ -48,8 +66,4 @@ add_custom_command(
   DEPENDS ${_rovercosim_idl}
   COMMENT "idlc rovercosim.idl"
   VERBATIM)
-add_library(rovercosim_idl_cyclonedds STATIC ${_cyc_outputs})
-add_library(rovercosim::idl_cyclonedds ALIAS rovercosim_idl_cyclonedds)
-target_include_directories(rovercosim_idl_cyclonedds SYSTEM PUBLIC ${_rovercosim_gen_root}/cyclonedds)
-target_link_libraries(rovercosim_idl_cyclonedds PUBLIC CycloneDDS::ddsc)
-set_target_properties(rovercosim_idl_cyclonedds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rovercosim_idl_library(cyclonedds SOURCES ${_cyc_outputs} LINK CycloneDDS::ddsc)

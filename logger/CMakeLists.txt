@@ -1,5 +1,5 @@
 # Telemetry: the MCAP writer/reader (from the published spec; no MCAP library is packaged for
-# Debian), the recorder and reader of the step topics (protobuf, idl/telemetry.proto), the
+# Debian), the recorder and reader of the step topics (protobuf, telemetry.proto), the
 # per-step table (CSV columns), steady-state summaries and the gnuplot plots. Depends on the
 # message schema only (messages/); protobuf types stay inside.
 find_package(Protobuf REQUIRED)

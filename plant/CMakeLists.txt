@@ -4,10 +4,10 @@ set_target_properties(rovercosim_plant PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(ROVERCOSIM_BUILD_TESTS)
   add_executable(plant_tests
-    tests/test_spatial_dynamics.cpp
-    tests/test_plant_physics.cpp
-    tests/test_fixed_lu.cpp
+    tests/spatial_dynamics_test.cpp
+    tests/plant_physics_test.cpp
+    tests/fixed_lu_test.cpp
   )
   target_link_libraries(plant_tests PRIVATE rovercosim::plant GTest::gtest_main rovercosim_warnings)
-  gtest_discover_tests(plant_tests)
+  gtest_discover_tests(plant_tests TEST_PREFIX "plant." PROPERTIES LABELS "unit")
 endif()

@@ -18,17 +18,8 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=30 hogs=2 jobs=2 cases='^(faults\.(kill|stop)\.|distributed\.kill\.)'
 build_dir="${BUILD_DIR:-$root/build}"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --runs) runs="${2:?}"; shift 2 ;;
-    --hogs) hogs="${2:?}"; shift 2 ;;
-    --cases) cases="${2:?}"; shift 2 ;;
-    --jobs) jobs="${2:?}"; shift 2 ;;
-    --build-dir) build_dir="${2:?}"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "fault_cases: unknown option $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
+. "$root/scripts/lib/options.sh"
+parse_options --runs=runs --hogs=hogs --cases=cases --jobs=jobs --build-dir=build_dir -- "$@"
 [ -f "$build_dir/CTestTestfile.cmake" ] || { echo "fault_cases: $build_dir is not a build folder (run scripts/setup.sh)" >&2; exit 2; }
 mapfile -t names < <(cd "$build_dir" && ctest -N -R "$cases" | sed -nE 's/^ *Test +#[0-9]+: (.*)$/\1/p')
 [ "${#names[@]}" -gt 0 ] || { echo "fault_cases: no test matches '$cases'" >&2; exit 2; }

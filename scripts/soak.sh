@@ -23,20 +23,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 minutes=30 from=5 dds=fastdds limit=5 every=5 out=/tmp/rovercosim-soak keep_recording=0
 build_dir="${BUILD_DIR:-$root/build}"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --minutes) minutes="${2:?}"; shift 2 ;;
-    --from) from="${2:?}"; shift 2 ;;
-    --dds) dds="${2:?}"; shift 2 ;;
-    --limit) limit="${2:?}"; shift 2 ;;
-    --every) every="${2:?}"; shift 2 ;;
-    --out) out="${2:?}"; shift 2 ;;
-    --build-dir) build_dir="${2:?}"; shift 2 ;;
-    --keep-recording) keep_recording=1; shift ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "soak: unknown option $1 (see --help)" >&2; exit 2 ;;
-  esac
-done
+. "$root/scripts/lib/options.sh"
+parse_options --minutes=minutes --from=from --dds=dds --limit=limit --every=every --out=out --build-dir=build_dir \
+  --keep-recording=keep_recording! -- "$@"
 exe="$build_dir/services/rovercosim"
 [ -x "$exe" ] || { echo "soak: $exe not built (scripts/setup.sh)" >&2; exit 2; }
 awk -v a="$from" -v b="$minutes" 'BEGIN { exit !(a >= 0 && b > a) }' || { echo "soak: need 0 <= --from < --minutes" >&2; exit 2; }

@@ -21,20 +21,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rounds=10 hogs=2 jobs=2 labels="distributed|faults|security|netns|controllers" tests="" log_dir=""
 build_dir="${BUILD_DIR:-$root/build}"
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --rounds) rounds="${2:?}"; shift 2 ;;
-    --hogs) hogs="${2:?}"; shift 2 ;;
-    --labels) labels="${2:?}"; shift 2 ;;
-    --tests) tests="${2:?}"; shift 2 ;;
-    --jobs) jobs="${2:?}"; shift 2 ;;
-    --build-dir) build_dir="${2:?}"; shift 2 ;;
-    --log-dir) log_dir="${2:?}"; shift 2 ;;
-    -h|--help) usage 0 ;;
-    *) echo "stress: unknown option $1" >&2; usage ;;
-  esac
-done
+. "$root/scripts/lib/options.sh"
+parse_options --rounds=rounds --hogs=hogs --labels=labels --tests=tests --jobs=jobs --build-dir=build_dir \
+  --log-dir=log_dir -- "$@"
 for v in rounds hogs jobs; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "stress: --$v '${!v}': a whole number" >&2; exit 2; }
 done

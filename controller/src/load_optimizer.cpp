@@ -287,38 +287,11 @@ std::string describe(const std::vector<Interval>& ivs) {
   return os.str();
 }
 
-}  // namespace
-
-void validateLoadOptimizerParams(const LoadOptimizerParams& params) {
-  if (params.drawbar_pull_curves.empty()) {
-    throw std::invalid_argument("drawbar_pull_curves: no curve given (need at least one)");
-  }
-  for (std::size_t c = 0; c < params.drawbar_pull_curves.size(); ++c) {
-    validatePolynomial(params.drawbar_pull_curves[c],
-                       "drawbar_pull_curves[" + std::to_string(c) + "]");
-  }
-  if (!std::isfinite(params.total_load_N) || !(params.total_load_N > 0.0)) {
-    std::ostringstream os;
-    os << "total_load_N = " << params.total_load_N
-       << ": infeasible, the total load must be finite and > 0 N";
-    throw std::invalid_argument(os.str());
-  }
-  if (params.wheels_per_curve < 1) {
-    throw std::invalid_argument("wheels_per_curve = " + std::to_string(params.wheels_per_curve) +
-                                ": allowed range is >= 1");
-  }
-}
-
-LoadOptimum optimizeLoad(const LoadOptimizerParams& params) {
-  validateLoadOptimizerParams(params);
-  Problem p;
-  for (const auto& c : params.drawbar_pull_curves) p.curves.push_back(trimLeadingZeros(c));
-  p.wheels = static_cast<double>(params.wheels_per_curve);
-  p.total_N = params.total_load_N;
-  p.upper_N = p.total_N / p.wheels;
-  p.margin_N = 1e-9 * p.total_N;
+/// Feasible starting points of the search: the uniform split if feasible, and per choice of one
+/// positive interval per group the point that spreads the load over them evenly. Throws naming
+/// the curves when a group has no load with F_D > 0 or no choice can add up to the total.
+std::vector<std::vector<double>> startingPoints(const Problem& p, int wheels_per_curve) {
   const std::size_t n = p.curves.size();
-
   // Where can each group carry load with F_D > 0? Each must have somewhere, and some choice of
   // one interval per group must be able to add up to the total (a sum of intervals is one).
   std::vector<std::vector<Interval>> intervals(n);
@@ -359,19 +332,24 @@ LoadOptimum optimizeLoad(const LoadOptimizerParams& params) {
   if (starts.empty()) {
     std::ostringstream os;
     os << "infeasible: no distribution of total_load_N = " << p.total_N << " N over "
-       << params.wheels_per_curve << " wheels per curve keeps every F_D > 0; per-wheel loads "
+       << wheels_per_curve << " wheels per curve keeps every F_D > 0; per-wheel loads "
        << "with F_D > 0:";
     for (std::size_t c = 0; c < n; ++c) {
       os << " drawbar_pull_curves[" << c << "] " << describe(intervals[c]) << " N;";
     }
     throw std::invalid_argument(os.str());
   }
+  return starts;
+}
 
-  LoadOptimum out;
+/// The best feasible point SLSQP reaches from the starts (polished onto the active set), and its
+/// total drawbar pull in `best_value`; counts the objective's evaluations in `evaluations`.
+std::vector<double> bestOptimum(const Problem& p, const std::vector<std::vector<double>>& starts, int& evaluations,
+                                double& best_value) {
   std::vector<double> best;
-  double best_value = -std::numeric_limits<double>::infinity();
+  best_value = -std::numeric_limits<double>::infinity();
   for (const auto& start : starts) {
-    std::vector<double> x = solveFrom(p, start, out.evaluations);
+    std::vector<double> x = solveFrom(p, start, evaluations);
     for (auto& xc : x) xc = std::clamp(xc, 0.0, p.upper_N);
     x = polish(p, x);
     if (!isFeasible(p, x)) x = polish(p, start);  // NLopt lost its way: keep the start's basin
@@ -386,6 +364,44 @@ LoadOptimum optimizeLoad(const LoadOptimizerParams& params) {
     throw std::runtime_error("optimizeLoad: SLSQP found no feasible point from " +
                              std::to_string(starts.size()) + " feasible starts");
   }
+  return best;
+}
+
+}  // namespace
+
+void validateLoadOptimizerParams(const LoadOptimizerParams& params) {
+  if (params.drawbar_pull_curves.empty()) {
+    throw std::invalid_argument("drawbar_pull_curves: no curve given (need at least one)");
+  }
+  for (std::size_t c = 0; c < params.drawbar_pull_curves.size(); ++c) {
+    validatePolynomial(params.drawbar_pull_curves[c],
+                       "drawbar_pull_curves[" + std::to_string(c) + "]");
+  }
+  if (!std::isfinite(params.total_load_N) || !(params.total_load_N > 0.0)) {
+    std::ostringstream os;
+    os << "total_load_N = " << params.total_load_N
+       << ": infeasible, the total load must be finite and > 0 N";
+    throw std::invalid_argument(os.str());
+  }
+  if (params.wheels_per_curve < 1) {
+    throw std::invalid_argument("wheels_per_curve = " + std::to_string(params.wheels_per_curve) +
+                                ": allowed range is >= 1");
+  }
+}
+
+LoadOptimum optimizeLoad(const LoadOptimizerParams& params) {
+  validateLoadOptimizerParams(params);
+  Problem p;
+  for (const auto& c : params.drawbar_pull_curves) p.curves.push_back(trimLeadingZeros(c));
+  p.wheels = static_cast<double>(params.wheels_per_curve);
+  p.total_N = params.total_load_N;
+  p.upper_N = p.total_N / p.wheels;
+  p.margin_N = 1e-9 * p.total_N;
+  const std::size_t n = p.curves.size();
+
+  LoadOptimum out;
+  double best_value = 0.0;
+  const std::vector<double> best = bestOptimum(p, startingPoints(p, params.wheels_per_curve), out.evaluations, best_value);
   out.kkt_residual = kktResidual(p, best, out.load_multiplier);
   if (out.kkt_residual > 1e-6) {
     std::ostringstream os;

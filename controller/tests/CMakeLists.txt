@@ -6,4 +6,4 @@ add_executable(controller_tests
   controllers_test.cpp
 )
 target_link_libraries(controller_tests PRIVATE rovercosim::controller GTest::gtest_main rovercosim_warnings)
-gtest_discover_tests(controller_tests TEST_PREFIX "controller." DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(controller_tests TEST_PREFIX "controller." DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "unit")

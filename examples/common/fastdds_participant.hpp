@@ -1,6 +1,7 @@
 // What the example programs share: a Fast DDS participant with the co-simulation's QoS, on the
-// topics generated from idl/rovercosim.idl. Like the examples themselves, it uses nothing of the
-// project but those generated types: a real rover controller or test rig is written this way.
+// topics generated from rovercosim.idl (printed by the build from the field lists of messages/).
+// Like the examples themselves, it uses nothing of the project but those generated types: a real
+// rover controller or test rig is written this way.
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>

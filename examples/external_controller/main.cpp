@@ -1,7 +1,7 @@
 // Example external controller: a stand-alone process that drives a co-simulation run (scenario
 // controller.mode "external") through the public DDS topics only, the way a real rover
 // controller would. It links nothing of the project but the Fast DDS types generated from
-// idl/rovercosim.idl. See README.md.
+// rovercosim.idl (printed by the build from messages/). See README.md.
 //
 //   rovercosim_external_controller --domain 7 [--rate 200] [--timeout 600] [--idle-timeout 2]
 //       [--wheel-speed 0.4] [--kp 0.2] [--ki 1.0] [--torque-limit 60] [--rate-limit 100]

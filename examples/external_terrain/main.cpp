@@ -1,7 +1,8 @@
 // Example external terrain: a stand-alone process that plays the terrain of a co-simulation run
 // (scenario terrain.mode "external") through the public DDS topics only, the way a test rig or
 // another soil model would. It links nothing of the project but the Fast DDS types generated
-// from idl/rovercosim.idl; its soil law (soil_law.hpp) is its own. See README.md.
+// from rovercosim.idl (printed by the build from messages/); its soil law (soil_law.hpp) is its
+// own. See README.md.
 //
 //   rovercosim_external_terrain --domain 7 [--timeout 600] [--idle-timeout 5] [--mu 0.55] [--s0 0.25]
 //       [--n 1] [--kc 1400] [--kphi 2e6] [--radius 0.175] [--width 0.15] [--malformed-from STEP] [--quiet]

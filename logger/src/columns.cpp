@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include "shortest_double.hpp"
 
@@ -49,6 +51,30 @@ template <auto Msg, auto Field> void addScalar(std::vector<Column>& cols, const 
   cols.push_back({name, std::is_integral_v<typename FieldType<Field>::type>, readScalar<Msg, Field>, 0});
 }
 
+/// The wheel fields (wheel.hpp) the table below shows, or leaves out on purpose: the heading and
+/// the sinkage rate (no plot or summary reads them), the contact's sinkage (the kinematics' is
+/// shown), the Jacobians (96 numbers a step). Any other field of the wheel lists gets columns of
+/// its own at the end of the table, WHEEL_field: a field added to a list reaches the CSV.
+constexpr std::string_view kKinematicsInTable[] = {"position_x_m", "position_y_m", "heading_rad", "v_lon_m_s",
+                                                   "v_lat_m_s", "omega_rad_s", "sinkage_m", "sinkage_rate_m_s"};
+constexpr std::string_view kContactsInTable[] = {"force_lon_N", "force_lat_N", "force_normal_N", "resisting_torque_Nm",
+                                                 "slip", "sinkage_m", "passes", "jacobian"};
+
+/// One column per wheel, WHEEL_name, for a wheel field the table does not cover.
+template <auto Msg, auto Field, std::size_t N>
+void addWheelField(std::vector<Column>& cols, std::string_view name, const std::string_view (&in_table)[N]) {
+  for (std::string_view covered : in_table) {
+    if (covered == name) return;
+  }
+  using Array = typename FieldType<Field>::type;
+  if constexpr (std::tuple_size_v<Array> == static_cast<std::size_t>(kWheelCount)) {
+    addPerElement<Msg, Field>(cols, kWheelNames, name);
+  } else {
+    throw std::logic_error("columns.cpp: the wheel field " + std::string(name) +
+                           " holds more than a value per wheel; list it as left out of the CSV");
+  }
+}
+
 double totalDrawbarPull(const StepRecord& r, std::size_t) {
   double total = 0.0;
   for (double v : r.contacts.force_lon_N) total += v;
@@ -91,6 +117,13 @@ std::vector<Column> makeColumns() {
   c.push_back({"nfd_sample_N", false,
                [](const StepRecord& r, std::size_t) { return normalForceDispersion(r.contacts.force_normal_N, true); }});
   c.push_back({"total_drawbar_N", false, totalDrawbarPull});
+#define ROVERCOSIM_KINEMATICS_COLUMN_(f) \
+  addWheelField<&StepRecord::kinematics, &WheelKinematics::f>(c, #f, kKinematicsInTable);
+#define ROVERCOSIM_CONTACTS_COLUMN_(f) addWheelField<&StepRecord::contacts, &WheelContacts::f>(c, #f, kContactsInTable);
+  ROVERCOSIM_WHEEL_STATE_FIELDS(ROVERCOSIM_KINEMATICS_COLUMN_)
+  ROVERCOSIM_WHEEL_CONTACT_FIELDS(ROVERCOSIM_CONTACTS_COLUMN_)
+#undef ROVERCOSIM_KINEMATICS_COLUMN_
+#undef ROVERCOSIM_CONTACTS_COLUMN_
   return c;
 }
 

@@ -88,76 +88,10 @@ class Parser {
       res.problems.push_back("file shorter than the magic");
       return res;
     }
-    bool footer_ok = false;
-    bool in_summary = false;
     const std::uint64_t stop = forEachRecord(bytes_, sizeof kMcapMagic, [&](std::uint8_t opcode, Bytes body, std::uint64_t at) {
-      switch (static_cast<McapOpcode>(opcode)) {
-        case McapOpcode::kHeader: {
-          ByteReader r(body);
-          if (!(r.str(res.header.profile) && r.str(res.header.library))) return fail(res, at, "malformed Header");
-          return true;
-        }
-        case McapOpcode::kSchema:
-        case McapOpcode::kChannel:
-        case McapOpcode::kMessage:
-          if (!handleInner(res, opcode, body, in_summary)) return fail(res, at, "malformed record");
-          return true;
-        case McapOpcode::kChunk:
-          handleChunk(res, body, at);
-          return true;
-        case McapOpcode::kDataEnd: {
-          ByteReader r(body);
-          std::uint32_t crc = 0;
-          if (!r.u32(crc)) return fail(res, at, "malformed Data End");
-          res.data_end_found = true;
-          in_summary = true;
-          if (crc != 0 && crc != crc32(bytes_.subspan(0, at))) {
-            res.data_crc_ok = false;
-            res.problems.push_back("data section CRC mismatch");
-          }
-          return true;
-        }
-        case McapOpcode::kStatistics: {
-          McapStatistics s;
-          if (!parseStatistics(body, s)) return fail(res, at, "malformed Statistics");
-          res.statistics = std::move(s);
-          return true;
-        }
-        case McapOpcode::kChunkIndex: {
-          McapChunkIndex c;
-          if (!parseChunkIndex(body, c)) return fail(res, at, "malformed Chunk Index");
-          res.chunk_indexes.push_back(std::move(c));
-          return true;
-        }
-        case McapOpcode::kFooter: {
-          ByteReader r(body);
-          std::uint64_t summary_start = 0, summary_offset_start = 0;
-          std::uint32_t crc = 0;
-          if (!(r.u64(summary_start) && r.u64(summary_offset_start) && r.u32(crc))) {
-            return fail(res, at, "malformed Footer");
-          }
-          const std::uint64_t end = at + kRecordPrefix + body.size();
-          if (bytes_.size() - end < sizeof kMcapMagic ||
-              std::memcmp(bytes_.data() + end, kMcapMagic, sizeof kMcapMagic) != 0) {
-            return fail(res, at, "footer not followed by the closing magic");
-          }
-          if (crc != 0 && summary_start != 0 && summary_start <= at) {
-            // Covers the summary (+ summary offsets) and the footer up to its CRC field.
-            const std::uint32_t actual = crc32(bytes_.subspan(summary_start, at + kRecordPrefix + 16 - summary_start));
-            if (actual != crc) {
-              res.summary_crc_ok = false;
-              res.problems.push_back("summary CRC mismatch");
-            }
-          }
-          footer_ok = true;
-          footer_end_ = end + sizeof kMcapMagic;
-          return false;  // the footer is the last record
-        }
-        default:
-          return true;  // MessageIndex, SummaryOffset, attachments, metadata, extensions
-      }
+      return handleTop(res, opcode, body, at);
     });
-    if (footer_ok) {
+    if (footer_ok_) {
       res.truncated = false;
       res.stop_offset = footer_end_;
       if (footer_end_ != bytes_.size()) res.problems.push_back("bytes after the closing magic");
@@ -170,6 +104,82 @@ class Parser {
   }
 
  private:
+  // One record of the data or summary section, at offset `at`: false stops the walk (at the
+  // footer, or at a record that does not parse).
+  bool handleTop(McapReadResult& res, std::uint8_t opcode, Bytes body, std::uint64_t at) {
+    switch (static_cast<McapOpcode>(opcode)) {
+      case McapOpcode::kHeader: {
+        ByteReader r(body);
+        if (!(r.str(res.header.profile) && r.str(res.header.library))) return fail(res, at, "malformed Header");
+        return true;
+      }
+      case McapOpcode::kSchema:
+      case McapOpcode::kChannel:
+      case McapOpcode::kMessage:
+        if (!handleInner(res, opcode, body, in_summary_)) return fail(res, at, "malformed record");
+        return true;
+      case McapOpcode::kChunk:
+        handleChunk(res, body, at);
+        return true;
+      case McapOpcode::kDataEnd: {
+        ByteReader r(body);
+        std::uint32_t crc = 0;
+        if (!r.u32(crc)) return fail(res, at, "malformed Data End");
+        res.data_end_found = true;
+        in_summary_ = true;
+        if (crc != 0 && crc != crc32(bytes_.subspan(0, at))) {
+          res.data_crc_ok = false;
+          res.problems.push_back("data section CRC mismatch");
+        }
+        return true;
+      }
+      case McapOpcode::kStatistics: {
+        McapStatistics s;
+        if (!parseStatistics(body, s)) return fail(res, at, "malformed Statistics");
+        res.statistics = std::move(s);
+        return true;
+      }
+      case McapOpcode::kChunkIndex: {
+        McapChunkIndex c;
+        if (!parseChunkIndex(body, c)) return fail(res, at, "malformed Chunk Index");
+        res.chunk_indexes.push_back(std::move(c));
+        return true;
+      }
+      case McapOpcode::kFooter:
+        handleFooter(res, body, at);
+        return false;  // the footer is the last record
+      default:
+        return true;  // MessageIndex, SummaryOffset, attachments, metadata, extensions
+    }
+  }
+
+  // The footer: checks the closing magic and the summary CRC.
+  void handleFooter(McapReadResult& res, Bytes body, std::uint64_t at) {
+    ByteReader r(body);
+    std::uint64_t summary_start = 0, summary_offset_start = 0;
+    std::uint32_t crc = 0;
+    if (!(r.u64(summary_start) && r.u64(summary_offset_start) && r.u32(crc))) {
+      fail(res, at, "malformed Footer");
+      return;
+    }
+    const std::uint64_t end = at + kRecordPrefix + body.size();
+    if (bytes_.size() - end < sizeof kMcapMagic ||
+        std::memcmp(bytes_.data() + end, kMcapMagic, sizeof kMcapMagic) != 0) {
+      fail(res, at, "footer not followed by the closing magic");
+      return;
+    }
+    if (crc != 0 && summary_start != 0 && summary_start <= at) {
+      // Covers the summary (+ summary offsets) and the footer up to its CRC field.
+      const std::uint32_t actual = crc32(bytes_.subspan(summary_start, at + kRecordPrefix + 16 - summary_start));
+      if (actual != crc) {
+        res.summary_crc_ok = false;
+        res.problems.push_back("summary CRC mismatch");
+      }
+    }
+    footer_ok_ = true;
+    footer_end_ = end + sizeof kMcapMagic;
+  }
+
   bool fail(McapReadResult& res, std::uint64_t at, const std::string& what) {
     failed_at_ = at;
     res.problems.push_back(what + " at offset " + std::to_string(at));
@@ -261,6 +271,8 @@ class Parser {
   Bytes bytes_;
   std::optional<std::uint64_t> failed_at_;
   std::uint64_t footer_end_ = 0;
+  bool footer_ok_ = false;   // the footer and its closing magic were read
+  bool in_summary_ = false;  // past Data End: the summary section
 };
 
 }  // namespace

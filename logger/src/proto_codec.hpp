@@ -1,4 +1,4 @@
-// Topic structs <-> the protobuf messages of idl/telemetry.proto, derived from the field lists
+// Topic structs <-> the protobuf messages of telemetry.proto (printed from the field lists), derived from the field lists
 // (messages/topics.hpp) through protobuf reflection: the proto message of a topic has the same
 // field names in the same order (numbers 1, 2, ...), which messages_tests checks. Private to
 // the logger. The recorder's hot path, serialize(), writes the wire format directly from the
@@ -70,7 +70,7 @@ template <class Topic> class ProtoCodec {
       const auto* f = descriptor->FindFieldByName(std::string(name));
       if (f == nullptr) {
         throw std::logic_error(descriptor->full_name() + " has no field " + std::string(name) +
-                               " (idl/telemetry.proto and messages/topics.hpp differ)");
+                               " (telemetry.proto and messages/topics.hpp differ: a stale build?)");
       }
       checkWireShape(f, value);
       // Protobuf writes fields in number order, serialize() in list order: they must agree.

@@ -73,6 +73,71 @@ Quat bodyOrientation(const StepRecord& r) {
 /// Wheels of each bogie (starboard, port, rear) in wheel order FL FR ML MR RL RR.
 constexpr int kBogieWheels[kBogieCount][2] = {{1, 3}, {0, 2}, {4, 5}};
 
+const Quat kIdentity{1.0, 0.0, 0.0, 0.0};
+
+/// A wheel (a cylinder on its axle, coloured by its normal force `fz`) and its normal force (an
+/// arrow standing on the wheel's top).
+void addWheel(foxglove::SceneEntity& wheels, foxglove::SceneEntity& forces, const SceneGeometry& g, const Vec& centre,
+              double heading_rad, double fz) {
+  foxglove::CylinderPrimitive* c = wheels.add_cylinders();
+  // A cylinder's axis is its z: turn it onto the axle (y), then by the wheel's heading.
+  setPose(c->mutable_pose(), centre, multiply(aboutAxis(2, heading_rad), aboutAxis(0, M_PI / 2)));
+  c->mutable_size()->set_x(2.0 * g.wheel_radius_m);
+  c->mutable_size()->set_y(2.0 * g.wheel_radius_m);
+  c->mutable_size()->set_z(g.wheel_width_m);
+  c->set_top_scale(1.0);
+  c->set_bottom_scale(1.0);
+  forceColor(c->mutable_color(), fz, g.nominal_normal_force_N);
+  foxglove::ArrowPrimitive* a = forces.add_arrows();
+  const double length = std::max(0.0, fz) * g.force_scale_m_per_N;
+  // An arrow points along its x: turn x up onto the ground normal. It stands on the wheel's
+  // top (the force acts at the contact, under the solid wheel, where a viewer cannot see it).
+  setPose(a->mutable_pose(), {centre[0], centre[1], centre[2] + g.wheel_radius_m + 0.02}, aboutAxis(1, -M_PI / 2));
+  a->set_shaft_length(0.8 * length);
+  a->set_head_length(0.2 * length);
+  a->set_shaft_diameter(0.02);
+  a->set_head_diameter(0.05);
+  forceColor(a->mutable_color(), fz, g.nominal_normal_force_N);
+}
+
+/// The bogie links: from each bogie's pivot on the body (at `body_p`, turned by `q`) to its wheels.
+void addBogieLinks(foxglove::SceneEntity& bogies, const SceneGeometry& g, const Vec& body_p, const Quat& q,
+                   const std::array<Vec, kWheelCount>& centre) {
+  foxglove::LinePrimitive* links = bogies.add_lines();
+  links->set_type(foxglove::LinePrimitive::LINE_LIST);
+  setPose(links->mutable_pose(), {0.0, 0.0, 0.0}, kIdentity);
+  links->set_thickness(0.04);
+  setColor(links->mutable_color(), 0.35, 0.35, 0.4);
+  for (int b = 0; b < kBogieCount; ++b) {
+    const Vec rel = rotate(q, g.bogie_pivot_m[static_cast<std::size_t>(b)]);
+    const Vec pivot{body_p[0] + rel[0], body_p[1] + rel[1], body_p[2] + rel[2]};
+    for (int w : kBogieWheels[b]) {
+      setVector(links->add_points(), pivot);
+      setVector(links->add_points(), centre[static_cast<std::size_t>(w)]);
+    }
+  }
+}
+
+/// A 4 m x 2.4 m patch of the slope under the rover (at `body_x`), its top at the undisturbed
+/// surface, and the wheels' ruts on it.
+void addSoil(foxglove::SceneEntity& ground, double body_x,
+             const std::array<std::vector<Vec>, kWheelCount>& ruts) {
+  foxglove::CubePrimitive* patch = ground.add_cubes();
+  setPose(patch->mutable_pose(), {std::round(body_x), 0.0, -0.025}, kIdentity);
+  patch->mutable_size()->set_x(4.0);
+  patch->mutable_size()->set_y(2.4);
+  patch->mutable_size()->set_z(0.05);
+  setColor(patch->mutable_color(), 0.76, 0.64, 0.45, 0.85);
+  for (const auto& rut : ruts) {
+    foxglove::LinePrimitive* line = ground.add_lines();
+    line->set_type(foxglove::LinePrimitive::LINE_STRIP);
+    setPose(line->mutable_pose(), {0.0, 0.0, 0.0}, kIdentity);
+    line->set_thickness(0.12);
+    setColor(line->mutable_color(), 0.45, 0.33, 0.2);
+    for (const Vec& p : rut) setVector(line->add_points(), p);
+  }
+}
+
 }  // namespace
 
 std::string SceneBuilder::frameTransforms(const StepRecord& r) const {
@@ -95,11 +160,10 @@ std::string SceneBuilder::frameTransforms(const StepRecord& r) const {
 std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
   foxglove::SceneUpdate u;
   const double t = r.kinematics.time_s;
-  const Quat identity{1.0, 0.0, 0.0, 0.0};
   foxglove::SceneEntity* body = entity(u, "body", kSceneBodyFrame, t);
   body->set_frame_locked(true);
   foxglove::CubePrimitive* box = body->add_cubes();
-  setPose(box->mutable_pose(), {0.0, 0.0, 0.0}, identity);
+  setPose(box->mutable_pose(), {0.0, 0.0, 0.0}, kIdentity);
   box->mutable_size()->set_x(g_.body_size_m[0]);
   box->mutable_size()->set_y(g_.body_size_m[1]);
   box->mutable_size()->set_z(g_.body_size_m[2]);
@@ -110,28 +174,9 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
   foxglove::SceneEntity* forces = entity(u, "normal_forces", kSceneGroundFrame, t);
   std::array<Vec, kWheelCount> centre{};
   for (int i = 0; i < kWheelCount; ++i) {
-    const double fz = r.contacts.force_normal_N[i], sink = r.contacts.sinkage_m[i];
+    const double sink = r.contacts.sinkage_m[i];
     centre[i] = {r.kinematics.position_x_m[i], r.kinematics.position_y_m[i], g_.wheel_radius_m - sink};
-    foxglove::CylinderPrimitive* c = wheels->add_cylinders();
-    // A cylinder's axis is its z: turn it onto the axle (y), then by the wheel's heading.
-    setPose(c->mutable_pose(), centre[i], multiply(aboutAxis(2, r.kinematics.heading_rad[i]), aboutAxis(0, M_PI / 2)));
-    c->mutable_size()->set_x(2.0 * g_.wheel_radius_m);
-    c->mutable_size()->set_y(2.0 * g_.wheel_radius_m);
-    c->mutable_size()->set_z(g_.wheel_width_m);
-    c->set_top_scale(1.0);
-    c->set_bottom_scale(1.0);
-    forceColor(c->mutable_color(), fz, g_.nominal_normal_force_N);
-    foxglove::ArrowPrimitive* a = forces->add_arrows();
-    const double length = std::max(0.0, fz) * g_.force_scale_m_per_N;
-    // An arrow points along its x: turn x up onto the ground normal. It stands on the wheel's
-    // top (the force acts at the contact, under the solid wheel, where a viewer cannot see it).
-    setPose(a->mutable_pose(), {centre[i][0], centre[i][1], centre[i][2] + g_.wheel_radius_m + 0.02},
-            aboutAxis(1, -M_PI / 2));
-    a->set_shaft_length(0.8 * length);
-    a->set_head_length(0.2 * length);
-    a->set_shaft_diameter(0.02);
-    a->set_head_diameter(0.05);
-    forceColor(a->mutable_color(), fz, g_.nominal_normal_force_N);
+    addWheel(*wheels, *forces, g_, centre[i], r.kinematics.heading_rad[i], r.contacts.force_normal_N[i]);
     // A rut point every centimetre of travel (a wheel spinning in place adds none).
     auto& rut = ruts_[static_cast<std::size_t>(i)];
     const Vec here{centre[i][0], centre[i][1], -sink + 0.002};
@@ -140,38 +185,9 @@ std::string SceneBuilder::sceneUpdate(const StepRecord& r) {
       rut.push_back(here);
     }
   }
-  foxglove::SceneEntity* bogies = entity(u, "bogies", kSceneGroundFrame, t);
-  foxglove::LinePrimitive* links = bogies->add_lines();
-  links->set_type(foxglove::LinePrimitive::LINE_LIST);
-  setPose(links->mutable_pose(), {0.0, 0.0, 0.0}, identity);
-  links->set_thickness(0.04);
-  setColor(links->mutable_color(), 0.35, 0.35, 0.4);
-  const Quat q = bodyOrientation(r);
   const Vec body_p{r.sensors.body_position_m[0], r.sensors.body_position_m[1], r.sensors.body_position_m[2]};
-  for (int b = 0; b < kBogieCount; ++b) {
-    const Vec rel = rotate(q, g_.bogie_pivot_m[static_cast<std::size_t>(b)]);
-    const Vec pivot{body_p[0] + rel[0], body_p[1] + rel[1], body_p[2] + rel[2]};
-    for (int w : kBogieWheels[b]) {
-      setVector(links->add_points(), pivot);
-      setVector(links->add_points(), centre[static_cast<std::size_t>(w)]);
-    }
-  }
-  foxglove::SceneEntity* ground = entity(u, "soil", kSceneGroundFrame, t);
-  foxglove::CubePrimitive* patch = ground->add_cubes();
-  // A 4 m x 2.4 m patch of the slope under the rover, its top at the undisturbed surface.
-  setPose(patch->mutable_pose(), {std::round(body_p[0]), 0.0, -0.025}, identity);
-  patch->mutable_size()->set_x(4.0);
-  patch->mutable_size()->set_y(2.4);
-  patch->mutable_size()->set_z(0.05);
-  setColor(patch->mutable_color(), 0.76, 0.64, 0.45, 0.85);
-  for (const auto& rut : ruts_) {
-    foxglove::LinePrimitive* line = ground->add_lines();
-    line->set_type(foxglove::LinePrimitive::LINE_STRIP);
-    setPose(line->mutable_pose(), {0.0, 0.0, 0.0}, identity);
-    line->set_thickness(0.12);
-    setColor(line->mutable_color(), 0.45, 0.33, 0.2);
-    for (const Vec& p : rut) setVector(line->add_points(), p);
-  }
+  addBogieLinks(*entity(u, "bogies", kSceneGroundFrame, t), g_, body_p, bodyOrientation(r), centre);
+  addSoil(*entity(u, "soil", kSceneGroundFrame, t), body_p[0], ruts_);
   return u.SerializeAsString();
 }
 

@@ -116,20 +116,14 @@ void statsToJson(const SteadyStats& s, nlohmann::json& j) {
   j["steady_state"] = {{"start_s", s.steady_start_s}, {"end_s", s.steady_end_s}, {"samples", s.steady_samples}};
   // A window the run never reached (an aborted or interrupted run) has no results, not zeros.
   if (s.steady_samples == 0) return;
-  j["mean_slip"] = s.mean_slip;
-  j["rover_slip"] = s.rover_slip;
-  j["body_speed_m_s"] = s.body_speed_m_s;
-  j["nfd_N"] = s.nfd_N;
-  j["nfd_sample_N"] = s.nfd_sample_N;
-  j["drawbar_pull_N"] = s.drawbar_pull_N;
-  j["winch_tension_N"] = s.winch_tension_N;
+  // Each key is the member's name (docs/telemetry.md lists them).
+#define ROVERCOSIM_STAT_(f) j[#f] = s.f;
+  ROVERCOSIM_STAT_(mean_slip) ROVERCOSIM_STAT_(rover_slip) ROVERCOSIM_STAT_(body_speed_m_s) ROVERCOSIM_STAT_(nfd_N)
+  ROVERCOSIM_STAT_(nfd_sample_N) ROVERCOSIM_STAT_(drawbar_pull_N) ROVERCOSIM_STAT_(winch_tension_N)
   j["wheel_order"] = std::vector<std::string>(kWheelNames.begin(), kWheelNames.end());
-  j["wheel_normal_forces_N"] = s.wheel_normal_forces_N;
-  j["wheel_slip"] = s.wheel_slip;
-  j["wheel_sinkage_m"] = s.wheel_sinkage_m;
-  j["wheel_drawbar_pull_N"] = s.wheel_drawbar_pull_N;
-  j["wheel_max_passes"] = s.wheel_max_passes;
-  j["bogie_torque_Nm"] = s.bogie_torque_Nm;
+  ROVERCOSIM_STAT_(wheel_normal_forces_N) ROVERCOSIM_STAT_(wheel_slip) ROVERCOSIM_STAT_(wheel_sinkage_m)
+  ROVERCOSIM_STAT_(wheel_drawbar_pull_N) ROVERCOSIM_STAT_(wheel_max_passes) ROVERCOSIM_STAT_(bogie_torque_Nm)
+#undef ROVERCOSIM_STAT_
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 // MCAP recorder and recording reader (see telemetry.hpp). The protobuf types of
-// idl/telemetry.proto appear only in this file: callers see the domain structs.
+// telemetry.proto (idl/telemetry.proto.in and the printed step topics) appear only in this file: callers see the domain structs.
 #include "rovercosim/logger/telemetry.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -58,20 +56,14 @@ pb::RunHeader toProto(const RunHeaderInfo& h) {
   m.set_steady_start_s(h.summary.steady_start_s);
   m.set_steady_end_s(h.summary.steady_end_s);
   m.set_wheel_radius_m(h.summary.wheel_radius_m);
-  return m;
-}
-
-/// The further steady windows of the scenario a recording carries (the header stores the main
-/// one; the canonical scenario JSON has the rest, validated before the run).
-std::vector<SteadyWindow> windowsOfScenario(const std::string& scenario_json) {
-  std::vector<SteadyWindow> windows;
-  const nlohmann::json j = nlohmann::json::parse(scenario_json, nullptr, false);
-  if (!j.is_object() || !j.contains("steady_state") || !j["steady_state"].is_object()) return windows;
-  for (const auto& w : j["steady_state"].value("windows", nlohmann::json::array())) {
-    if (!w.is_object()) continue;
-    windows.push_back({w.value("name", std::string()), w.value("start_s", 0.0), w.value("end_s", 0.0)});
+  for (const SteadyWindow& w : h.summary.windows) {
+    pb::SteadyWindow* pw = m.add_windows();
+    pw->set_name(w.name);
+    pw->set_start_s(w.start_s);
+    pw->set_end_s(w.end_s);
   }
-  return windows;
+  m.set_settle_s(h.settle_s);
+  return m;
 }
 
 RunHeaderInfo fromProto(const pb::RunHeader& m) {
@@ -88,7 +80,8 @@ RunHeaderInfo fromProto(const pb::RunHeader& m) {
   h.summary.steady_start_s = m.steady_start_s();
   h.summary.steady_end_s = m.steady_end_s();
   h.summary.wheel_radius_m = m.wheel_radius_m();
-  h.summary.windows = windowsOfScenario(h.scenario_json);
+  for (const pb::SteadyWindow& w : m.windows()) h.summary.windows.push_back({w.name(), w.start_s(), w.end_s()});
+  h.settle_s = m.settle_s();
   return h;
 }
 
@@ -169,6 +162,76 @@ void McapRecorder::onStep(const StepRecord& r) {
 
 void McapRecorder::close() { writer_.close(); }
 
+namespace {
+
+enum class ChannelKind { kNone, kHeader, kKinematics, kContacts, kSensors, kCommands };
+
+/// What each channel of a recording carries; throws naming the file when one of ours is not
+/// protobuf.
+std::map<std::uint16_t, ChannelKind> channelKinds(const McapReadResult& file, const std::string& path) {
+  std::map<std::uint16_t, ChannelKind> kind;
+  for (const auto& [id, ch] : file.channels) {
+    ChannelKind k = ChannelKind::kNone;
+    if (ch.topic == kTopicRunHeader) k = ChannelKind::kHeader;
+    if (ch.topic == kTopicWheelKinematics) k = ChannelKind::kKinematics;
+    if (ch.topic == kTopicWheelContacts) k = ChannelKind::kContacts;
+    if (ch.topic == kTopicSensorReadings) k = ChannelKind::kSensors;
+    if (ch.topic == kTopicActuatorCommands) k = ChannelKind::kCommands;
+    if (k != ChannelKind::kNone && ch.message_encoding != "protobuf") {
+      throw std::invalid_argument(path + ": channel " + ch.topic + " has encoding " + ch.message_encoding +
+                                  ", expected protobuf");
+    }
+    kind[id] = k;
+  }
+  return kind;
+}
+
+/// Gathers the four step topics' samples by step: a step is complete when all four arrived.
+class StepAssembler {
+ public:
+  /// Decodes one step topic's message; throws std::invalid_argument when it does not decode.
+  void add(ChannelKind kind, const std::string& data) {
+    if (kind == ChannelKind::kKinematics) decode(data, kin_, &StepRecord::kinematics, 1u);
+    if (kind == ChannelKind::kContacts) decode(data, con_, &StepRecord::contacts, 2u);
+    if (kind == ChannelKind::kSensors) decode(data, sen_, &StepRecord::sensors, 4u);
+    if (kind == ChannelKind::kCommands) decode(data, cmd_, &StepRecord::commands, 8u);
+  }
+  /// The complete steps in ascending order into `rec.steps`, the others counted as partial.
+  void finish(Recording& rec) {
+    rec.steps.reserve(by_step_.size());
+    for (auto& [step, p] : by_step_) {
+      if (p.have == 15u) {
+        rec.steps.push_back(p.r);
+      } else {
+        ++rec.partial_steps;
+      }
+    }
+  }
+
+ private:
+  struct Partial {
+    StepRecord r;
+    unsigned have = 0;  // bit per topic
+  };
+  template <class Topic, class Proto>
+  void decode(const std::string& data, Proto& scratch, Topic StepRecord::*slot, unsigned bit) {
+    if (!scratch.ParseFromString(data)) throw std::invalid_argument("undecodable payload");
+    Topic sample;
+    codec<Topic, Proto>().fromProto(scratch, sample);
+    Partial& partial = by_step_[sample.step];
+    partial.r.*slot = sample;
+    partial.have |= bit;
+  }
+
+  std::map<std::uint64_t, Partial> by_step_;
+  pb::WheelKinematics kin_;  // scratch messages, reused
+  pb::WheelContacts con_;
+  pb::SensorReadings sen_;
+  pb::ActuatorCommands cmd_;
+};
+
+}  // namespace
+
 Recording readRecording(const std::string& path) {
   Recording rec;
   try {
@@ -178,49 +241,23 @@ Recording readRecording(const std::string& path) {
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(path + ": cannot read (" + e.what() + ")");
   }
-  enum Kind { kNone, kHeader, kKin, kCon, kSen, kCmd };
-  std::map<std::uint16_t, Kind> kind;
-  for (const auto& [id, ch] : rec.file.channels) {
-    Kind k = kNone;
-    if (ch.topic == kTopicRunHeader) k = kHeader;
-    if (ch.topic == kTopicWheelKinematics) k = kKin;
-    if (ch.topic == kTopicWheelContacts) k = kCon;
-    if (ch.topic == kTopicSensorReadings) k = kSen;
-    if (ch.topic == kTopicActuatorCommands) k = kCmd;
-    if (k != kNone && ch.message_encoding != "protobuf") {
-      throw std::invalid_argument(path + ": channel " + ch.topic + " has encoding " + ch.message_encoding +
-                                  ", expected protobuf");
-    }
-    kind[id] = k;
-  }
-  struct Partial {
-    StepRecord r;
-    unsigned have = 0;  // bit per topic
-  };
-  std::map<std::uint64_t, Partial> by_step;
-  pb::WheelKinematics kin;
-  pb::WheelContacts con;
-  pb::SensorReadings sen;
-  pb::ActuatorCommands cmd;
+  const std::map<std::uint16_t, ChannelKind> kind = channelKinds(rec.file, path);
+  StepAssembler steps;
   bool any_known = false;
   bool first_time = true;
   for (const McapMessage& m : rec.file.messages) {
     const auto it = kind.find(m.channel_id);
     if (it == kind.end()) continue;
     ++rec.messages_per_topic[rec.file.channels.at(m.channel_id).topic];  // the scene's too
-    if (it->second == kNone) continue;
+    if (it->second == ChannelKind::kNone) continue;
     any_known = true;
     if (m.publish_time_ns != 0) {
       rec.first_publish_time_ns = rec.first_publish_time_ns == 0 ? m.publish_time_ns
                                                                  : std::min(rec.first_publish_time_ns, m.publish_time_ns);
       rec.last_publish_time_ns = std::max(rec.last_publish_time_ns, m.publish_time_ns);
     }
-    const auto fail = [&](const std::string& why) {
-      rec.file.problems.push_back("message on " + rec.file.channels.at(m.channel_id).topic + " (sequence " +
-                                  std::to_string(m.sequence) + "): " + why);
-    };
     try {
-      if (it->second == kHeader) {
+      if (it->second == ChannelKind::kHeader) {
         pb::RunHeader h;
         if (!h.ParseFromString(m.data)) throw std::invalid_argument("undecodable RunHeader");
         rec.header = fromProto(h);
@@ -231,34 +268,16 @@ Recording readRecording(const std::string& path) {
       first_time = false;
       rec.first_log_time_ns = std::min(rec.first_log_time_ns, m.log_time_ns);
       rec.last_log_time_ns = std::max(rec.last_log_time_ns, m.log_time_ns);
-      // One bit per step topic: a step is complete when all four arrived.
-      const auto decode = [&]<class Topic, class Proto>(Proto& scratch, Topic StepRecord::*slot, unsigned bit) {
-        if (!scratch.ParseFromString(m.data)) throw std::invalid_argument("undecodable payload");
-        Topic sample;
-        codec<Topic, Proto>().fromProto(scratch, sample);
-        Partial& partial = by_step[sample.step];
-        partial.r.*slot = sample;
-        partial.have |= bit;
-      };
-      if (it->second == kKin) decode(kin, &StepRecord::kinematics, 1u);
-      if (it->second == kCon) decode(con, &StepRecord::contacts, 2u);
-      if (it->second == kSen) decode(sen, &StepRecord::sensors, 4u);
-      if (it->second == kCmd) decode(cmd, &StepRecord::commands, 8u);
+      steps.add(it->second, m.data);
     } catch (const std::invalid_argument& e) {
-      fail(e.what());
+      rec.file.problems.push_back("message on " + rec.file.channels.at(m.channel_id).topic + " (sequence " +
+                                  std::to_string(m.sequence) + "): " + e.what());
     }
   }
   if (!any_known && !rec.file.truncated) {
     throw std::invalid_argument(path + ": holds no rovercosim telemetry channels");
   }
-  rec.steps.reserve(by_step.size());
-  for (auto& [step, p] : by_step) {
-    if (p.have == 15u) {
-      rec.steps.push_back(p.r);
-    } else {
-      ++rec.partial_steps;
-    }
-  }
+  steps.finish(rec);
   rec.file.messages.clear();
   rec.file.messages.shrink_to_fit();
   return rec;

@@ -1,5 +1,5 @@
-# Unit tests of the MCAP writer/reader, the per-step columns and the plots' gnuplot script. The
-# test .proto is compiled here (never committed).
+# Unit tests of the MCAP writer/reader, the per-step columns, the plots' gnuplot script, the
+# steady-state summary and the 3D scene. The test .proto is compiled here (never committed).
 set(_proto_dir ${CMAKE_CURRENT_SOURCE_DIR}/proto)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/proto_gen)
 file(MAKE_DIRECTORY ${_gen_dir})
@@ -19,16 +19,16 @@ target_include_directories(rovercosim_mcap_test_proto PUBLIC ${CMAKE_CURRENT_BIN
 target_link_libraries(rovercosim_mcap_test_proto PUBLIC protobuf::libprotobuf)
 # tests/mcap_conformance links rovercosim_mcap_test_proto too (same recording schema).
 
-add_executable(mcap_tests mcap_tests.cpp)
+add_executable(mcap_tests mcap_test.cpp)
 target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_proto GTest::gtest_main
   rovercosim_warnings)
-gtest_discover_tests(mcap_tests PROPERTIES LABELS logger)
+gtest_discover_tests(mcap_tests TEST_PREFIX "mcap." PROPERTIES LABELS "unit;logger")
 
 add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp proto_wire_test.cpp shortest_double_test.cpp
-  async_sink_test.cpp)
+  async_sink_test.cpp summary_test.cpp scene_test.cpp)
 # proto_wire_test and shortest_double_test check private parts of the logger (its protobuf codec,
 # its double formatter) against what they replace (protobuf's serialiser, std::to_chars).
 target_include_directories(telemetry_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
-target_link_libraries(telemetry_unit_tests PRIVATE rovercosim::telemetry rovercosim::telemetry_proto GTest::gtest_main
-  rovercosim_warnings)
+target_link_libraries(telemetry_unit_tests PRIVATE rovercosim::telemetry rovercosim::telemetry_proto
+  rovercosim::foxglove_proto GTest::gtest_main rovercosim_warnings)
 gtest_discover_tests(telemetry_unit_tests TEST_PREFIX "logger." PROPERTIES LABELS "unit;logger")

@@ -1,6 +1,7 @@
-// The three schema files cannot drift: the field lists of topics.hpp cover every member of their
-// struct, idl/rovercosim.idl declares exactly those fields with the matching IDL types, and
-// idl/telemetry.proto's messages carry exactly the step topics' fields, numbered in list order.
+// The schema cannot drift: the field lists of topics.hpp cover every member of their struct,
+// the IDL printed from them (schema_text.hpp, what the build compiles) declares exactly those
+// fields with the matching IDL types, read back by a parser of its own, and the compiled
+// telemetry.proto's messages carry exactly the step topics' fields, numbered in list order.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "rovercosim/messages/checks.hpp"
+#include "rovercosim/messages/schema_text.hpp"
 #include "rovercosim/messages/topics.hpp"
 #include "telemetry.pb.h"
 
@@ -62,26 +64,13 @@ template <class Topic> std::vector<Field> listFields() {
 }
 
 // Number of members of an aggregate, counted by how many initialisers it takes (the
-// Boost.PFR technique): a struct member the field list forgets makes the counts differ.
-struct AnyField {
-  template <class U> constexpr operator U&() const noexcept;
-};
-template <class T, class... A> constexpr std::size_t memberCount() {
-  if constexpr (requires { T{A{}..., AnyField{}}; }) {
-    return memberCount<T, A..., AnyField>();
-  } else {
-    return sizeof...(A);
-  }
-}
+// Boost.PFR technique, wheel.hpp): a struct member the field list forgets makes the counts differ.
+using ::rovercosim::detail::memberCount;
 
-// ---- what rovercosim.idl says ----------------------------------------------------------------
+// ---- what the printed IDL says ---------------------------------------------------------------
 
-std::map<std::string, std::vector<Field>> parseIdl(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << path;
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string src = std::regex_replace(text.str(), std::regex("//[^\n]*"), "");
+std::map<std::string, std::vector<Field>> parseIdl(const std::string& text) {
+  std::string src = std::regex_replace(text, std::regex("//[^\n]*"), "");
   std::map<std::string, std::vector<Field>> structs;
   const std::regex struct_re(R"(struct\s+(\w+)\s*\{([^}]*)\})");
   const std::regex field_re(R"(^\s*([A-Za-z][A-Za-z ]*?)\s+(\w+)\s*(?:\[(\d+)\])?\s*;)");
@@ -107,7 +96,7 @@ template <class Topic> void expectIdlMatches(const std::map<std::string, std::ve
   SCOPED_TRACE(type);
   const auto list = listFields<Topic>();
   EXPECT_EQ(memberCount<Topic>(), list.size()) << "the field list misses a member of the struct";
-  ASSERT_TRUE(idl.count(type)) << "rovercosim.idl has no struct " << type;
+  ASSERT_TRUE(idl.count(type)) << "the IDL has no struct " << type;
   const auto& decl = idl.at(type);
   ASSERT_EQ(decl.size(), list.size()) << "field count";
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -118,14 +107,23 @@ template <class Topic> void expectIdlMatches(const std::map<std::string, std::ve
 }
 
 TEST(Schema, IdlDeclaresExactlyTheFieldLists) {
-  const auto idl = parseIdl(ROVERCOSIM_IDL_FILE);
+  const std::string text = idlText();
+  // The mapping of the wire contract, written out here by hand: what an external component
+  // built against an earlier IDL relies on.
+  for (const char* decl : {"module rovercosim {\nmodule idl {", "@final\nstruct WheelContacts {\n  unsigned long long run_id;",
+                           "  unsigned long long _sequence;\n", "  octet role;\n", "  string node_name;\n",
+                           "  double jacobian[96];\n", "  long passes[6];\n", "  double heading_rad[6];\n",
+                           "  double body_orientation_wxyz[4];\n", "  double bogie_torque_Nm[3];\n"}) {
+    EXPECT_NE(text.find(decl), std::string::npos) << "the printed IDL lacks: " << decl;
+  }
+  const auto idl = parseIdl(text);
   EXPECT_EQ(idl.size(), 9u);
 #define CHECK_IDL(Type) expectIdlMatches<Type>(idl);
   ROVERCOSIM_FOR_EACH_TOPIC(CHECK_IDL)
 #undef CHECK_IDL
 }
 
-// ---- what telemetry.proto says ---------------------------------------------------------------
+// ---- what the compiled telemetry.proto says --------------------------------------------------
 
 template <class Topic, class Proto> void expectProtoMatches() {
   namespace pb = google::protobuf;
@@ -150,6 +148,53 @@ TEST(Schema, TelemetryProtoCarriesExactlyTheStepTopics) {
   expectProtoMatches<WheelContacts, telemetry::WheelContacts>();
   expectProtoMatches<SensorReadings, telemetry::SensorReadings>();
   expectProtoMatches<ActuatorCommands, telemetry::ActuatorCommands>();
+}
+
+// ---- the per-wheel interface -----------------------------------------------------------------
+
+TEST(Wheels, EveryFieldOfAWheelGoesIntoTheSampleAndBack) {
+  WheelState s;
+  WheelContact c;
+  double v = 1.0;
+  const auto fill = [&](auto& field) {
+    if constexpr (requires { field.size(); }) {
+      for (auto& e : field) e = v++;
+    } else {
+      field = static_cast<std::decay_t<decltype(field)>>(v++);
+    }
+  };
+#define FILL_STATE(f) fill(s.f);
+#define FILL_CONTACT(f) fill(c.f);
+  ROVERCOSIM_WHEEL_STATE_FIELDS(FILL_STATE)
+  ROVERCOSIM_WHEEL_CONTACT_FIELDS(FILL_CONTACT)
+#undef FILL_STATE
+#undef FILL_CONTACT
+  WheelKinematics k;
+  WheelContacts w;
+  setWheel(k, 4, s);
+  setWheel(w, 4, c);
+  const WheelState s2 = wheelOf(k, 4);
+  const WheelContact c2 = wheelOf(w, 4);
+#define SAME(f) EXPECT_EQ(s2.f, s.f) << #f;
+  ROVERCOSIM_WHEEL_STATE_FIELDS(SAME)
+#undef SAME
+#define SAME(f) EXPECT_EQ(c2.f, c.f) << #f;
+  ROVERCOSIM_WHEEL_CONTACT_FIELDS(SAME)
+#undef SAME
+  EXPECT_EQ(k.heading_rad[4], s.heading_rad);
+  EXPECT_EQ(k.heading_rad[3], 0.0) << "another wheel's slot was written";
+  EXPECT_EQ(w.jacobian[4 * kInterfaceJacobianSize + 5], c.jacobian[5]) << "Jacobians go wheel after wheel";
+  EXPECT_EQ(wheelOf(k, 0).heading_rad, 0.0);
+}
+
+TEST(Wheels, TheWheelTopicsAreTheirHeaderAndAnArrayPerWheelField) {
+  std::vector<std::string> names;
+  forEachField(WheelKinematics{}, [&](std::string_view name, const auto&) { names.emplace_back(name); });
+  std::vector<std::string> expected = {"run_id", "step", "time_s"};
+#define NAME(f) expected.emplace_back(#f);
+  ROVERCOSIM_WHEEL_STATE_FIELDS(NAME)
+#undef NAME
+  EXPECT_EQ(names, expected);
 }
 
 // ---- the checks derived from the lists -------------------------------------------------------

@@ -397,21 +397,21 @@ PlantState initialState(const PlantModel& model) {
 }
 
 void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
-                            WheelKinematicsOutput& out) {
+                            PerWheel<WheelState>& out) {
   updateKinematics(model, ws, state);
   wheelMaps(model, ws);
   const double r = model.params.rover.wheel_radius_m;
   for (int w = 0; w < kWheelCount; ++w) {
     const ContactFrame& cf = ws.contact_frames[w];
     const Eigen::Vector4d kin = ws.G[w] * state.u;
-    out.position_x_m[w] = cf.centre_m.x();
-    out.position_y_m[w] = cf.centre_m.y();
-    out.heading_rad[w] = std::atan2(cf.e_lon.y(), cf.e_lon.x());
-    out.v_lon_m_s[w] = kin(0);
-    out.v_lat_m_s[w] = kin(1);
-    out.omega_rad_s[w] = kin(2);
-    out.sinkage_m[w] = r - cf.centre_m.dot(cf.n);
-    out.sinkage_rate_m_s[w] = kin(3);
+    out[w].position_x_m = cf.centre_m.x();
+    out[w].position_y_m = cf.centre_m.y();
+    out[w].heading_rad = std::atan2(cf.e_lon.y(), cf.e_lon.x());
+    out[w].v_lon_m_s = kin(0);
+    out[w].v_lat_m_s = kin(1);
+    out[w].omega_rad_s = kin(2);
+    out[w].sinkage_m = r - cf.centre_m.dot(cf.n);
+    out[w].sinkage_rate_m_s = kin(3);
   }
 }
 
@@ -466,11 +466,11 @@ void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& sta
 namespace {
 
 /// Every input checked before anything is touched: a rejected step leaves the state unchanged.
-StepStatus validateStepInputs(const PlantState& state, const std::array<WheelContactInput, kWheelCount>& contact,
+StepStatus validateStepInputs(const PlantState& state, const std::array<WheelContact, kWheelCount>& contact,
                               const PlantCommands& commands, double dt_s) {
   if (!finite(dt_s) || dt_s <= 0.0 || dt_s > 0.1) return {StepError::kBadTimeStep, -1, "dt_s"};
   for (int w = 0; w < kWheelCount; ++w) {
-    const WheelContactInput& c = contact[w];
+    const WheelContact& c = contact[w];
     if (!finite(c.force_lon_N)) return {StepError::kNonFiniteContact, w, "force_lon_N"};
     if (!finite(c.force_lat_N)) return {StepError::kNonFiniteContact, w, "force_lat_N"};
     if (!finite(c.force_normal_N)) return {StepError::kNonFiniteContact, w, "force_normal_N"};
@@ -491,7 +491,7 @@ StepStatus validateStepInputs(const PlantState& state, const std::array<WheelCon
 /// Mass matrix, ws.A = M, and ws.tau: every generalised force but the wheel servos (bias,
 /// bogie actuators, contact wrenches at u_k).
 void assembleDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
-                      const std::array<WheelContactInput, kWheelCount>& contact) {
+                      const std::array<WheelContact, kWheelCount>& contact) {
   computeMassMatrix(model, ws, state);
   const VecV zero = VecV::Zero();
   ws.tau = -rnea(model, ws, state.u, zero);
@@ -499,7 +499,7 @@ void assembleDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantSt
   for (int b = 0; b < kBogieCount; ++b) ws.tau(kBogieV + b) += state.bogie_torque_Nm[b];
   wheelMaps(model, ws);
   for (int w = 0; w < kWheelCount; ++w) {
-    const WheelContactInput& c = contact[w];
+    const WheelContact& c = contact[w];
     const Eigen::Vector4d F(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm);
     ws.tau += ws.B[w] * F;
   }
@@ -507,7 +507,7 @@ void assembleDynamics(const PlantModel& model, PlantWorkspace& ws, const PlantSt
 
 /// Contact linearly implicit: F(u_{k+1}) ~ F_k + J G du  =>  A -= dt B J G.
 void addContactJacobian(const PlantModel& model, PlantWorkspace& ws,
-                        const std::array<WheelContactInput, kWheelCount>& contact, double dt_s) {
+                        const std::array<WheelContact, kWheelCount>& contact, double dt_s) {
   for (int w = 0; w < kWheelCount; ++w) {
     const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(contact[w].jacobian.data());
     if (Jm.isZero(0.0)) continue;
@@ -667,7 +667,7 @@ ActuatorsNext advanceActuators(const PlantParams& p, const PlantState& state, co
 /// Writes the new state: positions, velocities, actuators, the contact forces applied over the
 /// step (sensors read them), the servo torques and integrals, the winch tension, the time.
 void commitStep(const PlantModel& model, const PlantWorkspace& ws, PlantState& state,
-                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
+                const std::array<WheelContact, kWheelCount>& contact, const PlantCommands& commands,
                 double dt_s, const StepSolution& sol, const VecQ& q_next, const VecV& u_next,
                 const ActuatorsNext& act) {
   const PlantParams& p = model.params;
@@ -678,12 +678,13 @@ void commitStep(const PlantModel& model, const PlantWorkspace& ws, PlantState& s
   state.bogie_torque_Nm = act.bogie_torque_Nm;
   state.payload_position_m = act.payload_position_m;
   for (int w = 0; w < kWheelCount; ++w) {
-    const WheelContactInput& c = contact[w];
+    const WheelContact& c = contact[w];
     const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Jm(c.jacobian.data());
     const Eigen::Vector4d Fa =
         Eigen::Vector4d(c.force_lon_N, c.force_lat_N, c.force_normal_N, c.resisting_torque_Nm) +
         (sol.implicit_contact ? Eigen::Vector4d(Jm * (ws.G[w] * sol.du)) : Eigen::Vector4d::Zero());
-    state.last_contact[w] = WheelContactInput{Fa(0), Fa(1), Fa(2), Fa(3), {}};
+    state.last_contact[w] = WheelContact{.force_lon_N = Fa(0), .force_lat_N = Fa(1), .force_normal_N = Fa(2),
+                                          .resisting_torque_Nm = Fa(3)};
     const double error = commands.wheel_speed_rad_s[w] - u_next(kWheelV + w);
     // The torque applied over the step (implicit servo: evaluated at u_{k+1}).
     state.wheel_torque_Nm[w] = std::clamp(kv * error + state.wheel_servo_integral_Nm[w], -tmax, tmax);
@@ -699,7 +700,7 @@ void commitStep(const PlantModel& model, const PlantWorkspace& ws, PlantState& s
 }  // namespace
 
 StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
-                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
+                const std::array<WheelContact, kWheelCount>& contact, const PlantCommands& commands,
                 double dt_s) {
   if (const StepStatus bad = validateStepInputs(state, contact, commands, dt_s); !bad.ok()) return bad;
   assembleDynamics(model, ws, state, contact);

@@ -23,11 +23,11 @@ struct StandInContact {
   bool provide_jacobian = true;        ///< false: explicit coupling (J = 0)
 
   /// Contact inputs for all six wheels from the wheel kinematics.
-  void evaluate(const WheelKinematicsOutput& k, std::array<WheelContactInput, kWheelCount>& out) const {
+  void evaluate(const PerWheel<WheelState>& k, std::array<WheelContact, kWheelCount>& out) const {
     for (int w = 0; w < kWheelCount; ++w) {
-      WheelContactInput c{};
-      const double z = k.sinkage_m[w];
-      const double zd = k.sinkage_rate_m_s[w];
+      WheelContact c{};
+      const double z = k[w].sinkage_m;
+      const double zd = k[w].sinkage_rate_m_s;
       double fn = 0.0;
       double dfn_dzd = 0.0;
       if (z > 0.0) {
@@ -38,14 +38,14 @@ struct StandInContact {
           dfn_dzd = 0.0;
         }
       }
-      const double slip_speed = radius_m * k.omega_rad_s[w] - k.v_lon_m_s[w];
+      const double slip_speed = radius_m * k[w].omega_rad_s - k[w].v_lon_m_s;
       std::array<double, 16> J{};
       double flon = 0.0;
       double flat = 0.0;
       if (traction == Traction::kSmooth) {
         const double mu = friction_coefficient;
         const double t_lon = std::tanh(slip_speed / slip_speed_ref_m_s);
-        const double t_lat = std::tanh(k.v_lat_m_s[w] / slip_speed_ref_m_s);
+        const double t_lat = std::tanh(k[w].v_lat_m_s / slip_speed_ref_m_s);
         flon = mu * fn * t_lon;
         flat = -mu * fn * t_lat;
         const double g_lon = mu * fn * (1.0 - t_lon * t_lon) / slip_speed_ref_m_s;
@@ -57,7 +57,7 @@ struct StandInContact {
         J[1 * 4 + 3] = -mu * t_lat * dfn_dzd;
       } else {
         flon = fn > 0.0 ? viscous_N_s_m * slip_speed : 0.0;
-        flat = fn > 0.0 ? -viscous_N_s_m * k.v_lat_m_s[w] : 0.0;
+        flat = fn > 0.0 ? -viscous_N_s_m * k[w].v_lat_m_s : 0.0;
         if (fn > 0.0) {
           J[0 * 4 + 0] = -viscous_N_s_m;
           J[0 * 4 + 2] = viscous_N_s_m * radius_m;
@@ -102,8 +102,8 @@ struct StandInSim {
   PlantState state;
   StandInContact contact;
   PlantCommands commands;
-  WheelKinematicsOutput kin;
-  std::array<WheelContactInput, kWheelCount> inputs{};
+  PerWheel<WheelState> kin;
+  std::array<WheelContact, kWheelCount> inputs{};
 };
 
 }  // namespace rovercosim::plant::testing

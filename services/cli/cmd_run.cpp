@@ -11,12 +11,13 @@
 #include "commands.hpp"
 #include "rovercosim/distributed/launcher.hpp"
 #include "rovercosim/distributed/node_process.hpp"
+#include "rovercosim/runtime/files.hpp"
 #include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/recorders.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/runner.hpp"
+#include "rovercosim/runtime/scenario_edit.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
-#include "rovercosim/study/sweep.hpp"
 #include "rovercosim/transport/dds_options.hpp"
 
 namespace rovercosim::cli {
@@ -52,13 +53,13 @@ nlohmann::json setValue(const std::string& text) {
 /// (and, distributed, the coordinator) reads. Keys and errors as `sweep --param`.
 std::string applySets(const RunCliOptions& o) {
   nlohmann::json j = o.launch.scenario_path.empty() ? nlohmann::json{{"name", "defaults"}}
-                                                    : study::loadScenarioForEditing(o.launch.scenario_path);
+                                                    : runtime::loadScenarioForEditing(o.launch.scenario_path);
   for (const std::string& item : o.sets) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--set " + item + ": expected KEY=VALUE, e.g. --set dt_s=0.002");
     const std::string key = item.substr(0, eq);
     try {
-      study::setDottedKey(j, key, setValue(item.substr(eq + 1)), "--set");
+      runtime::setDottedKey(j, key, setValue(item.substr(eq + 1)), "--set");
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

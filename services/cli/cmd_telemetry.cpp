@@ -311,15 +311,6 @@ int runExport(const std::string& file, const std::string& csv) {
 }
 
 // ---- plot ---------------------------------------------------------------------------------
-/// The recorded scenario's settle_s (its canonical JSON carries the defaults), 0 for a recording
-/// without a header: then nothing is shaded as settling and the y axes take in every step.
-double settleOf(const rl::Recording& rec) {
-  if (!rec.has_header) return 0.0;
-  const auto j = nlohmann::json::parse(rec.header.scenario_json, nullptr, false);
-  if (!j.is_object() || !j.contains("settle_s") || !j["settle_s"].is_number()) return 0.0;
-  return j["settle_s"].get<double>();
-}
-
 int runPlot(const std::vector<std::string>& files, const std::string& out_dir, const std::string& format) {
   if (files.empty()) throw UsageError("FILE: at least one recording required");
   rl::PlotParams params;
@@ -344,7 +335,9 @@ int runPlot(const std::vector<std::string>& files, const std::string& out_dir, c
     }
     in.steps = &rec.steps;
     in.summary = rl::summarizeRecording(rec, rl::summaryConfigOf(rec));
-    in.settle_s = settleOf(rec);
+    // A recording without a header (or from before headers said) shades no settling and its
+    // y axes take in every step.
+    in.settle_s = rec.has_header ? rec.header.settle_s : 0.0;
     inputs.push_back(in);
   }
   if (rl::findGnuplot().empty()) {

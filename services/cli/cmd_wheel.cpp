@@ -13,11 +13,11 @@
 
 #include "commands.hpp"
 #include "rovercosim/controller/polynomial.hpp"
-#include "rovercosim/runtime/run_report.hpp"
+#include "rovercosim/runtime/files.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
 #include "rovercosim/terrain/table_model.hpp"
 #include "rovercosim/study/sweep.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 
 namespace rovercosim::cli {
 namespace {

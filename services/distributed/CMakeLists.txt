@@ -5,3 +5,7 @@ rovercosim_library(distributed
   SOURCES src/reports.cpp src/heartbeat.cpp src/fault.cpp src/progress.cpp src/node_process.cpp src/coordinator.cpp src/launcher.cpp
   PUBLIC rovercosim::runtime rovercosim::live rovercosim::transport rovercosim::messages
   PRIVATE nlohmann_json::nlohmann_json)
+
+if(ROVERCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -4,7 +4,7 @@
 # (that is transport/), no knowledge of several processes (that is distributed/).
 find_package(nlohmann_json 3 REQUIRED)
 rovercosim_library(runtime
-  SOURCES src/scenario_json.cpp src/soil_loader.cpp src/run_setup.cpp src/step_node.cpp
+  SOURCES src/files.cpp src/scenario_json.cpp src/scenario_edit.cpp src/soil_loader.cpp src/run_setup.cpp src/step_node.cpp
           src/nodes/plant_node.cpp src/nodes/terrain_node.cpp src/nodes/controller_node.cpp src/nodes/logger_node.cpp
           src/runner.cpp src/recorders.cpp src/run_report.cpp src/process.cpp src/progress.cpp
   PUBLIC rovercosim::messages rovercosim::plant rovercosim::terrain rovercosim::controller

@@ -35,7 +35,7 @@ template <class T> T get(std::string_view in, std::size_t& pos) {
   return v;
 }
 
-/// The 4x4 Jacobian contribution of one node, row-major as TerrainWheelOutput::jacobian.
+/// The 4x4 Jacobian contribution of one node, row-major as WheelContact::jacobian.
 using Jac = std::array<double, kInterfaceJacobianSize>;
 
 }  // namespace
@@ -65,8 +65,8 @@ void ScmModel::step(const WheelInputs& in, WheelOutputs& out) {
   for (int i = 0; i < kWheelCount; ++i) out[i] = contact(in[i]);
 }
 
-TerrainWheelOutput ScmModel::contact(const TerrainWheelInput& w) {
-  TerrainWheelOutput o;
+WheelContact ScmModel::contact(const WheelState& w) {
+  WheelContact o;
   o.sinkage_m = w.sinkage_m;
   const double r = wheel_.radius_m, b = wheel_.width_m, h = params_.grid_spacing_m;
   o.slip = longitudinalSlip(w.v_lon_m_s, w.omega_rad_s, r, floor_).slip;
@@ -86,8 +86,6 @@ TerrainWheelOutput ScmModel::contact(const TerrainWheelInput& w) {
   // surface but sinks less into the soil before it, the study's "sinkage" of a later pass.
   const double ahead = half_length + h;
   o.sinkage_m = std::max(0.0, w.sinkage_m - rutDepth(w.position_x_m + ahead * c, w.position_y_m + ahead * sn));
-  const double g_shear = soil_.shear_modulus_m;
-  Jac& J = o.jacobian;
   for (std::int32_t i = i0; i <= i1; ++i) {
     for (std::int32_t j = j0; j <= j1; ++j) {
       const double px = i * h - w.position_x_m, py = j * h - w.position_y_m;
@@ -109,63 +107,70 @@ TerrainWheelOutput ScmModel::contact(const TerrainWheelInput& w) {
         n.yield_stress_Pa = sigma;
         n.plastic_sinkage_m = std::max(0.0, depth - sigma / elastic_k_);
       }
-      // The rim's stresses act on it as Wong–Reece's do: the pressure along the rim normal
-      // (through the axle), the shear along the rim. Rim angle theta from the vertical, positive
-      // ahead; the node's horizontal area A carries the rim area A / cos(theta).
-      const double cos_t = std::max(dh / r, 0.1), sin_t = dl / r, tan_t = sin_t / cos_t;
-      // Penetration rate of the rim point: the centre sinks at sinkage_rate; the spin moves a
-      // point ahead of the bottom (dl > 0) down.
-      const double rate = w.sinkage_rate_m_s + w.omega_rad_s * dl;
-      const double damp = params_.damping_Pa_s_m;
-      bool damped = damp > 0.0;
-      sigma += damp * rate;
-      if (sigma < 0.0) {
-        sigma = 0.0;  // the soil pushes, never pulls
-        damped = false;
-      }
-      // Velocity of the rim point over the soil (at rest): along the rim's tangent (forward and
-      // up, (cos theta, sin theta) in (lon, z)) and along the axle.
-      const double ut = w.v_lon_m_s * cos_t - w.sinkage_rate_m_s * sin_t - w.omega_rad_s * r, ul = w.v_lat_m_s;
-      const double q = std::hypot(ut, ul);
-      n.shear_displacement_m += q * dt_s_;
-      const double decay = std::exp(-n.shear_displacement_m / g_shear);
-      const double tau_max = soil_.cohesion_Pa + sigma * tan_phi_;
-      const double tau = tau_max * (1.0 - decay);
-      const double m = std::max(q, floor_);
-      const double area = h * h * lat, rim_area = area / cos_t;
-      const double f_t = -rim_area * tau * ut / m, f_l = -rim_area * tau * ul / m;  // shear on the wheel
-      o.force_lon_N += -sigma * area * tan_t + f_t * cos_t;
-      o.force_lat_N += f_l;
-      o.force_normal_N += sigma * area + f_t * sin_t;
-      o.resisting_torque_Nm += f_t * r;
-      // ---- Jacobian of this node's wrench w.r.t. [v_lon, v_lat, omega, sinkage_rate].
-      const double du_t[4] = {cos_t, 0.0, -r, -sin_t}, du_l[4] = {0.0, 1.0, 0.0, 0.0};
-      const double dsig[4] = {0.0, 0.0, damped ? damp * dl : 0.0, damped ? damp : 0.0};
-      const double uh0 = q > 0.0 ? ut / q : 0.0, uh1 = q > 0.0 ? ul / q : 0.0;
-      const double dtau_dq = tau_max * decay / g_shear * dt_s_;  // through j = j0 + q dt
-      const bool saturated = q > floor_;                          // m = q, not the floor
-      // d(f_t, f_l)/d(ut, ul) = -A_rim [ (u/m) (dtau/du)^T + tau (I/m - u (dm/du)^T / m^2) ]
-      double dF[2][2];
-      const double u[2] = {ut, ul}, uh[2] = {uh0, uh1};
-      for (int a = 0; a < 2; ++a) {
-        for (int e = 0; e < 2; ++e) {
-          const double dm = saturated ? uh[e] : 0.0;
-          dF[a][e] = -rim_area * ((u[a] / m) * dtau_dq * uh[e] + tau * ((a == e ? 1.0 : 0.0) / m - u[a] * dm / (m * m)));
-        }
-      }
-      const double dft_dsig = -rim_area * tan_phi_ * (1.0 - decay) * ut / m;
-      const double dfl_dsig = -rim_area * tan_phi_ * (1.0 - decay) * ul / m;
-      for (int col = 0; col < 4; ++col) {
-        const double dft = dF[0][0] * du_t[col] + dF[0][1] * du_l[col] + dft_dsig * dsig[col];
-        const double dfl = dF[1][0] * du_t[col] + dF[1][1] * du_l[col] + dfl_dsig * dsig[col];
-        J[0 * 4 + col] += -area * tan_t * dsig[col] + cos_t * dft;
-        J[1 * 4 + col] += dfl;
-        J[2 * 4 + col] += area * dsig[col] + sin_t * dft;
-        J[3 * 4 + col] += r * dft;
-      }
+      addNodeWrench(w, dl, dh, h * h * lat, sigma, n, o);
     }
   }
   return o;
+}
+
+void ScmModel::addNodeWrench(const WheelState& w, double dl, double dh, double area, double sigma, ScmNode& n,
+                             WheelContact& o) const {
+  const double r = wheel_.radius_m, g_shear = soil_.shear_modulus_m;
+  Jac& J = o.jacobian;
+  // The rim's stresses act on it as Wong–Reece's do: the pressure along the rim normal
+  // (through the axle), the shear along the rim. Rim angle theta from the vertical, positive
+  // ahead; the node's horizontal area A carries the rim area A / cos(theta).
+  const double cos_t = std::max(dh / r, 0.1), sin_t = dl / r, tan_t = sin_t / cos_t;
+  // Penetration rate of the rim point: the centre sinks at sinkage_rate; the spin moves a
+  // point ahead of the bottom (dl > 0) down.
+  const double rate = w.sinkage_rate_m_s + w.omega_rad_s * dl;
+  const double damp = params_.damping_Pa_s_m;
+  bool damped = damp > 0.0;
+  sigma += damp * rate;
+  if (sigma < 0.0) {
+    sigma = 0.0;  // the soil pushes, never pulls
+    damped = false;
+  }
+  // Velocity of the rim point over the soil (at rest): along the rim's tangent (forward and
+  // up, (cos theta, sin theta) in (lon, z)) and along the axle.
+  const double ut = w.v_lon_m_s * cos_t - w.sinkage_rate_m_s * sin_t - w.omega_rad_s * r, ul = w.v_lat_m_s;
+  const double q = std::hypot(ut, ul);
+  n.shear_displacement_m += q * dt_s_;
+  const double decay = std::exp(-n.shear_displacement_m / g_shear);
+  const double tau_max = soil_.cohesion_Pa + sigma * tan_phi_;
+  const double tau = tau_max * (1.0 - decay);
+  const double m = std::max(q, floor_);
+  const double rim_area = area / cos_t;
+  const double f_t = -rim_area * tau * ut / m, f_l = -rim_area * tau * ul / m;  // shear on the wheel
+  o.force_lon_N += -sigma * area * tan_t + f_t * cos_t;
+  o.force_lat_N += f_l;
+  o.force_normal_N += sigma * area + f_t * sin_t;
+  o.resisting_torque_Nm += f_t * r;
+  // ---- Jacobian of this node's wrench w.r.t. [v_lon, v_lat, omega, sinkage_rate].
+  const double du_t[4] = {cos_t, 0.0, -r, -sin_t}, du_l[4] = {0.0, 1.0, 0.0, 0.0};
+  const double dsig[4] = {0.0, 0.0, damped ? damp * dl : 0.0, damped ? damp : 0.0};
+  const double uh0 = q > 0.0 ? ut / q : 0.0, uh1 = q > 0.0 ? ul / q : 0.0;
+  const double dtau_dq = tau_max * decay / g_shear * dt_s_;  // through j = j0 + q dt
+  const bool saturated = q > floor_;                          // m = q, not the floor
+  // d(f_t, f_l)/d(ut, ul) = -A_rim [ (u/m) (dtau/du)^T + tau (I/m - u (dm/du)^T / m^2) ]
+  double dF[2][2];
+  const double u[2] = {ut, ul}, uh[2] = {uh0, uh1};
+  for (int a = 0; a < 2; ++a) {
+    for (int e = 0; e < 2; ++e) {
+      const double dm = saturated ? uh[e] : 0.0;
+      dF[a][e] = -rim_area * ((u[a] / m) * dtau_dq * uh[e] + tau * ((a == e ? 1.0 : 0.0) / m - u[a] * dm / (m * m)));
+    }
+  }
+  const double dft_dsig = -rim_area * tan_phi_ * (1.0 - decay) * ut / m;
+  const double dfl_dsig = -rim_area * tan_phi_ * (1.0 - decay) * ul / m;
+  for (int col = 0; col < 4; ++col) {
+    const double dft = dF[0][0] * du_t[col] + dF[0][1] * du_l[col] + dft_dsig * dsig[col];
+    const double dfl = dF[1][0] * du_t[col] + dF[1][1] * du_l[col] + dfl_dsig * dsig[col];
+    J[0 * 4 + col] += -area * tan_t * dsig[col] + cos_t * dft;
+    J[1 * 4 + col] += dfl;
+    J[2 * 4 + col] += area * dsig[col] + sin_t * dft;
+    J[3 * 4 + col] += r * dft;
+  }
 }
 
 const ScmNode* ScmModel::node(std::int32_t i, std::int32_t j) const {

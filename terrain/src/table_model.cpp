@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rovercosim/terrain/rolling_contact.hpp"
+
 namespace rovercosim::terrain {
 namespace {
 
@@ -199,18 +201,18 @@ void TableModel::step(const WheelInputs& in, WheelOutputs& out) {
   const double r = terrain_.wheel.radius_m;
   const double beta0 = 0.1;  // lateral slip at which the lateral law reaches tanh(1) of its limit
   for (int i = 0; i < kWheelCount; ++i) {
-    const TerrainWheelInput& w = in[i];
+    const WheelState& w = in[i];
     WheelTrack& track = state_.tracks[i];
     followWheel(state_, track, w.position_x_m, w.position_y_m, terrain_.multipass_enabled);
     const RollingContact rc = rollingContact(w, r, terrain_.slip_velocity_floor_m_s);
-    TerrainWheelOutput& o = out[i];
-    o = TerrainWheelOutput{};
+    WheelContact& o = out[i];
+    o = WheelContact{};
     o.sinkage_m = w.sinkage_m;
     o.slip = rc.slip.slip;
     o.passes = track.passes_seen;
     if (w.sinkage_m > 0.0) {
       const Point p = evaluate(track.passes_seen + 1, rc.slip.slip, w.sinkage_m);
-      // Below the slip floor the wheel neither shears nor compacts the soil (wheel_soil.hpp).
+      // Below the slip floor the wheel neither shears nor compacts the soil (wong_reece_wheel.hpp).
       const double fade = rc.shear_factor;
       const double damping = terrain_.contact.sinkage_damping_Ns_m;
       o.force_normal_N = std::max(0.0, p.normal_N + damping * w.sinkage_rate_m_s);

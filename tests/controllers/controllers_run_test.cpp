@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +93,15 @@ void expectCompleted(const RunResult& r) {
   EXPECT_EQ(r.summary.value("status", std::string{}), "completed") << r.output;
 }
 
+/// Both scenarios' runs (shared as runScenario's), each expected to complete.
+std::pair<const RunResult&, const RunResult&> completedRuns(const std::string& a, const std::string& b) {
+  const RunResult& ra = runScenario(a);
+  const RunResult& rb = runScenario(b);
+  expectCompleted(ra);
+  expectCompleted(rb);
+  return {ra, rb};
+}
+
 void expectConfigError(const std::string& scenario_text, const std::string& key, const std::string& tag) {
   const RunResult r = runScenarioText(scenario_text, tag);
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -112,10 +122,7 @@ TEST(ControllersRun, Case2NfdFeedbackEndsWithEtaBelow40N) {
 }
 
 TEST(ControllersRun, Case2NfdFeedbackLowersEtaBelowPassive) {
-  const RunResult& passive = runScenario("controllers-case2-passive");
-  const RunResult& fb = runScenario("controllers-case2-nfd-feedback");
-  expectCompleted(passive);
-  expectCompleted(fb);
+  const auto [passive, fb] = completedRuns("controllers-case2-passive", "controllers-case2-nfd-feedback");
   EXPECT_LT(number(fb, "nfd_N"), 0.5 * number(passive, "nfd_N"));
   // The loop respects the actuator: |T| <= torque_limit_Nm = 60 N m at the end.
   ASSERT_TRUE(fb.summary.contains("bogie_torque_Nm")) << fb.output;
@@ -124,10 +131,7 @@ TEST(ControllersRun, Case2NfdFeedbackLowersEtaBelowPassive) {
 
 // Study section 5 / Table 3: a more even load needs less slip to climb the same slope.
 TEST(ControllersRun, Case2NfdFeedbackLowersSteadySlipBelowPassive) {
-  const RunResult& passive = runScenario("controllers-case2-passive");
-  const RunResult& fb = runScenario("controllers-case2-nfd-feedback");
-  expectCompleted(passive);
-  expectCompleted(fb);
+  const auto [passive, fb] = completedRuns("controllers-case2-passive", "controllers-case2-nfd-feedback");
   const double slip_passive = number(passive, "mean_slip");
   const double slip_fb = number(fb, "mean_slip");
   EXPECT_LT(slip_fb, slip_passive) << "passive " << slip_passive << ", nfd-feedback " << slip_fb;
@@ -143,10 +147,7 @@ TEST(ControllersRun, Case2NfdFeedbackLowersSteadySlipBelowPassive) {
 // the uniform run's 276.8 N and level with the best constant torque (docs/controllers.md).
 // Asked here: more pull than uniform by at least 0.1 %, and a less even distribution.
 TEST(ControllersRun, MultipassOptimalPullsMoreThanTheMostUniformDistribution) {
-  const RunResult& opt = runScenario("controllers-multipass-optimal");
-  const RunResult& uni = runScenario("controllers-multipass-uniform");
-  expectCompleted(opt);
-  expectCompleted(uni);
+  const auto [opt, uni] = completedRuns("controllers-multipass-optimal", "controllers-multipass-uniform");
   const double pull_opt = number(opt, "winch_tension_N");
   const double pull_uni = number(uni, "winch_tension_N");
   EXPECT_GT(pull_uni, 0.0);

@@ -45,6 +45,15 @@ run_dist() {
   "$ROVERCOSIM" run "$scen" --mode distributed --dds "$dds" --domain "$domain" --out "$out" "$@" 2>"$out.log"
 }
 
+# start_faulty FAULT SCENARIO OUT DDS DOMAIN: run_dist in the background with ROVERCOSIM_FAULT=FAULT
+# (test-only fault injection), OUT and its log cleared first; LAUNCHER is the launcher's pid.
+start_faulty() {
+  local fault="$1" scen="$2" out="$3" dds="$4" domain="$5"
+  rm -rf "$out" "$out.log"
+  ROVERCOSIM_FAULT="$fault" run_dist "$scen" "$out" "$dds" "$domain" &
+  LAUNCHER=$!
+}
+
 # Same series bit for bit (timeseries.csv prints shortest round-trip doubles).
 same_series() {
   [ -s "$1/timeseries.csv" ] || fail "$1/timeseries.csv missing or empty"

@@ -1,10 +1,7 @@
 # Process-fault matrix (issue 8, item 3; label "faults"): kill -9, SIGSTOP (hung) and exit with
 # an error, for each role, at a step drawn from a generator seeded with the case's domain id
 # (53..67). Vendors rotate over the cases so each role fails under each vendor set once.
-add_executable(fault_params_test fault_params_test.cpp)
-target_include_directories(fault_params_test PRIVATE ${PROJECT_SOURCE_DIR}/services/distributed/src)
-target_link_libraries(fault_params_test PRIVATE rovercosim::distributed GTest::gtest_main rovercosim_warnings)
-gtest_discover_tests(fault_params_test PROPERTIES LABELS "faults")
+# ROVERCOSIM_FAULT's parsing and the silence judge are unit-tested in services/distributed/tests.
 
 find_program(ROVERCOSIM_NODE_JS node)
 if(NOT ROVERCOSIM_NODE_JS)

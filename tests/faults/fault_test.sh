@@ -18,11 +18,8 @@ step=$((200 + RANDOM % 1000))
 echo "case: $mode $role on $dds, domain $domain, fault at step $step (seed $domain)"
 
 out="$WORK/run"
-rm -rf "$out" "$out.log"
-set +e
-ROVERCOSIM_FAULT="$mode:$role:$step" run_dist "$WORK/long.json" "$out" "$dds" "$domain" &
-launcher=$!
-set -e
+start_faulty "$mode:$role:$step" "$WORK/long.json" "$out" "$dds" "$domain"
+launcher=$LAUNCHER
 # First appearance of the run's result: the coordinator's result.json or a summary.json
 # (the logger's, or the launcher's when nobody else wrote one).
 t_result=""

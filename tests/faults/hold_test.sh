@@ -12,12 +12,8 @@ dds="$4"; domain="$5"
 # messages::kLoggerWindowSteps) finishes.
 slope_scenario "$WORK/hold.json" 2.0
 out="$WORK/run"
-rm -rf "$out" "$out.log"
-set +e
-ROVERCOSIM_FAULT="hold:logger:1900" run_dist "$WORK/hold.json" "$out" "$dds" "$domain" &
-launcher=$!
-set -e
-wait_launcher "$launcher"
+start_faulty "hold:logger:1900" "$WORK/hold.json" "$out" "$dds" "$domain"
+wait_launcher "$LAUNCHER"
 tail -6 "$out.log"
 # The hold comes at the first step >= 1900 the logger reaches: it records what has arrived in
 # one go, so beside a loaded machine it may pass 1500 within one poll (1499 -> 1516 seen, shared

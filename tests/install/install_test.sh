@@ -14,7 +14,8 @@ prefix="$tmp/prefix"
 exe="$prefix/bin/rovercosim"
 data="$prefix/share/rovercosim"
 [ -x "$exe" ] || fail "no executable $exe"
-for f in scenarios/torque-step.json scenarios/study/paper.json scenarios/study/table6-slope1.json security/make_pki.sh; do
+for f in scenarios/torque-step.json scenarios/study/paper.json scenarios/study/table6-slope1.json security/make_pki.sh \
+         idl/rovercosim.idl; do
   [ -s "$data/$f" ] || fail "not installed: $data/$f"
 done
 

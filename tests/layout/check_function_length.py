@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""No function of the runtime layers is longer than a screen.
+"""No function of the source tree is longer than a screen.
 
   check_function_length.py --max 80 FOLDER...
 
 Lists every function (free function, member function, constructor; lambdas count with the
-function they are in) defined in the C++ files below the folders whose body spans more than
+function they are in) defined in the C++ files below the folders (tests/ folders included) whose body spans more than
 --max lines, and exits 1 if there is one. A data table may be longer: mark it with a comment
 `// layout: data table` on the line before its definition.
 
@@ -16,6 +16,8 @@ import argparse
 import os
 import re
 import sys
+
+from verdict import verdict
 
 SIGNATURE_END = re.compile(
     r"\)\s*(const\s*)?(noexcept\s*)?(override\s*)?(final\s*)?(->\s*[\w:<>,\s&*]+)?$"
@@ -98,10 +100,14 @@ def main():
     parser.add_argument("folders", nargs="+")
     parser.add_argument("--max", type=int, default=80, help="longest function body allowed, in lines")
     args = parser.parse_args()
+    missing = [f for f in args.folders if not os.path.isdir(f)]
+    if missing:
+        print(f"function length: no such folder: {', '.join(missing)}")
+        return 2
     long = []
     for folder in args.folders:
         for dirpath, dirnames, filenames in os.walk(folder):
-            dirnames[:] = [d for d in dirnames if d != "tests"]
+            dirnames[:] = sorted(d for d in dirnames if d != "build")
             for f in sorted(filenames):
                 if not f.endswith((".cpp", ".hpp")):
                     continue
@@ -116,11 +122,8 @@ def main():
                     if length > args.max and MARK not in above:
                         name = re.sub(r"\s+", " ", header.split("(")[0]).split(" ")[-1] or "?"
                         long.append(f"{path}:{first}: {name}: {length} lines")
-    for entry in long:
-        print(entry)
-    print(f"function length: {len(long)} functions over {args.max} lines" if long
-          else f"function length: none over {args.max} lines")
-    return 1 if long else 0
+    return verdict(long, f"function length: {{n}} functions over {args.max} lines",
+                   f"function length: none over {args.max} lines")
 
 
 if __name__ == "__main__":

@@ -8,10 +8,7 @@ if(NOT ROVERCOSIM_NETNS_NODE_JS)
   return()
 endif()
 
-set(_d ${CMAKE_CURRENT_SOURCE_DIR})
-set(_scen ${PROJECT_SOURCE_DIR}/scenarios)
-set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-set(_exe $<TARGET_FILE:rovercosim>)
+rovercosim_script_test_paths()
 
 # rovercosim_netns_test(NAME DOMAIN SCRIPT ARGS...)
 function(rovercosim_netns_test name domain script)

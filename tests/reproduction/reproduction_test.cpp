@@ -16,7 +16,6 @@
 
 namespace fs = std::filesystem;
 using rovercosim::study::parseSweepValues;
-using rovercosim::study::setDottedKey;
 
 namespace {
 
@@ -51,24 +50,6 @@ TEST(SweepValues, ListAndRange) {
   EXPECT_THROW(parseSweepValues("0:1:0"), std::invalid_argument);
   EXPECT_THROW(parseSweepValues("1:0:1"), std::invalid_argument);
   EXPECT_THROW(parseSweepValues("1,"), std::invalid_argument);
-}
-
-TEST(DottedKey, SetsNestedKeysAndListEntries) {
-  nlohmann::json j = nlohmann::json::parse(R"({"controller": {"schedule": [{"time_s": 0, "torque_Nm": 0}]}})");
-  setDottedKey(j, "controller.schedule.0.torque_Nm", 20.0);
-  setDottedKey(j, "rover.payload_position_m", 0.3);
-  setDottedKey(j, "slope_deg", 12.0);
-  EXPECT_EQ(j["controller"]["schedule"][0]["torque_Nm"].get<double>(), 20.0);
-  EXPECT_EQ(j["rover"]["payload_position_m"].get<double>(), 0.3);
-  EXPECT_EQ(j["slope_deg"].get<double>(), 12.0);
-  try {
-    setDottedKey(j, "controller.schedule.3.torque_Nm", 1.0);
-    FAIL() << "index out of range accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.schedule.3"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(setDottedKey(j, "slope_deg.x", 1.0), std::invalid_argument);
-  EXPECT_THROW(setDottedKey(j, "rover..x", 1.0), std::invalid_argument);
 }
 
 TEST(Sweep, BadKeyExitsTwoNamingIt) {

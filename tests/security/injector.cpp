@@ -39,6 +39,115 @@ template <class T> std::unique_ptr<Writer<T>> tryWriter(Transport& t, std::strin
   }
 }
 
+/// The injector's participant, its heartbeat reader and its two writers, and what it learnt.
+class Injector {
+ public:
+  Injector(std::string vendor, int domain) : vendor_(std::move(vendor)), domain_(domain) { join(); }
+
+  /// The run id and the plant's step, from its heartbeats (60 s at most; a new participant
+  /// after 8 s without one).
+  void waitForPlant() {
+    auto next_join = Clock::now() + 8s;
+    for (const auto deadline = Clock::now() + 60s; run_id_ == 0;) {
+      if (Clock::now() > deadline) throw std::runtime_error("no plant heartbeat in 60 s (" + t_->discoveryReport() + ")");
+      if (Clock::now() > next_join) {
+        std::fprintf(stderr, "injector: no plant heartbeat in 8 s (%s); joining again\n", t_->discoveryReport().c_str());
+        join();
+        next_join = Clock::now() + 8s;
+      }
+      status_->waitForData(100ms);
+      NodeStatus s;
+      while (status_->take(s)) {
+        if (s.role == Role::kPlant && s.run_id != 0) {
+          run_id_ = s.run_id;
+          plant_step_ = s.step;
+        }
+      }
+    }
+  }
+
+  /// Its samples reach the plant only once the plant's readers have matched its writers, and
+  /// samples written before that are lost (volatile). A plant heartbeat shows the other way
+  /// only; under security the plant decodes this participant's endpoints after a key exchange
+  /// of its own, which under load came later than the 3 s of writing (the control run of
+  /// security.privilege.fastdds, a stress round: 5,500 commands written, none rejected).
+  /// So wait for the match, 20 s at most; a refused writer has nothing to wait for. Returns the
+  /// seconds waited; matched() tells whether the match came.
+  double waitForMatch() {
+    const auto heard = Clock::now();
+    while (!matched() && Clock::now() < heard + 20s) {
+      status_->waitForData(20ms);
+      followPlant();
+    }
+    return std::chrono::duration<double>(Clock::now() - heard).count();
+  }
+  bool matched() const { return plantReads(commands_.get()) && plantReads(contacts_.get()); }
+
+  /// Writes commands of full wheel speed and torque and contacts with a large push for the
+  /// plant's next steps, for `seconds`.
+  void inject(double seconds) {
+    ActuatorCommands c;
+    c.run_id = run_id_;
+    c.wheel_speed_rad_s.fill(5.0);
+    c.bogie_torque_Nm.fill(50.0);
+    WheelContacts k;
+    k.run_id = run_id_;
+    k.force_lon_N.fill(500.0);
+    k.force_normal_N.fill(2000.0);
+    for (const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+         Clock::now() < until;) {
+      followPlant();
+      // The plant is about 100 steps (one heartbeat) past what it last said: cover the steps ahead.
+      for (std::uint64_t step = plant_step_; step < plant_step_ + 400; step += 4) {
+        c.step = k.step = step;
+        k.time_s = 0.001 * static_cast<double>(step);
+        if (commands_) commands_->write(c), ++wrote_commands_;
+        if (contacts_) contacts_->write(k), ++wrote_contacts_;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+  }
+
+  std::uint64_t runId() const { return run_id_; }
+  std::size_t wroteCommands() const { return wrote_commands_; }
+  std::size_t wroteContacts() const { return wrote_contacts_; }
+  const std::string& refused() const { return refused_; }
+
+ private:
+  // A new participant (on a join again): new handshakes with every peer, as the nodes do when a
+  // Fast DDS 2.9 secure pair does not finish authenticating (docs/security.md).
+  void join() {
+    status_.reset(), commands_.reset(), contacts_.reset(), t_.reset();
+    refused_.clear();
+    t_ = makeTransport(vendor_, domain_);
+    status_ = t_->reader<NodeStatus>();
+    commands_ = tryWriter<ActuatorCommands>(*t_, refused_);
+    contacts_ = tryWriter<WheelContacts>(*t_, refused_);
+  }
+  // The plant's latest step, from the heartbeats that came meanwhile.
+  void followPlant() {
+    NodeStatus s;
+    while (status_->take(s)) {
+      if (s.role == Role::kPlant && s.run_id == run_id_) plant_step_ = std::max(plant_step_, s.step);
+    }
+  }
+  template <class W> static bool plantReads(const W* writer) {
+    if (!writer) return true;
+    const std::vector<std::string> tags = writer->matchedReaderTags();
+    return std::find(tags.begin(), tags.end(), "plant") != tags.end();
+  }
+
+  std::string vendor_;
+  int domain_;
+  std::unique_ptr<Transport> t_;
+  std::unique_ptr<Reader<NodeStatus>> status_;
+  std::unique_ptr<Writer<ActuatorCommands>> commands_;
+  std::unique_ptr<Writer<WheelContacts>> contacts_;
+  std::string refused_;
+  std::uint64_t run_id_ = 0, plant_step_ = 0;
+  std::size_t wrote_commands_ = 0, wrote_contacts_ = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,95 +163,17 @@ int main(int argc, char** argv) {
       else throw std::invalid_argument("unknown option " + flag);
     }
     if (!(seconds > 0.0 && seconds <= 60.0)) throw std::invalid_argument("--seconds must be in (0, 60]");
-    std::unique_ptr<Transport> t;
-    std::unique_ptr<Reader<NodeStatus>> status;
-    std::unique_ptr<Writer<ActuatorCommands>> commands;
-    std::unique_ptr<Writer<WheelContacts>> contacts;
-    std::string refused;
-    // A new participant (on a join again): new handshakes with every peer, as the nodes do when a
-    // Fast DDS 2.9 secure pair does not finish authenticating (docs/security.md).
-    const auto join = [&] {
-      status.reset(), commands.reset(), contacts.reset(), t.reset();
-      refused.clear();
-      t = makeTransport(vendor, domain);
-      status = t->reader<NodeStatus>();
-      commands = tryWriter<ActuatorCommands>(*t, refused);
-      contacts = tryWriter<WheelContacts>(*t, refused);
-    };
-    join();
-
-    // The run id and the plant's step, from its heartbeats (60 s at most; a new participant
-    // after 8 s without one).
-    std::uint64_t run_id = 0, plant_step = 0;
-    auto next_join = Clock::now() + 8s;
-    for (const auto deadline = Clock::now() + 60s; run_id == 0;) {
-      if (Clock::now() > deadline) throw std::runtime_error("no plant heartbeat in 60 s (" + t->discoveryReport() + ")");
-      if (Clock::now() > next_join) {
-        std::fprintf(stderr, "injector: no plant heartbeat in 8 s (%s); joining again\n", t->discoveryReport().c_str());
-        join();
-        next_join = Clock::now() + 8s;
-      }
-      status->waitForData(100ms);
-      NodeStatus s;
-      while (status->take(s)) {
-        if (s.role == Role::kPlant && s.run_id != 0) {
-          run_id = s.run_id;
-          plant_step = s.step;
-        }
-      }
-    }
-    // Its samples reach the plant only once the plant's readers have matched its writers, and
-    // samples written before that are lost (volatile). A plant heartbeat shows the other way
-    // only; under security the plant decodes this participant's endpoints after a key exchange
-    // of its own, which under load came later than the 3 s of writing (the control run of
-    // security.privilege.fastdds, a stress round: 5,500 commands written, none rejected).
-    // So wait for the match, 20 s at most; a refused writer has nothing to wait for.
-    const auto plant_reads = [](const auto& writer) {
-      if (!writer) return true;
-      const std::vector<std::string> tags = writer->matchedReaderTags();
-      return std::find(tags.begin(), tags.end(), "plant") != tags.end();
-    };
-    // The plant's latest step, from the heartbeats that came meanwhile.
-    const auto follow_plant = [&] {
-      NodeStatus s;
-      while (status->take(s)) {
-        if (s.role == Role::kPlant && s.run_id == run_id) plant_step = std::max(plant_step, s.step);
-      }
-    };
-    const auto heard = Clock::now();
-    while (!(plant_reads(commands) && plant_reads(contacts)) && Clock::now() < heard + 20s) {
-      status->waitForData(20ms);
-      follow_plant();
-    }
-    const bool matched = plant_reads(commands) && plant_reads(contacts);
-    const double match_s = std::chrono::duration<double>(Clock::now() - heard).count();
-    ActuatorCommands c;
-    c.run_id = run_id;
-    c.wheel_speed_rad_s.fill(5.0);
-    c.bogie_torque_Nm.fill(50.0);
-    WheelContacts k;
-    k.run_id = run_id;
-    k.force_lon_N.fill(500.0);
-    k.force_normal_N.fill(2000.0);
-    std::size_t wrote_commands = 0, wrote_contacts = 0;
-    for (const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-         Clock::now() < until;) {
-      follow_plant();
-      // The plant is about 100 steps (one heartbeat) past what it last said: cover the steps ahead.
-      for (std::uint64_t step = plant_step; step < plant_step + 400; step += 4) {
-        c.step = k.step = step;
-        k.time_s = 0.001 * static_cast<double>(step);
-        if (commands) commands->write(c), ++wrote_commands;
-        if (contacts) contacts->write(k), ++wrote_contacts;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
+    Injector injector(vendor, domain);
+    injector.waitForPlant();
+    const double match_s = injector.waitForMatch();
+    const bool matched = injector.matched();
+    injector.inject(seconds);
     char match_text[96];
     std::snprintf(match_text, sizeof match_text, matched ? "matched by the plant's readers %.1f s after its heartbeat"
                                                          : "not matched by the plant's readers in %.0f s", match_s);
     std::printf("injector: run %llu; wrote %zu commands, %zu contacts (%s); refused: %s\n",
-                static_cast<unsigned long long>(run_id), wrote_commands, wrote_contacts, match_text,
-                refused.empty() ? "none" : refused.c_str());
+                static_cast<unsigned long long>(injector.runId()), injector.wroteCommands(), injector.wroteContacts(),
+                match_text, injector.refused().empty() ? "none" : injector.refused().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "injector: %s\n", e.what());

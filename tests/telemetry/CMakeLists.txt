@@ -9,7 +9,7 @@ add_test(NAME telemetry_fixture_runs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fixture.sh $<TARGET_FILE:rovercosim> ${PROJECT_SOURCE_DIR} ${_work})
 set_tests_properties(telemetry_fixture_runs PROPERTIES FIXTURES_SETUP telemetry_runs LABELS telemetry TIMEOUT 300)
 
-add_executable(telemetry_tests telemetry_tests.cpp)
+add_executable(telemetry_tests telemetry_test.cpp)
 target_link_libraries(telemetry_tests PRIVATE rovercosim::telemetry rovercosim::transport
   nlohmann_json::nlohmann_json GTest::gtest_main rovercosim_warnings)
 target_compile_definitions(telemetry_tests PRIVATE

@@ -24,6 +24,8 @@ import sys
 import tempfile
 import time
 
+from cli_checks import verdict
+
 EXE, SCEN = sys.argv[1], sys.argv[2]
 DOMAIN_A, DOMAIN_B = int(sys.argv[3]), int(sys.argv[4])
 WORK = tempfile.mkdtemp(prefix="rovercosim-first-hour-")
@@ -301,11 +303,7 @@ def main():
             check()
     finally:
         shutil.rmtree(WORK, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("first hour: all checks passed")
-    return 0
+    return verdict(failures, "{n} check(s) failed", "first hour: all checks passed")
 
 
 if __name__ == "__main__":

@@ -19,6 +19,8 @@ import sys
 import tempfile
 import time
 
+from cli_checks import verdict
+
 EXE, SCEN, DOMAIN = sys.argv[1], sys.argv[2], int(sys.argv[3])
 WORK = tempfile.mkdtemp(prefix="rovercosim-progress-")
 failures = []
@@ -145,11 +147,7 @@ def main():
                                  "--out", os.path.join(WORK, "reproduce")], "reproduce")
     finally:
         shutil.rmtree(WORK, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)")
-        return 1
-    print("all progress checks passed")
-    return 0
+    return verdict(failures, "{n} failure(s)", "all progress checks passed")
 
 
 if __name__ == "__main__":

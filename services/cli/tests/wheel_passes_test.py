@@ -20,13 +20,26 @@ def poly(c, x):
     return sum(a * x ** (len(c) - 1 - i) for i, a in enumerate(c))
 
 
+LOADS = list(range(150, 451, 50))  # --load 150:450:50
+
+
 def passes(soil, slip, *extra):
+    """(load, F_D) per pass, one row per load of LOADS; exits naming what is missing otherwise."""
     out = subprocess.run([EXE, "wheel", "--soil", soil, "--slip", str(slip), "--load", "150:450:50",
                           "--passes", "3", "--json", *extra], check=True, capture_output=True, text=True).stdout
     rows = json.loads(out)["rows"]
     by = {1: [], 2: [], 3: []}
     for r in rows:
-        by[r["pass"]].append((r["load_N"], r["drawbar_pull_N"]))
+        by.setdefault(r["pass"], []).append((r["load_N"], r["drawbar_pull_N"]))
+    for p in (1, 2, 3):
+        loads = [round(load) for load, _ in by[p]]
+        if loads != LOADS:
+            print(f"FAIL: wheel --soil {soil} --slip {slip} {' '.join(extra)}: pass {p} has rows at loads {loads}, "
+                  f"expected {LOADS}")
+            sys.exit(1)
+    if sorted(by) != [1, 2, 3]:
+        print(f"FAIL: wheel --soil {soil}: passes {sorted(by)}, expected 1, 2, 3")
+        sys.exit(1)
     return by
 
 

@@ -1,5 +1,5 @@
 // Which silent node the coordinator blames (internal to the distributed library). Pure and small so
-// that the rule is unit-tested without DDS (tests/faults/fault_params_test.cpp).
+// that the rule is unit-tested without DDS (services/distributed/tests/fault_params_test.cpp).
 //
 // The rule blames by evidence, never by "the longest silence" alone:
 // - A role silent past the timeout is lost only while the coordinator demonstrably hears

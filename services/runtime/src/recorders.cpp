@@ -24,6 +24,7 @@ logger::RunHeaderInfo runHeaderOf(const RunSetup& setup, const std::string& vend
   h.vendors = vendors;
   h.mode = mode;
   h.total_steps = setup.total_steps;
+  h.settle_s = setup.settle_s;
   h.summary = setup.summary;
   return h;
 }

@@ -1,9 +1,9 @@
 #include "rovercosim/runtime/run_report.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
-#include <stdexcept>
+
+#include "rovercosim/runtime/files.hpp"
 
 namespace rovercosim::runtime {
 
@@ -43,17 +43,6 @@ nlohmann::json runReport(const RunSetup& setup, const RunOutcome& o, std::option
   j.update(runVerdict(setup, o, failed_step));  // the verdict's steps and sim_time_s: the run's, not the recording's
   j["terrain"] = terrainJson(setup);
   return j;
-}
-
-void writeFileAtomic(const std::string& path, std::string_view bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error(tmp + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 void writeJsonAtomic(const std::string& path, const nlohmann::json& j) { writeFileAtomic(path, j.dump(2) + "\n"); }

@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include "rovercosim/controller/polynomial.hpp"
+#include "rovercosim/runtime/files.hpp"
+#include "rovercosim/runtime/scenario_edit.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
 #include "scenario.pb.h"
@@ -151,21 +153,13 @@ void controllerParams(const scenario::Scenario& sc, const std::string& label, Ru
 /// run then reads the same files, the table travels with the scenario, and the scenario a
 /// recording carries (`telemetry scenario`) runs again from any folder.
 void resolveScenarioFiles(scenario::Scenario& sc, const std::string& label, const std::string& base_dir) {
-  const auto absolute = [&](const std::string& f) {
-    return std::filesystem::path(f).is_relative()
-               ? std::filesystem::absolute(std::filesystem::path(base_dir) / f).lexically_normal().string()
-               : f;
-  };
-  if (!sc.soil().file().empty()) sc.mutable_soil()->set_file(absolute(sc.soil().file()));
+  resolveFileKeys(sc, base_dir);
   scenario::Terrain& t = *sc.mutable_terrain();
-  if (!t.scm().load_state().empty()) t.mutable_scm()->set_load_state(absolute(t.scm().load_state()));
-  if (!t.scm().save_state().empty()) t.mutable_scm()->set_save_state(absolute(t.scm().save_state()));
-  if ((t.model() == "table" || !t.table().file().empty()) && t.table().text().empty()) {
+  const bool table = t.model() == terrain::soilModelName(terrain::SoilModelKind::kTable);
+  if ((table || !t.table().file().empty()) && t.table().text().empty()) {
     if (t.table().file().empty()) throw SchemaError(label + ".terrain.table.file: required key is missing (the table file)");
-    const std::string file = absolute(t.table().file());
-    t.mutable_table()->set_file(file);
     try {
-      t.mutable_table()->set_text(readTextFile(file));
+      t.mutable_table()->set_text(readTextFile(t.table().file()));
     } catch (const std::exception& e) {
       throw SchemaError(label + ".terrain.table.file: " + e.what());
     }

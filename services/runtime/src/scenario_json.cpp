@@ -257,12 +257,4 @@ nlohmann::json messageToJson(const pb::Message& message) {
   return out;
 }
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SchemaError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace rovercosim::runtime

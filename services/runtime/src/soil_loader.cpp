@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "rovercosim/runtime/files.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
 #include "scenario.pb.h"
 

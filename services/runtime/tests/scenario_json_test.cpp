@@ -1,9 +1,11 @@
 // Schema-driven JSON loading: every kind of bad input names its key.
 #include <gtest/gtest.h>
 
+#include "options.pb.h"
 #include "rovercosim/runtime/scenario_json.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/soil_model.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 #include "scenario.pb.h"
 
 namespace rovercosim::runtime {
@@ -48,6 +50,18 @@ TEST(JsonSchema, RoundTripsThroughCanonicalJson) {
       "schedule": [{"time_s": 0, "torque_Nm": 0}, {"time_s": 3, "torque_Nm": 20}]}})", a, "scenario");
   messageFromJson(messageToJson(a), b, "scenario");
   EXPECT_EQ(a.SerializeAsString(), b.SerializeAsString());
+}
+
+TEST(JsonSchema, TerrainModelChoicesAreTheSoilModelTable) {
+  // The schema lists the names terrain.model accepts; the terrain library's table is the one the
+  // runs use. They must be the same words in the same order.
+  const auto* field = scenario::Terrain::descriptor()->FindFieldByName("model");
+  ASSERT_NE(field, nullptr);
+  std::string table;
+  for (const auto& [kind, name] : terrain::kSoilModelNames) table += (table.empty() ? "" : "|") + std::string(name);
+  EXPECT_EQ(field->options().GetExtension(schema::choices), table);
+  EXPECT_EQ(field->options().GetExtension(schema::default_string),
+            terrain::soilModelName(terrain::SoilModelKind::kWongReece));
 }
 
 TEST(SoilLoader, BuiltinCustomAndUnknown) {

@@ -10,12 +10,13 @@
 #include <iostream>
 
 #include "rovercosim/logger/gnuplot.hpp"
+#include "rovercosim/runtime/files.hpp"
 #include "rovercosim/runtime/process.hpp"
 #include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/run_report.hpp"
+#include "rovercosim/runtime/scenario_edit.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
 #include "rovercosim/study/paper.hpp"
-#include "rovercosim/study/sweep.hpp"
 #include "sections.hpp"
 
 namespace rovercosim::study {
@@ -31,7 +32,7 @@ fs::path scenarioOf(const StudyRun& run, const fs::path& suite, const fs::path& 
   if (!fs::is_regular_file(p)) throw std::invalid_argument("suite: missing scenario " + p.string());
   if (run.set.empty()) return p;
   nlohmann::json j = nlohmann::json::parse(runtime::readTextFile(p.string()));
-  for (const auto& [key, value] : run.set.items()) setDottedKey(j, key, value);
+  for (const auto& [key, value] : run.set.items()) runtime::setDottedKey(j, key, value);
   j["name"] = run.name;
   const fs::path variant = runs / (run.name + ".json");
   std::ofstream(variant) << j.dump(2) << '\n';

@@ -9,7 +9,7 @@
 #include "rovercosim/logger/gnuplot.hpp"
 #include "rovercosim/messages/rover.hpp"
 #include "rovercosim/runtime/soil_loader.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 #include "sections.hpp"
 
 namespace rovercosim::study::detail {

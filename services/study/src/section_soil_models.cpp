@@ -3,6 +3,7 @@
 // used the Wong–Reece model, so neither `scm` nor `table` has a study value to meet.
 #include <sstream>
 
+#include "rovercosim/terrain/soil_model.hpp"
 #include "sections.hpp"
 
 namespace rovercosim::study::detail {
@@ -30,12 +31,16 @@ std::string soilOf(const std::string& base) { return base.rfind("table3-case2", 
 }  // namespace
 
 const std::vector<std::string>& soilModelNames() {
-  static const std::vector<std::string> m = {"wong-reece", "scm", "table"};
+  static const std::vector<std::string> m = [] {
+    std::vector<std::string> names;
+    for (const auto& [kind, name] : terrain::kSoilModelNames) names.emplace_back(name);
+    return names;
+  }();
   return m;
 }
 
 std::string soilModelRun(const std::string& model, const std::string& base) {
-  return model == "wong-reece" ? base : "soil-models-" + model + "-" + base;
+  return model == terrain::soilModelName(terrain::SoilModelKind::kWongReece) ? base : "soil-models-" + model + "-" + base;
 }
 
 std::string wheelTableJob(const std::string& soil) { return "wheel-table-" + soil; }

@@ -1,4 +1,4 @@
-// `rovercosim sweep` and the pieces reproduce shares with it: sweep values, dotted keys.
+// `rovercosim sweep` and the pieces reproduce and the commands share with it: sweep values.
 #include "rovercosim/study/sweep.hpp"
 
 #include <algorithm>
@@ -13,10 +13,12 @@
 #include <stdexcept>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/runtime/files.hpp"
 #include "rovercosim/runtime/process.hpp"
 #include "rovercosim/runtime/progress.hpp"
 #include "rovercosim/runtime/run_report.hpp"
 #include "rovercosim/runtime/run_setup.hpp"
+#include "rovercosim/runtime/scenario_edit.hpp"
 #include "rovercosim/runtime/scenario_json.hpp"
 
 namespace rovercosim::study {
@@ -81,64 +83,6 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
   return out;
 }
 
-void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value,
-                  const std::string& option) {
-  if (key.empty()) throw std::invalid_argument(option + ": empty key");
-  std::vector<std::string> parts;
-  std::stringstream s(key);
-  for (std::string item; std::getline(s, item, '.');) {
-    if (item.empty()) throw std::invalid_argument(option + " " + key + ": empty segment in the dotted key");
-    parts.push_back(item);
-  }
-  if (key.back() == '.') throw std::invalid_argument(option + " " + key + ": empty segment in the dotted key");
-  nlohmann::json* node = &scenario;
-  std::string path;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    path += (i ? "." : "") + part;
-    const bool last = i + 1 == parts.size();
-    const bool index = std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
-    if (node->is_array()) {
-      if (!index) throw std::invalid_argument(option + " " + key + ": " + path + " indexes a list; use a number");
-      const std::size_t k = std::stoul(part);
-      if (k >= node->size()) {
-        throw std::invalid_argument(option + " " + key + ": " + path + " is out of range (the list has " +
-                                    std::to_string(node->size()) + " entries)");
-      }
-      node = &(*node)[k];
-    } else {
-      if (node->is_null()) *node = nlohmann::json::object();
-      if (!node->is_object()) throw std::invalid_argument(option + " " + key + ": " + path + " is not inside an object");
-      node = &(*node)[part];
-    }
-    if (last) *node = value;
-  }
-}
-
-nlohmann::json loadScenarioForEditing(const std::string& path) {
-  nlohmann::json base = nlohmann::json::parse(runtime::readTextFile(path), nullptr, false);
-  if (base.is_discarded() || !base.is_object()) {
-    runtime::setupFromScenarioFile(path);  // reports the parse error with its position
-    throw std::invalid_argument("SCENARIO: not a JSON object");
-  }
-  const fs::path base_dir = fs::absolute(fs::path(path)).parent_path();
-  const auto absolute = [&](std::initializer_list<const char*> keys) {
-    nlohmann::json* node = &base;
-    for (const char* k : keys) {
-      if (!node->is_object() || !node->contains(k)) return;
-      node = &(*node)[k];
-    }
-    if (node->is_string() && !node->get<std::string>().empty() && fs::path(node->get<std::string>()).is_relative()) {
-      *node = (base_dir / node->get<std::string>()).lexically_normal().string();
-    }
-  };
-  absolute({"soil", "file"});
-  absolute({"terrain", "table", "file"});
-  absolute({"terrain", "scm", "load_state"});
-  absolute({"terrain", "scm", "save_state"});
-  return base;
-}
-
 namespace {
 
 /// One worker job per value, every variant validated before anything runs.
@@ -149,7 +93,7 @@ std::vector<runtime::WorkerJob> buildJobs(const SweepOptions& o, const std::vect
   for (std::size_t i = 0; i < values.size(); ++i) {
     nlohmann::json j = base;
     try {
-      setDottedKey(j, o.param, values[i]);
+      runtime::setDottedKey(j, o.param, values[i]);
       j["name"] = name + "-" + std::to_string(i);
       runtime::setupFromScenarioJson(j.dump(), "scenario", base_dir.string());
     } catch (const std::invalid_argument& e) {
@@ -238,7 +182,7 @@ int runSweep(const SweepOptions& o) {
   if (!fs::is_regular_file(o.scenario)) throw std::invalid_argument("SCENARIO: no such file: " + o.scenario);
   const std::vector<double> values = parseSweepValues(o.values, "--values");
   const fs::path base_dir = fs::absolute(fs::path(o.scenario)).parent_path();
-  const nlohmann::json base = loadScenarioForEditing(o.scenario);
+  const nlohmann::json base = runtime::loadScenarioForEditing(o.scenario);
   const std::string name = base.value("name", fs::path(o.scenario).stem().string());
   const runtime::RunSetup setup = runtime::setupFromScenarioJson(base.dump(), "scenario", base_dir.string());
   // Build and validate every variant before starting anything: a bad key is exit 2, nothing runs.

@@ -1,4 +1,4 @@
-add_executable(transport_tests transport_tests.cpp)
+add_executable(transport_tests transport_test.cpp)
 # The converter tests reach into src/ and the generated types; the rest uses the public API.
 target_include_directories(transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src/fastdds ${CMAKE_CURRENT_SOURCE_DIR}/../src/cyclonedds)
 target_link_libraries(transport_tests PRIVATE
@@ -12,6 +12,7 @@ if(ROVERCOSIM_SANITIZE)
   # destroyed (WLP::~WLP); not ours, and harmless in practice.
   set(_transport_test_env ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+# layout: not a unit test: they run the DDS vendors' participants (loopback, seconds each).
 gtest_discover_tests(transport_tests
-  PROPERTIES TIMEOUT 120 ${_transport_test_env}
+  PROPERTIES TIMEOUT 120 LABELS "transport" ${_transport_test_env}
   DISCOVERY_TIMEOUT 30)

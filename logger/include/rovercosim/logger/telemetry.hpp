@@ -31,7 +31,7 @@ inline constexpr std::string_view kTopicActuatorCommands = messages::TopicTraits
 inline constexpr std::string_view kTopicScene = "rovercosim/scene";
 inline constexpr std::string_view kTopicTransforms = "rovercosim/tf";
 
-/// What a recording says about its run (message RunHeader of idl/telemetry.proto).
+/// What a recording says about its run (message RunHeader of idl/telemetry.proto.in).
 struct RunHeaderInfo {
   std::uint64_t run_id = 0;
   std::string scenario_name;
@@ -41,7 +41,8 @@ struct RunHeaderInfo {
   std::string mode = "monolithic";    ///< "monolithic" or "distributed"
   std::uint64_t start_time_unix_ns = 0;  ///< wall-clock start [ns since 1970 UTC]
   std::uint64_t total_steps = 0;      ///< steps the run was configured for
-  SummaryConfig summary;              ///< dt, steady-state window [s], wheel radius [m]
+  double settle_s = 0.0;              ///< wheels held and actuators off before this time [s]
+  SummaryConfig summary;              ///< dt, the steady-state windows [s], wheel radius [m]
 };
 
 /// Version string of this build of rovercosim (the project version).

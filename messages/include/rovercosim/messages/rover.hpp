@@ -1,6 +1,6 @@
 // The rover's layout as every component and every file format sees it: how many wheels and
 // bogies, in which order, under which names. The one place these are written down; the numerical
-// cores (plant/, terrain/, controller/) include this header and nothing else of messages/.
+// cores (plant/, terrain/, controller/) include this header and wheel.hpp, nothing else of messages/.
 #pragma once
 
 #include <array>

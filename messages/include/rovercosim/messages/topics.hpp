@@ -1,8 +1,8 @@
 // The co-simulation's topics: one struct per topic, its field list, its name and QoS class.
 // This is the one schema of the project. Everything else derives from it: the DDS converters
 // (services/transport), the protobuf converters of the recordings (logger/), the sample checks
-// (checks.hpp), and a test checks that idl/rovercosim.idl and idl/telemetry.proto carry exactly
-// these fields (messages/tests). Every step sample carries run_id and step: nothing is matched
+// (checks.hpp), and the DDS IDL and the step topics' protobuf, printed from the lists at build
+// time (schema_text.hpp). Every step sample carries run_id and step: nothing is matched
 // by arrival order. Frames: the ground (slope) frame, x forward along the slope, y left, z
 // along the ground normal.
 #pragma once
@@ -11,8 +11,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/messages/wheel.hpp"
 
 namespace rovercosim::messages {
 
@@ -72,36 +74,42 @@ struct NodeStatus {
   std::string message;           ///< the node's report (JSON), or error text when kFailed
 };
 
-/// Plant -> terrain: wheel kinematics for state x_k, in the ground frame.
-struct WheelKinematics {
-  std::uint64_t run_id = 0;
-  std::uint64_t step = 0;
-  double time_s = 0.0;
-  WheelArray position_x_m{};       ///< wheel centre projected on the ground plane
-  WheelArray position_y_m{};
-  WheelArray heading_rad{};        ///< direction of the wheel's longitudinal axis about z
-  WheelArray v_lon_m_s{};          ///< wheel-centre velocity along the wheel's longitudinal axis
-  WheelArray v_lat_m_s{};          ///< contact-patch velocity along the lateral (axle, projected) axis
-  WheelArray omega_rad_s{};        ///< absolute spin rate about the axle, positive forward
-  WheelArray sinkage_m{};          ///< depth of the lowest rim point below the soil surface
-  WheelArray sinkage_rate_m_s{};   ///< d(sinkage)/dt
-};
+// A wheel topic: the step header, then an array per field of the per-wheel list LIST (wheel.hpp).
+#define ROVERCOSIM_WHEEL_COLUMN_(f) WheelColumn<decltype(Wheel::f)> f{};
+#define ROVERCOSIM_WHEEL_TOPIC_(Name, Wheel_, LIST) \
+  struct Name {                                     \
+    using Wheel = Wheel_;                           \
+    std::uint64_t run_id = 0;                       \
+    std::uint64_t step = 0;                         \
+    double time_s = 0.0;                            \
+    LIST(ROVERCOSIM_WHEEL_COLUMN_)                  \
+  };
+/// Plant -> terrain: wheel kinematics for state x_k, in the ground frame: one array per field of
+/// WheelState, in wheel order.
+ROVERCOSIM_WHEEL_TOPIC_(WheelKinematics, WheelState, ROVERCOSIM_WHEEL_STATE_FIELDS)
+/// Terrain -> plant: contact wrenches for step k (answer to WheelKinematics of step k): one array
+/// per field of WheelContact, in wheel order; the Jacobians wheel after wheel,
+/// kInterfaceJacobianSize entries each.
+ROVERCOSIM_WHEEL_TOPIC_(WheelContacts, WheelContact, ROVERCOSIM_WHEEL_CONTACT_FIELDS)
+#undef ROVERCOSIM_WHEEL_TOPIC_
+#undef ROVERCOSIM_WHEEL_COLUMN_
 
-/// Terrain -> plant: contact wrenches for step k (answer to WheelKinematics of step k).
-struct WheelContacts {
-  std::uint64_t run_id = 0;
-  std::uint64_t step = 0;
-  double time_s = 0.0;
-  WheelArray force_lon_N{};            ///< drawbar pull, along the wheel's longitudinal axis
-  WheelArray force_lat_N{};            ///< lateral force, along the wheel's lateral axis
-  WheelArray force_normal_N{};         ///< along the ground normal
-  WheelArray resisting_torque_Nm{};    ///< about the axle, opposing forward spin
-  WheelArray slip{};                   ///< longitudinal slip used, in [-1, 1]
-  WheelArray sinkage_m{};              ///< echo of the sinkage the forces belong to
-  PerWheel<std::int32_t> passes{};     ///< previous passes on the soil the wheel reads
-  /// Interface Jacobians, wheel after wheel, kInterfaceJacobianSize entries each (rover.hpp).
-  std::array<double, kWheelCount * kInterfaceJacobianSize> jacobian{};
-};
+/// wheelOf(sample, i): wheel `i` of a wheel topic's sample as its struct; setWheel(sample, i, w):
+/// the other way. Every field of the list, none by hand.
+#define ROVERCOSIM_GET_WHEEL_FIELD_(f) w.f = columnValue<decltype(w.f)>(m.f, i);
+#define ROVERCOSIM_SET_WHEEL_FIELD_(f) setColumnValue<decltype(w.f)>(m.f, i, w.f);
+#define ROVERCOSIM_WHEEL_ACCESS_(Sample, Wheel, LIST)                                     \
+  inline Wheel wheelOf(const Sample& m, int i) {                                         \
+    Wheel w;                                                                             \
+    LIST(ROVERCOSIM_GET_WHEEL_FIELD_)                                                    \
+    return w;                                                                            \
+  }                                                                                      \
+  inline void setWheel(Sample& m, int i, const Wheel& w) { LIST(ROVERCOSIM_SET_WHEEL_FIELD_) }
+ROVERCOSIM_WHEEL_ACCESS_(WheelKinematics, WheelState, ROVERCOSIM_WHEEL_STATE_FIELDS)
+ROVERCOSIM_WHEEL_ACCESS_(WheelContacts, WheelContact, ROVERCOSIM_WHEEL_CONTACT_FIELDS)
+#undef ROVERCOSIM_WHEEL_ACCESS_
+#undef ROVERCOSIM_SET_WHEEL_FIELD_
+#undef ROVERCOSIM_GET_WHEEL_FIELD_
 
 /// Plant -> controller (and logger): sensor readings for state x_k.
 struct SensorReadings {
@@ -157,8 +165,8 @@ struct RunProgress {
 };
 
 // ---- field lists ------------------------------------------------------------------------------
-// One list per topic, in declaration order (the order of idl/rovercosim.idl and the field
-// numbers 1, 2, ... of idl/telemetry.proto). Each list calls, per field:
+// One list per topic, in declaration order (the order of the printed IDL and the field numbers
+// 1, 2, ... of the printed protobuf). Each list calls, per field:
 //   V(field)   scalar (integer or double)
 //   A(field)   fixed-size array
 //   S(field)   string
@@ -167,12 +175,9 @@ struct RunProgress {
 #define ROVERCOSIM_FIELDS_RunControl(V, A, S, E) V(run_id) E(command) V(step) S(reason)
 #define ROVERCOSIM_FIELDS_NodeStatus(V, A, S, E) \
   V(run_id) E(role) S(node_name) E(state) V(step) V(sequence) S(vendor) S(message)
-#define ROVERCOSIM_FIELDS_WheelKinematics(V, A, S, E)                                              \
-  V(run_id) V(step) V(time_s) A(position_x_m) A(position_y_m) A(heading_rad) A(v_lon_m_s) A(v_lat_m_s) \
-  A(omega_rad_s) A(sinkage_m) A(sinkage_rate_m_s)
-#define ROVERCOSIM_FIELDS_WheelContacts(V, A, S, E)                                                 \
-  V(run_id) V(step) V(time_s) A(force_lon_N) A(force_lat_N) A(force_normal_N) A(resisting_torque_Nm) \
-  A(slip) A(sinkage_m) A(passes) A(jacobian)
+// The two wheel topics: their header, then an array per field of the per-wheel lists (wheel.hpp).
+#define ROVERCOSIM_FIELDS_WheelKinematics(V, A, S, E) V(run_id) V(step) V(time_s) ROVERCOSIM_WHEEL_STATE_FIELDS(A)
+#define ROVERCOSIM_FIELDS_WheelContacts(V, A, S, E) V(run_id) V(step) V(time_s) ROVERCOSIM_WHEEL_CONTACT_FIELDS(A)
 #define ROVERCOSIM_FIELDS_SensorReadings(V, A, S, E)                                                 \
   V(run_id) V(step) V(time_s) A(leg_normal_N) A(leg_tangential_N) A(leg_lateral_N) A(wheel_speed_rad_s) \
   A(bogie_angle_rad) A(bogie_torque_Nm) A(body_position_m) A(body_orientation_wxyz) A(body_velocity_m_s) \
@@ -206,6 +211,38 @@ struct RunProgress {
 ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELD_VISITOR_)
 #undef ROVERCOSIM_FIELD_VISITOR_
 #undef ROVERCOSIM_VISIT_FIELD_
+
+/// Between a topic sample and a core's struct that carries some of its fields under the same
+/// names (the plant's sensors and commands, the controller's input): fieldsInCommon counts the
+/// fields of Topic's list that `To` can take from `From` by name, copyFieldsByName copies them.
+/// A call site asserts that the count covers the core struct's members, so a field renamed on
+/// one side does not go missing without a word.
+#define ROVERCOSIM_COUNT_IF_BOTH_(f) \
+  if constexpr (requires(const From& from, To& to) { to.f = from.f; }) ++n;
+#define ROVERCOSIM_COPY_IF_BOTH_(f) \
+  if constexpr (requires { to.f = from.f; }) to.f = from.f;
+#define ROVERCOSIM_FIELDS_IN_COMMON_(Type)                                                        \
+  if constexpr (std::is_same_v<Topic, Type>) {                                                    \
+    ROVERCOSIM_FIELDS_##Type(ROVERCOSIM_COUNT_IF_BOTH_, ROVERCOSIM_COUNT_IF_BOTH_, ROVERCOSIM_COUNT_IF_BOTH_, \
+                             ROVERCOSIM_COUNT_IF_BOTH_)                                           \
+  }
+#define ROVERCOSIM_COPY_BY_NAME_(Type)                                                            \
+  if constexpr (std::is_same_v<Topic, Type>) {                                                    \
+    ROVERCOSIM_FIELDS_##Type(ROVERCOSIM_COPY_IF_BOTH_, ROVERCOSIM_COPY_IF_BOTH_, ROVERCOSIM_COPY_IF_BOTH_, \
+                             ROVERCOSIM_COPY_IF_BOTH_)                                            \
+  }
+template <class Topic, class From, class To> consteval std::size_t fieldsInCommon() {
+  std::size_t n = 0;
+  ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_FIELDS_IN_COMMON_)
+  return n;
+}
+template <class Topic, class From, class To> void copyFieldsByName(const From& from, To& to) {
+  ROVERCOSIM_FOR_EACH_TOPIC(ROVERCOSIM_COPY_BY_NAME_)
+}
+#undef ROVERCOSIM_COPY_BY_NAME_
+#undef ROVERCOSIM_FIELDS_IN_COMMON_
+#undef ROVERCOSIM_COPY_IF_BOTH_
+#undef ROVERCOSIM_COUNT_IF_BOTH_
 
 // ---- topic names and QoS classes ------------------------------------------------------------
 

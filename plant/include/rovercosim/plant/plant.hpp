@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/messages/wheel.hpp"
 #include "rovercosim/plant/fixed_lu.hpp"
 #include "rovercosim/plant/params.hpp"
 #include "rovercosim/plant/spatial.hpp"
@@ -36,33 +37,18 @@ using MatV = Eigen::Matrix<double, kNv, kNv>;
 /// Linear (rows 0..2) and angular (rows 3..5) velocity Jacobian of a point: 6 x nv.
 using PointJacobian = Eigen::Matrix<double, 6, kNv>;
 
-/// Terrain reaction on one wheel, in its contact frame, evaluated at state x_k.
-struct WheelContactInput {
-  double force_lon_N = 0.0;         ///< along e_lon (forward), applied at the wheel centre
-  double force_lat_N = 0.0;         ///< along e_lat (left), applied at the contact patch
-  double force_normal_N = 0.0;      ///< along the ground normal, applied at the wheel centre
-  double resisting_torque_Nm = 0.0; ///< about the axle opposing forward spin (applies -T * axle)
-  /// Row-major 4x4 d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate].
-  std::array<double, kInterfaceJacobianSize> jacobian{};
-};
+// The terrain's reaction on a wheel is a WheelContact (messages/wheel.hpp), evaluated at state
+// x_k in the wheel's contact frame: force_lon_N along e_lon (forward) at the wheel centre,
+// force_lat_N along e_lat (left) at the contact patch, force_normal_N along the ground normal at
+// the centre, resisting_torque_Nm about the axle opposing forward spin (applies -T * axle), and
+// the Jacobian; the plant does not read its slip, sinkage and passes. The wheels' kinematics it
+// computes are WheelStates.
 
 /// Commands from the controller for one step.
 struct PlantCommands {
   std::array<double, kWheelCount> wheel_speed_rad_s{};  ///< servo set-points (joint rates)
   std::array<double, kBogieCount> bogie_torque_Nm{};    ///< starboard, port, rear; + = nose-down (sides)
   double payload_position_m = 0.0;                     ///< sliding-payload layout x set-point (kSlidingPayload only)
-};
-
-/// Wheel kinematic quantities for the terrain, at state x_k (ground frame G).
-struct WheelKinematicsOutput {
-  std::array<double, kWheelCount> position_x_m{};     ///< wheel centre x
-  std::array<double, kWheelCount> position_y_m{};     ///< wheel centre y
-  std::array<double, kWheelCount> heading_rad{};      ///< atan2 of e_lon
-  std::array<double, kWheelCount> v_lon_m_s{};        ///< centre velocity along e_lon
-  std::array<double, kWheelCount> v_lat_m_s{};        ///< centre velocity along e_lat
-  std::array<double, kWheelCount> omega_rad_s{};      ///< absolute spin about the axle, + = forward rolling
-  std::array<double, kWheelCount> sinkage_m{};        ///< r - centre height (negative: no contact)
-  std::array<double, kWheelCount> sinkage_rate_m_s{}; ///< d/dt sinkage
 };
 
 /// Sensor readings at state x_k (ground frame G unless stated).
@@ -114,7 +100,7 @@ struct PlantState {
   VecV u = VecV::Zero();   ///< body twist in body frame [omega; v], bogie rates, wheel rates
   std::array<double, kBogieCount> bogie_torque_Nm{};   ///< actual bogie actuator torques (lag states)
   double payload_position_m = 0.0;                    ///< sliding-payload layout x
-  std::array<WheelContactInput, kWheelCount> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
+  std::array<WheelContact, kWheelCount> last_contact{};  ///< contact forces applied over the last step (Jacobian unused)
   std::array<double, kWheelCount> wheel_torque_Nm{};   ///< servo torques applied over the last step
   std::array<double, kWheelCount> wheel_servo_integral_Nm{};  ///< integral part of each wheel servo
   std::array<int, kWheelCount> wheel_servo_saturation{};  ///< servo at its limit over the last step: -1, 0, +1 (active-set start)
@@ -187,14 +173,14 @@ PlantState initialState(const PlantModel& model);
 
 /// Wheel kinematic outputs at state x_k.
 void computeWheelKinematics(const PlantModel& model, PlantWorkspace& ws, const PlantState& state,
-                            WheelKinematicsOutput& out);
+                            PerWheel<WheelState>& out);
 
 /// Sensor readings at state x_k (advances the state's rng when noise is on).
 void computeSensors(const PlantModel& model, PlantWorkspace& ws, PlantState& state, SensorOutput& out);
 
 /// One linearly-implicit Euler step of dt_s with the contact inputs evaluated at x_k.
 StepStatus step(const PlantModel& model, PlantWorkspace& ws, PlantState& state,
-                const std::array<WheelContactInput, kWheelCount>& contact, const PlantCommands& commands,
+                const std::array<WheelContact, kWheelCount>& contact, const PlantCommands& commands,
                 double dt_s);
 
 // ---- helpers for tests and calibration ----

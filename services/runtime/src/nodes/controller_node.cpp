@@ -15,12 +15,10 @@ using messages::SensorReadings;
 
 controller::ControllerInput controllerInput(const SensorReadings& s) {
   controller::ControllerInput in;
-  in.time_s = s.time_s;
-  in.leg_normal_N = s.leg_normal_N;
-  in.leg_tangential_N = s.leg_tangential_N;
-  in.bogie_angle_rad = s.bogie_angle_rad;
-  in.wheel_speed_rad_s = s.wheel_speed_rad_s;
-  in.winch_tension_N = s.winch_tension_N;
+  // Every field of the input the topic carries under the same name; only the pitch is computed.
+  static_assert(messages::fieldsInCommon<SensorReadings, SensorReadings, controller::ControllerInput>() + 1 ==
+                ::rovercosim::detail::memberCount<controller::ControllerInput>());
+  messages::copyFieldsByName<SensorReadings>(s, in);
   // Pitch (nose up positive) of the body x axis out of the ground plane.
   const auto& q = s.body_orientation_wxyz;
   const double xz = 2.0 * (q[1] * q[3] - q[0] * q[2]);
@@ -42,9 +40,9 @@ class ControllerNode final : public Responder<SensorReadings, ActuatorCommands, 
     msg.payload_position_m = setup_.plant.rover.payload_initial_x_m;
     if (s.time_s >= setup_.settle_s) {  // the controller starts when the rover has settled
       const controller::ControllerOutput out = controller_->step(controllerInput(s));
-      msg.wheel_speed_rad_s = out.wheel_speed_rad_s;
-      msg.bogie_torque_Nm = out.bogie_torque_Nm;
-      msg.payload_position_m = out.payload_position_m;
+      static_assert(messages::fieldsInCommon<ActuatorCommands, controller::ControllerOutput, ActuatorCommands>() ==
+                    ::rovercosim::detail::memberCount<controller::ControllerOutput>());
+      messages::copyFieldsByName<ActuatorCommands>(out, msg);
     }
   }
 

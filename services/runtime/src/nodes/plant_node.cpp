@@ -20,46 +20,26 @@ using messages::WheelKinematics;
 
 // ---- conversions between the topic structs and the plant library (the plant never sees topics)
 
-void toMessage(const plant::WheelKinematicsOutput& k, WheelKinematics& m) {
-  m.position_x_m = k.position_x_m;
-  m.position_y_m = k.position_y_m;
-  m.heading_rad = k.heading_rad;
-  m.v_lon_m_s = k.v_lon_m_s;
-  m.v_lat_m_s = k.v_lat_m_s;
-  m.omega_rad_s = k.omega_rad_s;
-  m.sinkage_m = k.sinkage_m;
-  m.sinkage_rate_m_s = k.sinkage_rate_m_s;
+void toMessage(const PerWheel<WheelState>& k, WheelKinematics& m) {
+  for (int i = 0; i < kWheelCount; ++i) messages::setWheel(m, i, k[i]);
 }
 
 void toMessage(const plant::SensorOutput& s, SensorReadings& m) {
-  m.leg_normal_N = s.leg_normal_N;
-  m.leg_tangential_N = s.leg_tangential_N;
-  m.leg_lateral_N = s.leg_lateral_N;
-  m.wheel_speed_rad_s = s.wheel_speed_rad_s;
-  m.bogie_angle_rad = s.bogie_angle_rad;
-  m.bogie_torque_Nm = s.bogie_torque_Nm;
-  m.body_position_m = s.body_position_m;
-  m.body_orientation_wxyz = s.body_orientation_wxyz;
-  m.body_velocity_m_s = s.body_velocity_m_s;
-  m.body_angular_velocity_rad_s = s.body_angular_velocity_rad_s;
-  m.winch_tension_N = s.winch_tension_N;
-  m.payload_position_m = s.payload_position_m;
+  static_assert(messages::fieldsInCommon<SensorReadings, plant::SensorOutput, SensorReadings>() ==
+                    ::rovercosim::detail::memberCount<plant::SensorOutput>(),
+                "every sensor reading of the plant goes on the topic under its name");
+  messages::copyFieldsByName<SensorReadings>(s, m);
 }
 
-void fromMessage(const WheelContacts& m, std::array<plant::WheelContactInput, kWheelCount>& c) {
-  for (int i = 0; i < kWheelCount; ++i) {
-    c[i].force_lon_N = m.force_lon_N[i];
-    c[i].force_lat_N = m.force_lat_N[i];
-    c[i].force_normal_N = m.force_normal_N[i];
-    c[i].resisting_torque_Nm = m.resisting_torque_Nm[i];
-    std::copy_n(m.jacobian.begin() + i * kInterfaceJacobianSize, kInterfaceJacobianSize, c[i].jacobian.begin());
-  }
+void fromMessage(const WheelContacts& m, PerWheel<WheelContact>& c) {
+  for (int i = 0; i < kWheelCount; ++i) c[i] = messages::wheelOf(m, i);
 }
 
 void fromMessage(const ActuatorCommands& m, plant::PlantCommands& c) {
-  c.wheel_speed_rad_s = m.wheel_speed_rad_s;
-  c.bogie_torque_Nm = m.bogie_torque_Nm;
-  c.payload_position_m = m.payload_position_m;
+  static_assert(messages::fieldsInCommon<ActuatorCommands, ActuatorCommands, plant::PlantCommands>() ==
+                    ::rovercosim::detail::memberCount<plant::PlantCommands>(),
+                "every command the plant takes comes from the topic under its name");
+  messages::copyFieldsByName<ActuatorCommands>(m, c);
 }
 
 Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
@@ -259,11 +239,11 @@ class PlantNode final : public StepNode {
   std::optional<Clock::time_point> unusable_since_;  ///< first unusable sample for step k
   std::string unusable_reason_;
   Clock::time_point t0_{}, published_at_{};
-  plant::WheelKinematicsOutput kin_out_;
+  PerWheel<WheelState> kin_out_;
   plant::SensorOutput sens_out_;
   WheelKinematics kin_msg_;
   SensorReadings sens_msg_;
-  std::array<plant::WheelContactInput, kWheelCount> contact_in_{};
+  PerWheel<WheelContact> contact_in_{};
   plant::PlantCommands cmd_in_;
 };
 

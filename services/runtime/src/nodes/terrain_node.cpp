@@ -2,9 +2,8 @@
 // (terrain.model), which owns the soil state; loads and saves that state when asked.
 #include "nodes.hpp"
 #include "responder.hpp"
-#include "rovercosim/runtime/run_report.hpp"
-#include "rovercosim/runtime/scenario_json.hpp"
-#include "rovercosim/terrain/soil_models.hpp"
+#include "rovercosim/runtime/files.hpp"
+#include "rovercosim/terrain/make_soil_model.hpp"
 
 namespace rovercosim::runtime::detail {
 namespace {
@@ -34,10 +33,7 @@ class TerrainNode final : public Responder<WheelKinematics, WheelContacts, Role:
 
  private:
   void answer(const WheelKinematics& m, WheelContacts& msg) override {
-    for (int i = 0; i < kWheelCount; ++i) {
-      in_[i] = {m.position_x_m[i], m.position_y_m[i], m.v_lon_m_s[i], m.v_lat_m_s[i],
-                m.omega_rad_s[i], m.sinkage_m[i], m.sinkage_rate_m_s[i], m.heading_rad[i]};
-    }
+    for (int i = 0; i < kWheelCount; ++i) in_[i] = messages::wheelOf(m, i);
     // Soil history starts with the run, not with the placing: the settling (wheels held)
     // may let the rover creep across a cell border, and that creep is not a pass. Recorded
     // as one, it made the rear wheels surge when they re-entered those cells seconds later.
@@ -49,23 +45,14 @@ class TerrainNode final : public Responder<WheelKinematics, WheelContacts, Role:
     msg.run_id = setup_.run_id;
     msg.step = m.step;
     msg.time_s = m.time_s;
-    for (int i = 0; i < kWheelCount; ++i) {
-      msg.force_lon_N[i] = out_[i].force_lon_N;
-      msg.force_lat_N[i] = out_[i].force_lat_N;
-      msg.force_normal_N[i] = out_[i].force_normal_N;
-      msg.resisting_torque_Nm[i] = out_[i].resisting_torque_Nm;
-      msg.slip[i] = out_[i].slip;
-      msg.sinkage_m[i] = out_[i].sinkage_m;
-      msg.passes[i] = out_[i].passes;
-      std::copy(out_[i].jacobian.begin(), out_[i].jacobian.end(), msg.jacobian.begin() + i * kInterfaceJacobianSize);
-    }
+    for (int i = 0; i < kWheelCount; ++i) messages::setWheel(msg, i, out_[i]);
   }
 
   std::unique_ptr<terrain::SoilModel> model_;
   bool settled_ = false;
   bool closed_ = false;
-  std::array<terrain::TerrainWheelInput, kWheelCount> in_{};
-  std::array<terrain::TerrainWheelOutput, kWheelCount> out_{};
+  terrain::WheelInputs in_{};
+  terrain::WheelOutputs out_{};
 };
 
 }  // namespace

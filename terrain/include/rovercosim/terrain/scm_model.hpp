@@ -29,7 +29,7 @@
 #include <unordered_map>
 
 #include "rovercosim/terrain/soil_model.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 
 namespace rovercosim::terrain {
 
@@ -55,14 +55,14 @@ class ScmModel final : public SoilModel {
   ScmModel(const SoilParams& soil, const WheelParams& wheel, const ScmParams& params, double slip_velocity_floor_m_s,
            double dt_s);
 
-  std::string_view name() const override { return "scm"; }
+  SoilModelKind kind() const override { return SoilModelKind::kScm; }
   void step(const WheelInputs& in, WheelOutputs& out) override;
   std::string saveSoil() const override;
   void loadSoil(std::string_view bytes) override;
   std::size_t storedSoilPoints() const override { return nodes_.size(); }
 
   /// The contact of one wheel (updates the nodes under it). Exposed for tests.
-  TerrainWheelOutput contact(const TerrainWheelInput& w);
+  WheelContact contact(const WheelState& w);
   /// The node at grid index (i, j), if the soil there was ever touched.
   const ScmNode* node(std::int32_t i, std::int32_t j) const;
   /// Depth of the undisturbed-surface rut at ground point (x, y): the plastic sinkage of the
@@ -70,6 +70,11 @@ class ScmModel final : public SoilModel {
   double rutDepth(double x_m, double y_m) const;
 
  private:
+  /// Adds to `o` the wrench of node `n` under the rim and its Jacobian: the node `dl` ahead of
+  /// the contact along the wheel, the wheel centre `dh` above its rim point, `area` of its cell
+  /// inside the wheel's width, pressing with `sigma` before damping. Accumulates its shear.
+  void addNodeWrench(const WheelState& w, double dl, double dh, double area, double sigma, ScmNode& n,
+                     WheelContact& o) const;
   static std::int64_t key(std::int32_t i, std::int32_t j) {
     return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
   }

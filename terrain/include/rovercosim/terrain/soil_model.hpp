@@ -1,8 +1,9 @@
-// The soil-model interface of the terrain component: per wheel, from the wheel's kinematics,
-// the contact wrench and its 4x4 interface Jacobian (what the plant's step is linearly implicit
-// in). A model owns its soil state. Implementations: Wong–Reece with the multipass update
-// (wong_reece_model.hpp), a Soil Contact Model on a height-field grid (scm_model.hpp), and a
-// model driven by a measured single-wheel table (table_model.hpp). docs/terrain.md describes
+// The soil-model interface of the terrain component: per wheel, from the wheel's state, its
+// contact: the wrench and its 4x4 interface Jacobian (what the plant's step is linearly implicit
+// in; WheelState and WheelContact are messages/wheel.hpp's). A model owns its soil state.
+// Implementations: Wong–Reece with the multipass update (wong_reece_model.hpp), a Soil Contact
+// Model on a height-field grid (scm_model.hpp), and a model driven by a measured single-wheel
+// table (table_model.hpp); makeSoilModel (make_soil_model.hpp) builds the one a scenario names. docs/terrain.md describes
 // them and how to write a terrain process of your own.
 #pragma once
 
@@ -11,40 +12,47 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "rovercosim/messages/rover.hpp"
+#include "rovercosim/messages/wheel.hpp"
 
 namespace rovercosim::terrain {
 
-/// Kinematics of one wheel relative to the ground (ground frame: x forward along the slope,
-/// y left, z along the ground normal), as the plant publishes them.
-struct TerrainWheelInput {
-  double position_x_m = 0.0, position_y_m = 0.0;  ///< wheel centre projected on the ground plane
-  double v_lon_m_s = 0.0, v_lat_m_s = 0.0, omega_rad_s = 0.0;
-  double sinkage_m = 0.0, sinkage_rate_m_s = 0.0;  ///< lowest rim point below the undisturbed ground plane
-  double heading_rad = 0.0;  ///< direction of the wheel's longitudinal axis about z
-};
+/// The soil models a scenario can name (its key terrain.model).
+enum class SoilModelKind { kWongReece, kScm, kTable };
 
-/// Contact result of one wheel.
-struct TerrainWheelOutput {
-  double force_lon_N = 0.0, force_lat_N = 0.0, force_normal_N = 0.0, resisting_torque_Nm = 0.0;
-  double slip = 0.0;
-  double sinkage_m = 0.0;  ///< the sinkage the forces belong to (echo of the input)
-  int passes = 0;          ///< previous passes on the soil the wheel reads (models that count them)
-  /// Row-major d[F_lon, F_lat, F_n, T_r] / d[v_lon, v_lat, omega, sinkage_rate]. A model may
-  /// leave it zero: the coupling is then explicit and stable only for soft contacts.
-  std::array<double, kInterfaceJacobianSize> jacobian{};
-};
+/// Every model with its name in terrain.model: the one table of them (the scenario schema's
+/// choices for the key are checked against it, services/runtime/tests).
+inline constexpr std::array<std::pair<SoilModelKind, std::string_view>, 3> kSoilModelNames = {{
+    {SoilModelKind::kWongReece, "wong-reece"},
+    {SoilModelKind::kScm, "scm"},
+    {SoilModelKind::kTable, "table"},
+}};
 
-using WheelInputs = std::array<TerrainWheelInput, kWheelCount>;
-using WheelOutputs = std::array<TerrainWheelOutput, kWheelCount>;
+/// The model's name as in the scenario key terrain.model.
+constexpr std::string_view soilModelName(SoilModelKind kind) {
+  for (const auto& [k, name] : kSoilModelNames) {
+    if (k == kind) return name;
+  }
+  return "?";
+}
+
+/// Inverse of soilModelName; throws std::invalid_argument naming the allowed names.
+SoilModelKind soilModelKind(std::string_view name);
+
+/// The wheels' states a model reads and the contacts it returns (messages/wheel.hpp), in wheel order.
+using WheelInputs = PerWheel<WheelState>;
+using WheelOutputs = PerWheel<WheelContact>;
 
 /// A soil model: the wheels' contacts at each step, and the soil state they leave behind.
 class SoilModel {
  public:
   virtual ~SoilModel() = default;
-  /// "wong-reece", "scm" or "table".
-  virtual std::string_view name() const = 0;
+  /// Which model this is.
+  virtual SoilModelKind kind() const = 0;
+  /// Its name in terrain.model ("wong-reece", "scm", "table").
+  std::string_view name() const { return soilModelName(kind()); }
   /// Contact wrenches for the wheels' kinematics at one step; updates the soil state.
   virtual void step(const WheelInputs& in, WheelOutputs& out) = 0;
   /// The settling is over and the run starts. Models that count passes forget what the

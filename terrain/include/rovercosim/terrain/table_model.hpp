@@ -14,7 +14,9 @@
 #include <string_view>
 #include <vector>
 
-#include "rovercosim/terrain/terrain_model.hpp"
+#include "rovercosim/terrain/soil_grid.hpp"
+#include "rovercosim/terrain/soil_model.hpp"
+#include "rovercosim/terrain/terrain_params.hpp"
 
 namespace rovercosim::terrain {
 
@@ -53,7 +55,7 @@ class TableModel final : public SoilModel {
  public:
   /// The wheel, contact damping, slip floor, cell size and multipass switch come from `terrain`.
   TableModel(const TableModelParams& table, const TerrainParams& terrain);
-  std::string_view name() const override { return "table"; }
+  SoilModelKind kind() const override { return SoilModelKind::kTable; }
   void step(const WheelInputs& in, WheelOutputs& out) override;
   void startRun() override { state_ = TerrainState(terrain_.cell_size_m); }
   std::size_t storedSoilPoints() const override { return state_.grid.touchedCells(); }

@@ -1,5 +1,5 @@
 // summary.json (and result.json): what a run reports at its end, and the one way such a file is
-// written (atomically: a reader never sees half a file) and read back. Keys: docs/telemetry.md.
+// written (atomically, files.hpp: a reader never sees half a file) and read back. Keys: docs/telemetry.md.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,10 +25,6 @@ nlohmann::json runVerdict(const RunSetup& setup, const RunOutcome& outcome,
 /// FL FR ML MR RL RR. `failed_step`, when given, is the step at which an aborted run failed.
 nlohmann::json runReport(const RunSetup& setup, const RunOutcome& outcome,
                          std::optional<std::uint64_t> failed_step = std::nullopt);
-
-/// Writes `bytes` to `path` through a temporary file and a rename: a reader never sees half a
-/// file. Throws std::runtime_error naming the file when it cannot be written.
-void writeFileAtomic(const std::string& path, std::string_view bytes);
 
 /// Writes `json` to `path` through a temporary file and a rename. Throws std::runtime_error
 /// naming the file when it cannot be written.

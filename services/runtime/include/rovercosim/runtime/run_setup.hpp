@@ -12,7 +12,7 @@
 #include "rovercosim/controller/controllers.hpp"
 #include "rovercosim/logger/summary.hpp"
 #include "rovercosim/plant/plant.hpp"
-#include "rovercosim/terrain/soil_models.hpp"
+#include "rovercosim/terrain/make_soil_model.hpp"
 
 namespace rovercosim::runtime {
 

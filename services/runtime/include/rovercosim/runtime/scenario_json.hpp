@@ -30,7 +30,4 @@ void messageFromJsonText(const std::string& text, google::protobuf::Message& mes
 /// Canonical JSON of a message (present fields only, proto field names as keys).
 nlohmann::json messageToJson(const google::protobuf::Message& message);
 
-/// Reads a whole file; throws SchemaError naming the file when it cannot be read.
-std::string readTextFile(const std::string& path);
-
 }  // namespace rovercosim::runtime

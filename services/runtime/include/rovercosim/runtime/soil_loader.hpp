@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "rovercosim/terrain/soil.hpp"
+#include "rovercosim/terrain/soil_params.hpp"
 
 namespace rovercosim::scenario { class Soil; class SoilChoice; }
 

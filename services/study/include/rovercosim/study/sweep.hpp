@@ -1,6 +1,6 @@
-// Parameter sweeps over scenario keys: the values of a sweep, setting a dotted key in a
-// scenario, and `rovercosim sweep` itself (one run per value, in parallel worker processes,
-// one combined CSV row per value).
+// Parameter sweeps over scenario keys: the values of a sweep and `rovercosim sweep` itself (one
+// run per value, in parallel worker processes, one combined CSV row per value). Setting the key
+// is the scenario layer's (rovercosim/runtime/scenario_edit.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -17,18 +17,6 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 /// Values of a sweep: "a,b,c" or "start:stop:step" (inclusive stop). Throws
 /// std::invalid_argument naming `field` when the text is not one of these forms.
 std::vector<double> parseSweepValues(const std::string& text, const std::string& field = "--values");
-
-/// Sets a dotted key ("rover.payload_position_m", "controller.schedule.0.torque_Nm") in a scenario
-/// JSON object; numeric segments index arrays. Missing objects are created (the schema check
-/// that follows rejects unknown keys). Throws std::invalid_argument naming the key when a
-/// segment crosses a non-object or an array index is out of range.
-void setDottedKey(nlohmann::json& scenario, const std::string& key, const nlohmann::json& value,
-                  const std::string& option = "--param");
-
-/// A scenario file as JSON to edit and save elsewhere: its relative file names (soil.file,
-/// terrain.table.file, terrain.scm.load_state / save_state) made absolute. Throws
-/// std::invalid_argument (SchemaError for malformed JSON) naming the file.
-nlohmann::json loadScenarioForEditing(const std::string& path);
 
 /// Options of `rovercosim sweep`.
 struct SweepOptions {

@@ -1,59 +1,20 @@
-// The soil-model interface and its three models: Wong–Reece behind the interface is the model it
-// was; SCM against the closed-form static sinkage, grid convergence, ruts and multipass, save and
-// load; the table model's parser and its interpolation through the measured rows.
+// The SCM grid model: against the closed-form static sinkage, grid convergence, ruts and
+// multipass, save and load, its Jacobian, its parameter checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <iostream>
-#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
-#include "rovercosim/terrain/soil_models.hpp"
+#include "soil_fixtures.hpp"
 
 namespace rovercosim::terrain {
 namespace {
 
-TerrainParams soilA() {
-  TerrainParams p;
-  p.soil = builtinSoil("A");
-  p.wheel = {0.175, 0.15};
-  return p;
-}
-
-TerrainWheelInput resting(double sinkage_m) {
-  TerrainWheelInput w;
-  w.sinkage_m = sinkage_m;
-  return w;
-}
-
-// ---- Wong–Reece -----------------------------------------------------------------------------
-
-TEST(WongReeceModel, IsTheTerrainModelBehindTheInterface) {
-  const TerrainParams p = soilA();
-  TerrainModel direct(p);
-  TerrainState state = direct.initialState();
-  SoilModelConfig c;
-  c.terrain = p;
-  auto model = makeSoilModel(c);
-  EXPECT_EQ(model->name(), "wong-reece");
-  WheelInputs in{};
-  WheelOutputs a{}, b{};
-  for (int k = 0; k < 200; ++k) {
-    for (int i = 0; i < kWheelCount; ++i) {
-      in[i] = {0.01 * k + 0.3 * i, 0.2 * (i % 2), 0.05, 0.001, 0.4, 0.01 + 0.001 * i, 0.0, 0.0};
-    }
-    direct.step(state, in, a);
-    model->step(in, b);
-    for (int i = 0; i < kWheelCount; ++i) {
-      ASSERT_EQ(a[i].force_lon_N, b[i].force_lon_N);
-      ASSERT_EQ(a[i].force_normal_N, b[i].force_normal_N);
-      ASSERT_EQ(a[i].jacobian, b[i].jacobian);
-      ASSERT_EQ(a[i].passes, b[i].passes);
-    }
-  }
-}
-
-// ---- SCM ------------------------------------------------------------------------------------
+using fixtures::resting;
+using fixtures::soilA;
 
 ScmModel scm(double spacing_m, const TerrainParams& p = soilA()) {
   ScmParams s;
@@ -89,19 +50,19 @@ TEST(ScmModel, StaticSinkageMatchesTheTwoSidedClosedForm) {
 
 /// A wheel rolling at constant sinkage and slip over the model's grid along y = y0 from x0 for
 /// `distance_m`; returns the mean wrench of the last third.
-TerrainWheelOutput roll(ScmModel& m, double sinkage_m, double slip, double x0, double distance_m, double y0 = 0.0) {
+WheelContact roll(ScmModel& m, double sinkage_m, double slip, double x0, double distance_m, double y0 = 0.0) {
   const double omega = 0.4, r = 0.175, v = r * omega * (1.0 - slip), dt = 0.001;
   const int steps = static_cast<int>(distance_m / (v * dt));
-  TerrainWheelOutput mean;
+  WheelContact mean;
   int counted = 0;
   for (int k = 0; k < steps; ++k) {
-    TerrainWheelInput w;
+    WheelState w;
     w.position_x_m = x0 + v * dt * k;
     w.position_y_m = y0;
     w.v_lon_m_s = v;
     w.omega_rad_s = omega;
     w.sinkage_m = sinkage_m;
-    const TerrainWheelOutput o = m.contact(w);
+    const WheelContact o = m.contact(w);
     if (3 * k >= 2 * steps) {
       mean.sinkage_m += o.sinkage_m;
       mean.force_lon_N += o.force_lon_N;
@@ -121,7 +82,7 @@ TerrainWheelOutput roll(ScmModel& m, double sinkage_m, double slip, double x0, d
 /// sinkage; each trial rolls a fresh grid): {sinkage, drawbar pull}.
 std::pair<double, double> steadyRolling(double spacing_m, double load_N, double slip) {
   double lo = 0.002, hi = 0.05;
-  TerrainWheelOutput o;
+  WheelContact o;
   for (int it = 0; it < 22; ++it) {
     const double mid = 0.5 * (lo + hi);
     ScmModel m = scm(spacing_m);
@@ -153,7 +114,7 @@ TEST(ScmModel, ASecondWheelInTheRutSinksLessAndPullsMoreAsInWongReece) {
     const double mid = 0.5 * (lo + hi);
     ScmModel m = scm(0.01);
     roll(m, z1, slip, 0.0, 0.6);
-    const TerrainWheelOutput o = roll(m, mid, slip, 0.0, 0.5);
+    const WheelContact o = roll(m, mid, slip, 0.0, 0.5);
     fd2 = o.force_lon_N;
     into2 = o.sinkage_m;
     (o.force_normal_N < load ? lo : hi) = mid;
@@ -187,9 +148,9 @@ TEST(ScmModel, SavedSoilContinuesExactlyAndDiffersFromFreshSoil) {
   loaded.loadSoil(saved);
   EXPECT_EQ(loaded.storedSoilPoints(), first.storedSoilPoints());
   ScmModel fresh = scm(0.01);
-  const TerrainWheelOutput a = roll(continued, 0.012, 0.4, 0.0, 0.3);
-  const TerrainWheelOutput b = roll(loaded, 0.012, 0.4, 0.0, 0.3);
-  const TerrainWheelOutput c = roll(fresh, 0.012, 0.4, 0.0, 0.3);
+  const WheelContact a = roll(continued, 0.012, 0.4, 0.0, 0.3);
+  const WheelContact b = roll(loaded, 0.012, 0.4, 0.0, 0.3);
+  const WheelContact c = roll(fresh, 0.012, 0.4, 0.0, 0.3);
   EXPECT_EQ(a.force_normal_N, b.force_normal_N);
   EXPECT_EQ(a.force_lon_N, b.force_lon_N);
   EXPECT_EQ(continued.saveSoil(), loaded.saveSoil());
@@ -208,21 +169,21 @@ TEST(ScmModel, JacobianMatchesFiniteDifferencesOfTheWrench) {
   const TerrainParams p = soilA();
   ScmModel base(p.soil, p.wheel, s, p.slip_velocity_floor_m_s, 0.001);
   roll(base, 0.012, 0.4, 0.0, 0.2);
-  TerrainWheelInput w;
+  WheelState w;
   w.position_x_m = 0.2;
   w.v_lon_m_s = 0.04;
   w.v_lat_m_s = 0.003;
   w.omega_rad_s = 0.4;
   w.sinkage_m = 0.012;
   w.sinkage_rate_m_s = 0.001;
-  const TerrainWheelOutput o = ScmModel(base).contact(w);
+  const WheelContact o = ScmModel(base).contact(w);
   double* fields[4] = {&w.v_lon_m_s, &w.v_lat_m_s, &w.omega_rad_s, &w.sinkage_rate_m_s};
   for (int col = 0; col < 4; ++col) {
     const double h = 1e-6, keep = *fields[col];
     *fields[col] = keep + h;
-    const TerrainWheelOutput up = ScmModel(base).contact(w);
+    const WheelContact up = ScmModel(base).contact(w);
     *fields[col] = keep - h;
-    const TerrainWheelOutput dn = ScmModel(base).contact(w);
+    const WheelContact dn = ScmModel(base).contact(w);
     *fields[col] = keep;
     const double fd[4] = {(up.force_lon_N - dn.force_lon_N) / (2 * h), (up.force_lat_N - dn.force_lat_N) / (2 * h),
                           (up.force_normal_N - dn.force_normal_N) / (2 * h),
@@ -242,62 +203,6 @@ TEST(ScmModel, BadParametersNameTheKey) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("terrain.scm.grid_spacing_m"), std::string::npos) << e.what();
   }
-}
-
-// ---- table ----------------------------------------------------------------------------------
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-const char* kHeader = "slip,load_N,pass,sinkage_m,drawbar_pull_N,driving_torque_Nm\n";
-
-TEST(WheelTable, ParseErrorsNameTheFileLineAndColumn) {
-  const std::string good = std::string(kHeader) + "0.1,100,1,0.01,5,2\n0.1,200,1,0.02,9,4\n0.5,100,1,0.012,20,5\n0.5,200,1,0.025,35,8\n";
-  EXPECT_EQ(parseWheelTable(good, "t.csv").size(), 4u);
-  EXPECT_NE(messageOf([] { parseWheelTable("slip,load_N,pass,sinkage_m,drawbar_pull_N\n", "t.csv"); })
-                .find("t.csv:1:1: missing column \"driving_torque_Nm\""),
-            std::string::npos);
-  const std::string nan = std::string(kHeader) + "0.1,100,1,nan,5,2\n";
-  EXPECT_NE(messageOf([&] { parseWheelTable(nan, "t.csv"); }).find("t.csv:2:11: sinkage_m = \"nan\""), std::string::npos)
-      << messageOf([&] { parseWheelTable(nan, "t.csv"); });
-  const std::string mono = std::string(kHeader) + "0.1,100,1,0.02,5,2\n0.1,200,1,0.01,9,4\n0.5,100,1,0.012,20,5\n0.5,200,1,0.025,35,8\n";
-  EXPECT_NE(messageOf([&] { parseWheelTable(mono, "t.csv"); }).find("non-monotone sinkage in load"), std::string::npos);
-  const std::string few = std::string(kHeader) + "0.1,100,1,0.01,5,2\n0.5,100,1,0.012,20,5\n0.5,200,1,0.025,35,8\n";
-  EXPECT_NE(messageOf([&] { parseWheelTable(few, "t.csv"); }).find("too few rows"), std::string::npos);
-  EXPECT_NE(messageOf([] { parseWheelTable("# nothing\n", "t.csv"); }).find("no header"), std::string::npos);
-}
-
-TEST(TableModel, PassesThroughTheMeasuredRowsAndInterpolatesBetween) {
-  // Rows from the Wong–Reece quasi-static solver: the table model reproduces them at their
-  // points and stays between them in between.
-  const TerrainParams p = soilA();
-  std::vector<WheelTableRow> rows;
-  const std::vector<double> loads = {50, 150, 250, 350};
-  for (int pass = 1; pass <= 2; ++pass) {
-    for (double slip : {0.2, 0.4, 0.6}) {
-      for (const auto& q : quasiStaticCurve(p.soil, p.multipass, pass - 1, p.wheel, p.contact, slip, loads)) {
-        rows.push_back({slip, q.load_N, pass, q.sinkage_m, q.drawbar_pull_N, q.resisting_torque_Nm});
-      }
-    }
-  }
-  const auto parsed = parseWheelTable(writeWheelTable(rows, {"test"}), "t.csv");
-  ASSERT_EQ(parsed.size(), rows.size());
-  TableModel m({parsed, 0.5}, p);
-  for (const auto& r : rows) {
-    const auto at = m.evaluate(r.pass, r.slip, r.sinkage_m);
-    EXPECT_NEAR(at.normal_N, r.load_N, 1e-9);
-    EXPECT_NEAR(at.drawbar_pull_N, r.drawbar_pull_N, 1e-9);
-    EXPECT_NEAR(at.torque_Nm, r.driving_torque_Nm, 1e-9);
-  }
-  const auto mid = m.evaluate(1, 0.3, rows[1].sinkage_m);
-  EXPECT_GT(mid.d_drawbar_d_slip, 0.0);
-  EXPECT_EQ(m.evaluate(5, 0.4, 0.01).normal_N, m.evaluate(2, 0.4, 0.01).normal_N);  // passes clamp
 }
 
 }  // namespace

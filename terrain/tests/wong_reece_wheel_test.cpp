@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rovercosim/terrain/root_find.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 
 namespace rovercosim::terrain {
 namespace {

@@ -1,4 +1,4 @@
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/wong_reece_wheel.hpp"
 
 #include <algorithm>
 #include <array>

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rovercosim/terrain/quadrature.hpp"
-#include "rovercosim/terrain/soil.hpp"
+#include "rovercosim/terrain/soil_params.hpp"
 
 namespace rovercosim::terrain {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "rovercosim/terrain/terrain_model.hpp"
+#include "rovercosim/terrain/wong_reece_model.hpp"
 
 namespace rovercosim::terrain {
 namespace {
@@ -16,22 +16,22 @@ TerrainParams soilB() {
 }
 
 // Six wheels on two tracks, driving along +x. Wheel i sits at offset x_offsets[i].
-void drive(const TerrainModel& model, TerrainState& state, const std::array<double, 6>& x_offsets,
-           const std::array<double, 6>& y, double distance_m, double v, std::array<TerrainWheelOutput, 6>& out) {
+void drive(const WongReeceEngine& model, TerrainState& state, const std::array<double, 6>& x_offsets,
+           const std::array<double, 6>& y, double distance_m, double v, std::array<WheelContact, 6>& out) {
   const double dt = 0.01;
-  std::array<TerrainWheelInput, 6> in{};
+  std::array<WheelState, 6> in{};
   for (double x = 0.0; x <= distance_m; x += v * dt) {
     for (int i = 0; i < 6; ++i) {
-      in[i] = {x + x_offsets[i], y[i], v, 0.0, 0.4, 0.03, 0.0};
+      in[i] = {.position_x_m = x + x_offsets[i], .position_y_m = y[i], .v_lon_m_s = v, .omega_rad_s = 0.4, .sinkage_m = 0.03};
     }
     model.step(state, in, out);
   }
 }
 
-TEST(TerrainModel, PassesFollowWhereWheelsRollNotTheirIndex) {
-  const TerrainModel model(soilB());
+TEST(WongReeceEngine, PassesFollowWhereWheelsRollNotTheirIndex) {
+  const WongReeceEngine model(soilB());
   TerrainState state = model.initialState();
-  std::array<TerrainWheelOutput, 6> out{};
+  std::array<WheelContact, 6> out{};
   // Deliberately scrambled indices: on each side the leading wheel has the highest index.
   const std::array<double, 6> x{-0.59, -0.59, -0.025, -0.025, 0.379, 0.379};
   const std::array<double, 6> y{0.425, -0.425, 0.425, -0.425, 0.425, -0.425};
@@ -46,61 +46,64 @@ TEST(TerrainModel, PassesFollowWhereWheelsRollNotTheirIndex) {
   EXPECT_GT(out[0].force_lon_N, out[4].force_lon_N);
 }
 
-TEST(TerrainModel, OffsetTracksDoNotInteract) {
-  const TerrainModel model(soilB());
+TEST(WongReeceEngine, OffsetTracksDoNotInteract) {
+  const WongReeceEngine model(soilB());
   TerrainState state = model.initialState();
-  std::array<TerrainWheelOutput, 6> out{};
+  std::array<WheelContact, 6> out{};
   const std::array<double, 6> x{0.4, 0.4, 0.0, 0.0, -0.6, -0.6};
   const std::array<double, 6> y{0.4, -0.4, 0.2, -0.2, 0.0, -0.6};  // all on different lines
   drive(model, state, x, y, 1.5, 0.03, out);
   for (const auto& o : out) EXPECT_EQ(o.passes, 0);
 }
 
-TEST(TerrainModel, StandingStillCountsAtMostOnePass) {
-  const TerrainModel model(soilB());
+TEST(WongReeceEngine, StandingStillCountsAtMostOnePass) {
+  const WongReeceEngine model(soilB());
   TerrainState state = model.initialState();
-  std::array<TerrainWheelInput, 6> in{};
-  for (int i = 0; i < 6; ++i) in[i] = {0.01 + i, 0.0, 0.0, 0.0, 0.0, 0.02, 0.0};
-  std::array<TerrainWheelOutput, 6> out{};
+  std::array<WheelState, 6> in{};
+  for (int i = 0; i < 6; ++i) in[i] = {.position_x_m = 0.01 + i, .sinkage_m = 0.02};
+  std::array<WheelContact, 6> out{};
   for (int k = 0; k < 1000; ++k) model.step(state, in, out);
   model.finish(state);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(state.grid.cellAt(0.01 + i, 0.0).passes, 1);
 }
 
-TEST(TerrainModel, WheelInTheAirLeavesNoPass) {
-  const TerrainModel model(soilB());
+TEST(WongReeceEngine, WheelInTheAirLeavesNoPass) {
+  const WongReeceEngine model(soilB());
   TerrainState state = model.initialState();
-  std::array<TerrainWheelInput, 6> in{};
-  std::array<TerrainWheelOutput, 6> out{};
+  std::array<WheelState, 6> in{};
+  std::array<WheelContact, 6> out{};
   for (double x = 0.0; x < 1.0; x += 0.001) {
-    for (int i = 0; i < 6; ++i) in[i] = {x, 1.0 * i, 0.05, 0.0, 0.4, -0.01, 0.0};
+    for (int i = 0; i < 6; ++i) in[i] = {.position_x_m = x, .position_y_m = 1.0 * i, .v_lon_m_s = 0.05, .omega_rad_s = 0.4, .sinkage_m = -0.01};
     model.step(state, in, out);
   }
   EXPECT_EQ(state.grid.touchedCells(), 0u);
   for (const auto& o : out) EXPECT_EQ(o.force_normal_N, 0.0);
 }
 
-TEST(TerrainModel, JacobianMatchesFiniteDifferences) {
+/// The contact of one wheel on fresh soil: all six at the same state, the first one's answer.
+WheelContact single(const WongReeceEngine& model, const WheelState& w) {
+  TerrainState state = model.initialState();
+  std::array<WheelState, 6> in;
+  in.fill(w);
+  std::array<WheelContact, 6> out{};
+  model.step(state, in, out);
+  return out[0];
+}
+
+TEST(WongReeceEngine, JacobianMatchesFiniteDifferences) {
   TerrainParams p = soilB();
   p.contact.c2 = 0.0;  // the analytic Jacobian leaves out the theta_m shift with slip
   p.multipass_enabled = false;
-  const TerrainModel model(p);
-  const TerrainWheelInput base{0.0, 0.0, 0.03, 0.004, 0.4, 0.035, 0.002};
-  const auto eval = [&](const TerrainWheelInput& w) {
-    TerrainState state = model.initialState();
-    std::array<TerrainWheelInput, 6> in;
-    in.fill(w);
-    std::array<TerrainWheelOutput, 6> out{};
-    model.step(state, in, out);
-    return out[0];
-  };
-  const TerrainWheelOutput o = eval(base);
-  const auto outputs = [](const TerrainWheelOutput& x) {
+  const WongReeceEngine model(p);
+  const WheelState base{.v_lon_m_s = 0.03, .v_lat_m_s = 0.004, .omega_rad_s = 0.4, .sinkage_m = 0.035, .sinkage_rate_m_s = 0.002};
+  const auto eval = [&](const WheelState& w) { return single(model, w); };
+  const WheelContact o = eval(base);
+  const auto outputs = [](const WheelContact& x) {
     return std::array<double, 4>{x.force_lon_N, x.force_lat_N, x.force_normal_N, x.resisting_torque_Nm};
   };
   const double h = 1e-7;
   for (int col = 0; col < 4; ++col) {
-    TerrainWheelInput plus = base, minus = base;
+    WheelState plus = base, minus = base;
     double* fields_p[4] = {&plus.v_lon_m_s, &plus.v_lat_m_s, &plus.omega_rad_s, &plus.sinkage_rate_m_s};
     double* fields_m[4] = {&minus.v_lon_m_s, &minus.v_lat_m_s, &minus.omega_rad_s, &minus.sinkage_rate_m_s};
     *fields_p[col] += h;
@@ -121,22 +124,13 @@ TEST(TerrainModel, JacobianMatchesFiniteDifferences) {
 namespace rovercosim::terrain {
 namespace {
 
-TerrainWheelOutput single(const TerrainModel& model, const TerrainWheelInput& w) {
-  TerrainState state = model.initialState();
-  std::array<TerrainWheelInput, 6> in;
-  in.fill(w);
-  std::array<TerrainWheelOutput, 6> out{};
-  model.step(state, in, out);
-  return out[0];
-}
-
-TEST(TerrainModel, BackwardTravelMirrorsForwardTravel) {
+TEST(WongReeceEngine, BackwardTravelMirrorsForwardTravel) {
   TerrainParams p = soilB();
   p.multipass_enabled = false;
-  const TerrainModel model(p);
+  const WongReeceEngine model(p);
   for (auto [v, w] : {std::pair{0.03, 0.4}, {0.1, 0.2}, {0.05, 0.0}}) {
-    const auto fwd = single(model, {0, 0, v, 0.01, w, 0.03, 0.001});
-    const auto bwd = single(model, {0, 0, -v, 0.01, -w, 0.03, 0.001});
+    const auto fwd = single(model, {.v_lon_m_s = v, .v_lat_m_s = 0.01, .omega_rad_s = w, .sinkage_m = 0.03, .sinkage_rate_m_s = 0.001});
+    const auto bwd = single(model, {.v_lon_m_s = -v, .v_lat_m_s = 0.01, .omega_rad_s = -w, .sinkage_m = 0.03, .sinkage_rate_m_s = 0.001});
     EXPECT_DOUBLE_EQ(bwd.force_lon_N, -fwd.force_lon_N);
     EXPECT_DOUBLE_EQ(bwd.resisting_torque_Nm, -fwd.resisting_torque_Nm);
     EXPECT_DOUBLE_EQ(bwd.force_normal_N, fwd.force_normal_N);
@@ -144,18 +138,18 @@ TEST(TerrainModel, BackwardTravelMirrorsForwardTravel) {
   }
 }
 
-TEST(TerrainModel, DrivenWheelSlidingBackKeepsItsDrivingForce) {
+TEST(WongReeceEngine, DrivenWheelSlidingBackKeepsItsDrivingForce) {
   // A driven wheel spinning forward (faster than the standstill fade) while its centre creeps
   // forward (slip just below 1) or slides back (slip above 1): the same digging contact, so
   // nearly the same force. Mirroring the one sliding back by its travel put it on the skid
   // branch (s = -1) instead, with about twice the traction.
   TerrainParams p = soilB();
   p.multipass_enabled = false;
-  const TerrainModel model(p);
+  const WongReeceEngine model(p);
   const double w = 0.4;
   const double v = 0.5 * p.slip_velocity_floor_m_s;  // slip 0.93 ahead, 1 (clamped) back
-  const auto ahead = single(model, {0, 0, v, 0.0, w, 0.03, 0.0});
-  const auto back = single(model, {0, 0, -v, 0.0, w, 0.03, 0.0});
+  const auto ahead = single(model, {.v_lon_m_s = v, .omega_rad_s = w, .sinkage_m = 0.03});
+  const auto back = single(model, {.v_lon_m_s = -v, .omega_rad_s = w, .sinkage_m = 0.03});
   ASSERT_GT(ahead.force_lon_N, 0.0);
   EXPECT_GT(back.slip, 0.99);
   EXPECT_NEAR(back.force_lon_N, ahead.force_lon_N, 0.05 * ahead.force_lon_N);
@@ -163,14 +157,14 @@ TEST(TerrainModel, DrivenWheelSlidingBackKeepsItsDrivingForce) {
   EXPECT_NEAR(back.resisting_torque_Nm, ahead.resisting_torque_Nm, 0.05 * ahead.resisting_torque_Nm);
 }
 
-TEST(TerrainModel, WheelAtRestFeelsNoHorizontalForceOrTorque) {
-  const TerrainModel model(soilB());
-  const auto rest = single(model, {0, 0, 0.0, 0.0, 0.0, 0.03, 0.0});
+TEST(WongReeceEngine, WheelAtRestFeelsNoHorizontalForceOrTorque) {
+  const WongReeceEngine model(soilB());
+  const auto rest = single(model, {.sinkage_m = 0.03});
   EXPECT_GT(rest.force_normal_N, 0.0);
   EXPECT_NEAR(rest.force_lon_N, 0.0, 1e-9 * rest.force_normal_N);
   EXPECT_NEAR(rest.resisting_torque_Nm, 0.0, 1e-12);
   // Rolling at the same sinkage: the Wong–Reece front contact and rolling resistance apply.
-  const auto rolling = single(model, {0, 0, 0.07, 0.0, 0.4, 0.03, 0.0});
+  const auto rolling = single(model, {.v_lon_m_s = 0.07, .omega_rad_s = 0.4, .sinkage_m = 0.03});
   EXPECT_LT(rolling.force_lon_N, 0.0);  // zero slip: compaction resistance
 }
 

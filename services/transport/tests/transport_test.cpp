@@ -31,7 +31,7 @@ namespace {
 using namespace std::chrono_literals;
 
 // Every field of every topic comes from the field lists (messages/topics.hpp); a member the
-// lists miss is caught by messages_tests (member count, rovercosim.idl, telemetry.proto).
+// lists miss is caught by messages_tests (member count, the printed IDL, telemetry.proto).
 
 /// Random values: full-range integers, doubles of all magnitudes and signs, strings with
 /// quotes, braces and UTF-8 (no NUL: DDS strings are NUL-terminated).

@@ -1,4 +1,4 @@
-#include "rovercosim/terrain/soil.hpp"
+#include "rovercosim/terrain/soil_params.hpp"
 
 #include <cmath>
 #include <numbers>

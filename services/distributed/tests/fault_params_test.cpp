@@ -79,13 +79,17 @@ SilenceTimes times() {
 
 using Kind = SilenceVerdict::Kind;
 
+/// A verdict that blames `node`, with `silent` roles silent (any number when not given).
+void expectLost(const SilenceVerdict& v, std::size_t node, std::size_t silent = 0) {
+  ASSERT_EQ(v.kind, Kind::kLost);
+  EXPECT_EQ(v.node, node);
+  if (silent > 0) EXPECT_EQ(v.silent, silent);
+}
+
 TEST(SilenceJudge, BlamesALoneSilenceWhileOthersAreHeard) {
   SilenceJudge judge(times());
   EXPECT_EQ(judge.judge({0.05, 0.99, 0.02, 0.08}, 10.0).kind, Kind::kNone);
-  const SilenceVerdict v = judge.judge({0.05, 1.01, 0.02, 0.60}, 10.02);
-  ASSERT_EQ(v.kind, Kind::kLost);
-  EXPECT_EQ(v.node, 1u);
-  EXPECT_EQ(v.silent, 1u);
+  expectLost(judge.judge({0.05, 1.01, 0.02, 0.60}, 10.02), 1, 1);
 }
 
 TEST(SilenceJudge, BlamesNobodyWhileNobodyIsHeardAndTheVictimOnceTheOthersSpeak) {
@@ -95,9 +99,7 @@ TEST(SilenceJudge, BlamesNobodyWhileNobodyIsHeardAndTheVictimOnceTheOthersSpeak)
   EXPECT_EQ(judge.judge({1.02, 0.99, 1.00, 1.01}, 20.0).kind, Kind::kNone);
   EXPECT_EQ(judge.judge({1.62, 1.59, 1.60, 1.61}, 20.6).kind, Kind::kNone);  // past the grace: still nobody heard
   EXPECT_EQ(judge.judge({1.32, 1.61, 1.62, 1.63}, 20.62).kind, Kind::kNone);  // the stall ends...
-  const SilenceVerdict v = judge.judge({0.02, 0.05, 0.01, 1.71}, 20.7);      // ...and they speak again
-  ASSERT_EQ(v.kind, Kind::kLost);
-  EXPECT_EQ(v.node, 3u);
+  expectLost(judge.judge({0.02, 0.05, 0.01, 1.71}, 20.7), 3);      // ...and they speak again
 }
 
 TEST(SilenceJudge, NobodyHeardPastTheBlindLimitIsTheCoordinatorsOwnLoss) {
@@ -111,20 +113,14 @@ TEST(SilenceJudge, NobodyHeardPastTheBlindLimitIsTheCoordinatorsOwnLoss) {
 TEST(SilenceJudge, OfSeveralSilentTheOneThatStoppedFirstByAClearMargin) {
   // Terrain (1) stopped first; the plant (0) stopped 0.5 s later; the controller is heard.
   SilenceJudge judge(times());
-  const SilenceVerdict v = judge.judge({1.05, 1.55, 0.02, 0.5}, 3.0);
-  ASSERT_EQ(v.kind, Kind::kLost);
-  EXPECT_EQ(v.node, 1u);
-  EXPECT_EQ(v.silent, 2u);
+  expectLost(judge.judge({1.05, 1.55, 0.02, 0.5}, 3.0), 1, 2);
 }
 
 TEST(SilenceJudge, SilencesThatBeganTogetherAreWaitedOutBeforeTheFirstIsNamed) {
   SilenceJudge judge(times());
   EXPECT_EQ(judge.judge({1.01, 1.05, 0.02, 0.05}, 5.0).kind, Kind::kNone);
   EXPECT_EQ(judge.judge({1.50, 1.54, 0.03, 0.05}, 5.49).kind, Kind::kNone);
-  const SilenceVerdict v = judge.judge({1.61, 1.65, 0.01, 0.05}, 5.61);
-  ASSERT_EQ(v.kind, Kind::kLost);
-  EXPECT_EQ(v.node, 1u);
-  EXPECT_EQ(v.silent, 2u);
+  expectLost(judge.judge({1.61, 1.65, 0.01, 0.05}, 5.61), 1, 2);
 }
 
 TEST(SilenceJudge, AnEndedSharedSilenceDoesNotShortenTheNextGrace) {

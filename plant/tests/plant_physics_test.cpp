@@ -38,7 +38,7 @@ TEST(FreeFall, ExactDiscreteParabolaWithoutSpinDrift) {
   s.u.segment<3>(3) = v0;
   const Vec3 p0 = s.q.head<3>();
   const VecQ q_start = s.q;
-  std::array<WheelContactInput, kWheelCount> none{};
+  std::array<WheelContact, kWheelCount> none{};
   const PlantCommands cmd{};
   const int n = 1000;
   for (int k = 0; k < n; ++k) ASSERT_TRUE(step(model, ws, s, none, cmd, kDt).ok());
@@ -72,7 +72,7 @@ double maxEnergyDrift(double dt, double duration) {
   for (int w = 0; w < kWheelCount; ++w) s.u(kWheelV + w) = 2.0 - 0.5 * w;
   s.u(2) = 0.1;
   const double e0 = kineticEnergy(model, ws, s);
-  std::array<WheelContactInput, kWheelCount> none{};
+  std::array<WheelContact, kWheelCount> none{};
   const PlantCommands cmd{};
   double drift = 0.0;
   const int n = static_cast<int>(std::lround(duration / dt));
@@ -273,7 +273,7 @@ TEST(Implicit, ZeroJacobianIsPlainSemiImplicitEuler) {
   PlantWorkspace ws;
   PlantState s = initialState(model);
   s.u(kBogieV + 1) = 0.3;
-  std::array<WheelContactInput, kWheelCount> in{};
+  std::array<WheelContact, kWheelCount> in{};
   for (int w = 0; w < kWheelCount; ++w) in[w].force_normal_N = 200.0 + 10.0 * w;
   const PlantCommands cmd{};
   // Hand-made: tau = B F - bias.

@@ -1,7 +1,6 @@
-// The Wong–Reece soil model with the multipass update: owns the soil-state grid, turns the six
-// wheels' kinematics into contact wrenches (with their interface Jacobian), and records
-// multipass history as wheels roll over cells. Pure library; the terrain node in services/ only
-// converts messages.
+// The multipass soil state of the models that count passes (Wong–Reece, table): a sparse grid
+// of soil cells over the ground plane, each with its history, and each wheel's track of the cell
+// it is in.
 //
 // Which cells a wheel reads and writes (docs/product.md §2.2): the cell containing the ground projection
 // of the wheel centre (the bottom of the rim, where the soil under the wheel is sheared). When a
@@ -14,15 +13,14 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <unordered_map>
 
 #include "rovercosim/messages/rover.hpp"
-#include "rovercosim/terrain/soil_model.hpp"
-#include "rovercosim/terrain/wheel_soil.hpp"
+#include "rovercosim/terrain/soil_params.hpp"
 
 namespace rovercosim::terrain {
-
 
 /// History of one soil cell.
 struct SoilCell {
@@ -49,21 +47,6 @@ class SoilGrid {
  private:
   double cell_size_m_;
   std::unordered_map<std::int64_t, SoilCell> cells_;
-};
-
-/// Constant parameters of the terrain component.
-struct TerrainParams {
-  SoilParams soil;                 ///< fresh soil
-  WheelParams wheel;
-  ContactModelParams contact;
-  MultipassParams multipass;
-  bool multipass_enabled = true;
-  double cell_size_m = 0.05;       ///< soil grid resolution [m], (0, 1]
-  /// Slip denominator floor near standstill [m/s]: a wheel moving and spinning slower than this
-  /// fades to a symmetric contact without shear (a wheel at rest feels no shear or compaction
-  /// resistance). Lower floors (1-5 mm/s) made a held rover chatter at the 1 ms step.
-  double slip_velocity_floor_m_s = 0.01;
-  void validate() const;
 };
 
 /// Per-wheel tracking of the cell it is in.
@@ -94,49 +77,5 @@ bool followWheel(TerrainState& state, WheelTrack& track, double x_m, double y_m,
 void recordContact(WheelTrack& track, double slip, double sinkage_m);
 /// Records the passes of wheels still in a cell.
 void finishPasses(TerrainState& state);
-
-/// How a wheel meets the soil in the contact models that take a slip: which way it rolls, its
-/// slip with derivatives, its lateral slip, and the near-standstill fades (wheel_soil.hpp).
-struct RollingContact {
-  bool backward = false;   ///< solved as the mirror image of forward rolling
-  double dir = 1.0;        ///< -1 when backward
-  SlipWithDerivatives slip;
-  double beta = 0.0;       ///< lateral slip v_lat / v_ref
-  double travel_factor = 1.0, shear_factor = 1.0;
-};
-RollingContact rollingContact(const TerrainWheelInput& w, double radius_m, double slip_velocity_floor_m_s);
-
-/// The terrain component's model: constant parameters plus the quadrature rule.
-class TerrainModel {
- public:
-  explicit TerrainModel(const TerrainParams& params);
-  const TerrainParams& params() const { return params_; }
-  TerrainState initialState() const { return TerrainState(params_.cell_size_m); }
-
-  /// Contact wrenches for the wheels' kinematics at one step; updates the soil history.
-  void step(TerrainState& state, const std::array<TerrainWheelInput, kWheelCount>& in,
-            std::array<TerrainWheelOutput, kWheelCount>& out) const;
-
-  /// Records the passes of wheels still in a cell (call at the end of a run, optional).
-  void finish(TerrainState& state) const { finishPasses(state); }
-
- private:
-  TerrainParams params_;
-  GaussLegendreRule rule_;
-};
-
-/// The Wong–Reece model as a SoilModel: a TerrainModel and its state.
-class WongReeceModel final : public SoilModel {
- public:
-  explicit WongReeceModel(const TerrainParams& params) : model_(params), state_(model_.initialState()) {}
-  std::string_view name() const override { return "wong-reece"; }
-  void step(const WheelInputs& in, WheelOutputs& out) override { model_.step(state_, in, out); }
-  void startRun() override { state_ = model_.initialState(); }
-  std::size_t storedSoilPoints() const override { return state_.grid.touchedCells(); }
-
- private:
-  TerrainModel model_;
-  TerrainState state_;
-};
 
 }  // namespace rovercosim::terrain

@@ -7,16 +7,9 @@
 #include "rovercosim/terrain/scm_model.hpp"
 #include "rovercosim/terrain/soil_model.hpp"
 #include "rovercosim/terrain/table_model.hpp"
-#include "rovercosim/terrain/terrain_model.hpp"
+#include "rovercosim/terrain/wong_reece_model.hpp"
 
 namespace rovercosim::terrain {
-
-enum class SoilModelKind { kWongReece, kScm, kTable };
-
-/// The model's name as in the scenario key terrain.model: "wong-reece", "scm", "table".
-std::string_view soilModelName(SoilModelKind kind);
-/// Inverse of soilModelName; throws std::invalid_argument naming the allowed names.
-SoilModelKind soilModelKind(std::string_view name);
 
 /// Everything a model needs: which one, the common terrain parameters (soil, wheel, contact,
 /// multipass, slip floor), the model's own, and the step.

@@ -146,8 +146,8 @@ TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
   const PlantModel model{PlantParams{}};
   PlantWorkspace ws;
   PlantState s = randomState(model, 5);
-  WheelKinematicsOutput k0;
-  WheelKinematicsOutput k1;
+  PerWheel<WheelState> k0;
+  PerWheel<WheelState> k1;
   computeWheelKinematics(model, ws, s, k0);
   const double h = 1e-7;
   PlantState s1 = s;
@@ -179,14 +179,14 @@ TEST(Kinematics, WheelVelocitiesMatchFiniteDifferenceOfPositions) {
   }
   computeWheelKinematics(model, ws, s1, k1);
   for (int w = 0; w < kWheelCount; ++w) {
-    const double vx = (k1.position_x_m[w] - k0.position_x_m[w]) / h;
-    const double vy = (k1.position_y_m[w] - k0.position_y_m[w]) / h;
-    const double c = std::cos(k0.heading_rad[w]);
-    const double sn = std::sin(k0.heading_rad[w]);
-    EXPECT_NEAR(vx * c + vy * sn, k0.v_lon_m_s[w], 1e-5) << "wheel " << w;
+    const double vx = (k1[w].position_x_m - k0[w].position_x_m) / h;
+    const double vy = (k1[w].position_y_m - k0[w].position_y_m) / h;
+    const double c = std::cos(k0[w].heading_rad);
+    const double sn = std::sin(k0[w].heading_rad);
+    EXPECT_NEAR(vx * c + vy * sn, k0[w].v_lon_m_s, 1e-5) << "wheel " << w;
     const Vec3 vp = (patch1[w] - patch0[w]) / h;
-    EXPECT_NEAR(-vp.x() * sn + vp.y() * c, k0.v_lat_m_s[w], 1e-5) << "wheel " << w;
-    EXPECT_NEAR((k1.sinkage_m[w] - k0.sinkage_m[w]) / h, k0.sinkage_rate_m_s[w], 1e-5) << "wheel " << w;
+    EXPECT_NEAR(-vp.x() * sn + vp.y() * c, k0[w].v_lat_m_s, 1e-5) << "wheel " << w;
+    EXPECT_NEAR((k1[w].sinkage_m - k0[w].sinkage_m) / h, k0[w].sinkage_rate_m_s, 1e-5) << "wheel " << w;
   }
 }
 
@@ -235,16 +235,16 @@ TEST(Model, InitialStateHasWheelsAtGivenSinkage) {
   params.initial_x_m = 2.0;
   const PlantModel model{params};
   PlantWorkspace ws;
-  WheelKinematicsOutput k;
+  PerWheel<WheelState> k;
   computeWheelKinematics(model, ws, initialState(model), k);
   const RoverParams& r = params.rover;
   const std::array<double, 6> expected_x = {r.front_wheel_x_m,  r.front_wheel_x_m, r.middle_wheel_x_m,
                                             r.middle_wheel_x_m, r.rear_wheel_x_m,  r.rear_wheel_x_m};
   for (int w = 0; w < kWheelCount; ++w) {
-    EXPECT_NEAR(k.sinkage_m[w], 0.01, 1e-12);
-    EXPECT_NEAR(k.position_x_m[w], 2.0 + expected_x[w], 1e-12);
-    EXPECT_NEAR(k.position_y_m[w], (w % 2 == 0 ? 1.0 : -1.0) * 0.425, 1e-12) << "FL ML RL are port (y > 0)";
-    EXPECT_NEAR(k.heading_rad[w], 0.0, 1e-12);
+    EXPECT_NEAR(k[w].sinkage_m, 0.01, 1e-12);
+    EXPECT_NEAR(k[w].position_x_m, 2.0 + expected_x[w], 1e-12);
+    EXPECT_NEAR(k[w].position_y_m, (w % 2 == 0 ? 1.0 : -1.0) * 0.425, 1e-12) << "FL ML RL are port (y > 0)";
+    EXPECT_NEAR(k[w].heading_rad, 0.0, 1e-12);
   }
 }
 

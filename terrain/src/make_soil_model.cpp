@@ -1,4 +1,4 @@
-#include "rovercosim/terrain/soil_models.hpp"
+#include "rovercosim/terrain/make_soil_model.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -10,23 +10,13 @@ void SoilModel::loadSoil(std::string_view) {
   throw std::invalid_argument("terrain.model = \"" + std::string(name()) + "\" keeps no soil state to load");
 }
 
-namespace {
-constexpr std::pair<SoilModelKind, std::string_view> kModelNames[] = {
-    {SoilModelKind::kWongReece, "wong-reece"}, {SoilModelKind::kScm, "scm"}, {SoilModelKind::kTable, "table"}};
-}  // namespace
-
-std::string_view soilModelName(SoilModelKind kind) {
-  for (const auto& [k, name] : kModelNames) {
-    if (k == kind) return name;
-  }
-  return "?";
-}
-
 SoilModelKind soilModelKind(std::string_view name) {
-  for (const auto& [k, n] : kModelNames) {
+  std::string allowed;
+  for (const auto& [k, n] : kSoilModelNames) {
     if (n == name) return k;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(n);
   }
-  throw std::invalid_argument("terrain.model = \"" + std::string(name) + "\", allowed: wong-reece, scm, table");
+  throw std::invalid_argument("terrain.model = \"" + std::string(name) + "\", allowed: " + allowed);
 }
 
 std::unique_ptr<SoilModel> makeSoilModel(const SoilModelConfig& c) {
