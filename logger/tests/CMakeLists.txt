@@ -22,7 +22,7 @@ target_link_libraries(rovercosim_mcap_test_proto PUBLIC protobuf::libprotobuf)
 add_executable(mcap_tests mcap_test.cpp)
 target_link_libraries(mcap_tests PRIVATE rovercosim_mcap rovercosim_mcap_test_proto GTest::gtest_main
   rovercosim_warnings)
-gtest_discover_tests(mcap_tests TEST_PREFIX "mcap." PROPERTIES LABELS "unit;logger")
+gtest_discover_tests(mcap_tests TEST_PREFIX "mcap." PROPERTIES LABELS "unit")
 
 add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp proto_wire_test.cpp shortest_double_test.cpp
   async_sink_test.cpp summary_test.cpp scene_test.cpp)
@@ -31,4 +31,4 @@ add_executable(telemetry_unit_tests columns_test.cpp plots_test.cpp proto_wire_t
 target_include_directories(telemetry_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(telemetry_unit_tests PRIVATE rovercosim::telemetry rovercosim::telemetry_proto
   rovercosim::foxglove_proto GTest::gtest_main rovercosim_warnings)
-gtest_discover_tests(telemetry_unit_tests TEST_PREFIX "logger." PROPERTIES LABELS "unit;logger")
+gtest_discover_tests(telemetry_unit_tests TEST_PREFIX "logger." PROPERTIES LABELS "unit")

@@ -7,7 +7,7 @@ add_executable(external_controller_logic_tests external_controller_logic_test.cp
 target_link_libraries(external_controller_logic_tests PRIVATE
   rovercosim::external_controller_logic GTest::gtest_main rovercosim_warnings)
 gtest_discover_tests(external_controller_logic_tests TEST_PREFIX "controllers." DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "controllers;unit")
+                     PROPERTIES LABELS "unit")
 
 # Runs `rovercosim run` on scenarios/controllers-*.json and compares summaries.
 add_executable(controllers_run_tests controllers_run_test.cpp)

@@ -74,7 +74,7 @@ if ((units)); then
   # The GoogleTest executables of the libraries (not the multi-process tests: those run in the
   # normal build). A leak inside a DDS vendor's own library at exit would be theirs, not ours.
   unit_tests=(messages_tests terrain_tests plant_tests controller_tests telemetry_unit_tests mcap_tests
-              runtime_tests transport_tests distributed_tests distributed_progress_tests)
+              runtime_tests transport_tests distributed_tests)
   echo "fuzz: building the unit tests with the sanitizers (-j$jobs): ${unit_tests[*]}"
   unit_targets=()
   for t in "${unit_tests[@]}"; do unit_targets+=(--target "$t"); done

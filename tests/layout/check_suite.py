@@ -4,7 +4,8 @@
   check_suite.py SOURCE_ROOT
 
 Checks, over every CMake file of the tree:
-  - every GoogleTest executable registered with gtest_discover_tests has LABELS;
+  - every GoogleTest executable registered with gtest_discover_tests has LABELS, and one label
+    (CMake 3.25's gtest_discover_tests writes a list as separate words: only the first counted);
   - one whose CMake file is in a library's folder (not tests/, bench/, examples/) carries the
     label "unit", unless the line before its gtest_discover_tests says `# layout: not a unit
     test` and why;
@@ -51,6 +52,9 @@ def check_labels(root):
                 problems.append(f"{rel}:{line}: gtest executable {exe} has no LABELS")
                 continue
             names = labels.group(1).strip('"').split(";")
+            if len(names) > 1:  # CMake 3.25's GoogleTestAddTests flattens the list: only the first counts
+                problems.append(f"{rel}:{line}: {exe} has LABELS {labels.group(1)}: gtest_discover_tests applies "
+                                f"only the first of a list, give one")
             before = text[:m.start()].rstrip("\n").split("\n")[-1]
             if in_library and "unit" not in names and NOT_UNIT not in before:
                 problems.append(f"{rel}:{line}: {exe} is a library's test without the label unit "

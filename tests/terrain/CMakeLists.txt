@@ -40,4 +40,4 @@ endif()
 add_executable(external_terrain_law_tests external_terrain_law_test.cpp)
 target_link_libraries(external_terrain_law_tests PRIVATE rovercosim::external_terrain_law GTest::gmock GTest::gtest_main
   rovercosim_warnings)
-gtest_discover_tests(external_terrain_law_tests TEST_PREFIX "terrain." PROPERTIES LABELS "unit;terrain")
+gtest_discover_tests(external_terrain_law_tests TEST_PREFIX "terrain." PROPERTIES LABELS "unit")

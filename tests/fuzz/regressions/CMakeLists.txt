@@ -3,4 +3,4 @@
 add_executable(fuzz_regression_tests regression_test.cpp)
 target_link_libraries(fuzz_regression_tests PRIVATE rovercosim::runtime
   GTest::gtest_main rovercosim_warnings)
-gtest_discover_tests(fuzz_regression_tests PROPERTIES LABELS "fuzz;fuzz_regression")
+gtest_discover_tests(fuzz_regression_tests PROPERTIES LABELS "fuzz")
