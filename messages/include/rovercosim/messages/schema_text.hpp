@@ -46,10 +46,11 @@ inline std::string idlName(std::string_view name) {
       "interface", "long", "map",       "module",  "native",   "object",   "octet",   "oneway",  "out",
       "raises",   "readonly", "sequence", "short", "string",   "struct",   "switch",  "true",    "typedef",
       "union",    "unsigned", "valuetype", "void", "wchar",    "wstring"};
+  std::string out(name);
   for (std::string_view k : kKeywords) {
-    if (k == name) return "_" + std::string(name);
+    if (k == name) out.insert(out.begin(), '_');  // (not "_" + s: GCC 12 warns -Wrestrict on it)
   }
-  return std::string(name);
+  return out;
 }
 
 template <class Topic> void idlStruct(std::ostringstream& out) {
